@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The whole test suite from nothing: installs the Debian packages, configures, builds, runs
+# every unit and golden test. FASC_SANITIZE=1 does the same in an ASan+UBSan build (build-asan).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+
+build=${FASC_BUILD_DIR:-build}
+sanitize=OFF
+if [ "${FASC_SANITIZE:-0}" = 1 ]; then
+  build=${FASC_BUILD_DIR:-build-asan}
+  sanitize=ON
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+fi
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFASC_SANITIZE="$sanitize" >/dev/null
+cmake --build "$build"
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
