@@ -1,0 +1,27 @@
+# The compiler: .fas and .aog sources to a checked program (and, later, a RETE network).
+add_library(fas_compiler STATIC
+  andor/check_graph.cpp
+  ast/ast_dump.cpp
+  diag/diagnostic.cpp
+  diag/render.cpp
+  front_end.cpp
+  load/load.cpp
+  parse/error_listener.cpp
+  parse/parse_aog.cpp
+  parse/parse_fas.cpp
+  sema/check.cpp
+  sema/check_expr.cpp
+  sema/check_rule.cpp
+  sema/checked_dump.cpp
+  sema/shape_index.cpp
+  source/source_manager.cpp
+  $<TARGET_OBJECTS:fasc_grammar_fas>
+  $<TARGET_OBJECTS:fasc_grammar_aog>)
+target_include_directories(fas_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fas_compiler PUBLIC fas_runtime fmt::fmt Boost::headers PRIVATE fasc_warnings antlr4_shared)
+# Only parse/ sees the generated parser and the ANTLR headers.
+set_source_files_properties(parse/error_listener.cpp parse/parse_aog.cpp parse/parse_fas.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-char8_t")
+target_include_directories(fas_compiler SYSTEM PRIVATE
+  $<TARGET_PROPERTY:fasc_grammar_fas,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:fasc_grammar_aog,INTERFACE_INCLUDE_DIRECTORIES>)

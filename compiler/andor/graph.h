@@ -1,0 +1,51 @@
+// A checked AND/OR graph (seed 001): assemblies as nodes (the parts first, then the declared
+// subassemblies, then the root), operations as hyperarcs from a parent to its children.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "andor/part_set.h"
+#include "fas/distribution.h"
+#include "fas/id.h"
+#include "source/source_manager.h"
+
+namespace fas::andor {
+
+using NodeId = Id<struct NodeTag>;
+using OpId = Id<struct OpTag>;
+
+struct Node {
+  std::string name;
+  Loc loc;
+  PartSet parts;
+  bool is_part = false;
+  std::vector<OpId> made_by;  // the ops whose parent this is, in file order
+};
+
+struct Op {
+  std::string name;
+  std::string kind;
+  NodeId parent;
+  std::vector<NodeId> children;
+  std::int64_t weight = 1;
+  Distribution time = Distribution::constant(1);
+  Loc loc;
+};
+
+struct Graph {
+  std::string name;
+  Loc loc;
+  std::size_t part_count = 0;  // nodes [0, part_count) are the parts
+  std::vector<Node> nodes;
+  std::vector<Op> ops;
+  NodeId root;
+
+  [[nodiscard]] const Node& node(NodeId id) const { return nodes[id.index()]; }
+  [[nodiscard]] const Op& op(OpId id) const { return ops[id.index()]; }
+};
+
+std::string dump(const Graph& graph);
+
+}  // namespace fas::andor

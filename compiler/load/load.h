@@ -1,0 +1,23 @@
+// The load phase: the files named on the command line and everything they import, read and
+// parsed once each, imports before importers. Unreadable files, unknown kinds and import
+// cycles are diagnostics.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ast/ast.h"
+#include "diag/diagnostic.h"
+
+namespace fas {
+
+struct LoadOptions {
+  // Where `import "name";` (a bare name) finds stdlib modules, first match wins.
+  std::vector<std::string> stdlib_dirs;
+};
+
+ast::Program load(std::span<const std::string> inputs, const LoadOptions& options,
+                  SourceManager& sources, Diagnostics& diags);
+
+}  // namespace fas

@@ -1,0 +1,215 @@
+#include <map>
+
+#include <fmt/format.h>
+
+#include "andor/check_graph.h"
+#include "ast/ast_dump.h"
+#include "sema/checker.h"
+
+namespace fas::sema {
+
+std::optional<VarId> Scope::find(const std::string& name) const {
+  if (local)
+    if (auto it = local->find(name); it != local->end()) return it->second;
+  if (auto it = names.find(name); it != names.end()) return it->second;
+  return std::nullopt;
+}
+
+Value Checker::intern(const ast::Literal& lit) {
+  switch (lit.kind) {
+    case ast::LitKind::Symbol: return Value::symbol(out_.symbols.intern(lit.text));
+    case ast::LitKind::String: return Value::string(out_.symbols.intern(lit.text));
+    case ast::LitKind::Int: return Value::integer(lit.i);
+    case ast::LitKind::Decimal: return Value::decimal(lit.d);
+  }
+  return Value::integer(0);
+}
+
+namespace {
+std::optional<Type> parse_type(const std::string& t) {
+  if (t.empty()) return Type::Any;
+  if (t == "sym") return Type::Sym;
+  if (t == "int") return Type::Int;
+  if (t == "num") return Type::Num;
+  if (t == "str") return Type::Str;
+  return std::nullopt;
+}
+
+bool same_shape(const Shape& a, const Shape& b) {
+  if (a.slots.size() != b.slots.size()) return false;
+  for (std::size_t i = 0; i < a.slots.size(); ++i) {
+    const Slot &x = a.slots[i], &y = b.slots[i];
+    if (x.is_const != y.is_const) return false;
+    if (x.is_const ? !(x.constant == y.constant) : x.type != y.type) return false;
+  }
+  return true;
+}
+}  // namespace
+
+void Checker::declare_shapes(const ast::FasFile& f) {
+  bool stdlib = sources_.get(f.file).from_stdlib;
+  for (const ast::Shape& s : f.shapes) {
+    Shape shape;
+    shape.loc = s.loc;
+    shape.from_stdlib = stdlib;
+    bool ok = true;
+    if (s.fields.empty()) {
+      diags_.report(DiagKind::EmptyTuple, s.loc, "a state has at least one field");
+      ok = false;
+    }
+    for (const ast::ShapeField& fl : s.fields) {
+      Slot slot;
+      if (fl.is_slot) {
+        slot.name = fl.var;
+        auto t = parse_type(fl.type);
+        if (!t) {
+          diags_.report(DiagKind::UnknownType, fl.type_loc,
+                        fmt::format("unknown type '{}' (sym, int, num or str)", fl.type));
+          ok = false;
+        } else {
+          slot.type = *t;
+        }
+      } else {
+        slot.is_const = true;
+        slot.constant = intern(fl.constant);
+      }
+      shape.slots.push_back(std::move(slot));
+    }
+    if (!ok) continue;
+    for (const Shape& other : out_.shapes) {
+      if (!same_shape(shape, other)) continue;
+      Diagnostic& d = diags_.report(DiagKind::DuplicateState, s.loc, "this state is declared twice");
+      d.notes.push_back({other.loc, "it is first declared here"});
+      ok = false;
+      break;
+    }
+    if (ok) out_.shapes.push_back(std::move(shape));
+  }
+}
+
+void Checker::check_init(const ast::FasFile& f) {
+  file_ = &f;
+  for (const ast::Tuple& t : f.init) {
+    if (t.fields.empty()) {
+      diags_.report(DiagKind::EmptyTuple, t.loc, "a fact has at least one field");
+      continue;
+    }
+    Fact fact;
+    fact.loc = t.loc;
+    std::vector<FieldInfo> infos;
+    bool ground = true;
+    for (ast::ExprId id : t.fields) {
+      auto v = constant(id, Use::Init);
+      if (!v) {
+        ground = false;
+        continue;
+      }
+      fact.fields.push_back(*v);
+      infos.push_back(FieldInfo{true, *v, type_of(*v), f.expr(id).loc});
+    }
+    if (!ground) continue;
+    auto admitting = index_->admit(infos, t.loc, tuple_text(t), diags_);
+    if (admitting.empty()) continue;
+    fact.shape = admitting[0];
+    out_.init.push_back(std::move(fact));
+  }
+}
+
+namespace {
+template <class F>
+void for_each_fas(const ast::Program& program, F&& f) {
+  for (const ast::Module& m : program.modules)
+    if (const auto* fas = std::get_if<ast::FasFile>(&m.content)) f(*fas);
+}
+}  // namespace
+
+void Checker::check_priorities(const ast::Program& program) {
+  const ast::Priorities* first = nullptr;
+  for_each_fas(program, [&](const ast::FasFile& f) {
+    for (const ast::Priorities& p : f.priorities) {
+      if (first) {
+        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, p.loc,
+                                      "the number of priority levels is declared twice");
+        d.notes.push_back({first->loc, "it is first declared here"});
+        continue;
+      }
+      first = &p;
+      if (p.levels < 1)
+        diags_.report(DiagKind::PriorityOutOfRange, p.loc,
+                      fmt::format("a rule set has 1 or more priority levels, not {}", p.levels));
+      else
+        out_.priority_levels = p.levels;
+    }
+  });
+}
+
+void Checker::check_graphs(const ast::Program& program) {
+  std::map<std::string, Loc> names;
+  for (const ast::Module& m : program.modules) {
+    const auto* g = std::get_if<ast::AogFile>(&m.content);
+    if (!g || g->graph.text.empty()) continue;
+    auto [it, fresh] = names.emplace(g->graph.text, g->graph.loc);
+    if (!fresh) {
+      Diagnostic& d = diags_.report(DiagKind::DuplicateName, g->graph.loc,
+                                    fmt::format("two graphs are named '{}'", g->graph.text));
+      d.notes.push_back({it->second, "the other is defined here"});
+    }
+    if (auto graph = andor::check_graph(*g, diags_)) out_.graphs.push_back(std::move(*graph));
+  }
+}
+
+void Checker::warn_unused(ShapeIndex& index) {
+  for (std::size_t i = 0; i < out_.shapes.size(); ++i) {
+    const Shape& s = out_.shapes[i];
+    if (s.from_stdlib || index.used(ShapeId::from_index(i))) continue;
+    diags_.report(DiagKind::UnusedState, s.loc,
+                  fmt::format("the state {} is declared but no fact, rule or goal uses it",
+                              index.text(ShapeId::from_index(i))));
+  }
+}
+
+std::optional<Program> Checker::run(const ast::Program& program) {
+  int errors = diags_.error_count();
+  for_each_fas(program, [&](const ast::FasFile& f) { declare_shapes(f); });
+  index_.emplace(out_.shapes, out_.symbols);
+  check_priorities(program);
+
+  std::map<std::string, Loc> rule_names;
+  for_each_fas(program, [&](const ast::FasFile& f) {
+    check_init(f);
+    for (const ast::Rule& r : f.rules) {
+      auto [it, fresh] = rule_names.emplace(r.name, r.loc);
+      if (!fresh) {
+        Diagnostic& d = diags_.report(DiagKind::DuplicateName, r.loc,
+                                      fmt::format("two rules are named '{}'", r.name));
+        d.notes.push_back({it->second, "the other is defined here"});
+      }
+      check_rule(f, r);
+    }
+  });
+  const ast::Goal* first_goal = nullptr;
+  for_each_fas(program, [&](const ast::FasFile& f) {
+    for (const ast::Goal& g : f.goals) {
+      if (first_goal) {
+        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, g.loc,
+                                      "a rule set has one goal (write its conditions in one block)");
+        d.notes.push_back({first_goal->loc, "the goal is first given here"});
+        continue;
+      }
+      first_goal = &g;
+      check_goal(f, g);
+    }
+  });
+  check_graphs(program);
+  // With errors, a state may look unused only because the code using it did not check.
+  if (diags_.error_count() == errors) warn_unused(*index_);
+  if (diags_.error_count() > errors) return std::nullopt;
+  return std::move(out_);
+}
+
+std::optional<Program> check(const ast::Program& program, const SourceManager& sources,
+                             Diagnostics& diags) {
+  return Checker(sources, diags).run(program);
+}
+
+}  // namespace fas::sema

@@ -1,0 +1,26 @@
+#include "source/source_manager.h"
+
+namespace fas {
+
+std::string_view SourceFile::line_text(std::uint32_t line) const {
+  if (line == 0 || line > line_starts.size()) return {};
+  std::size_t begin = line_starts[line - 1];
+  std::size_t end = line < line_starts.size() ? line_starts[line] : text.size();
+  std::string_view s(text.data() + begin, end - begin);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+SourceId SourceManager::add(std::string path, std::string text, bool from_stdlib) {
+  SourceFile f;
+  f.path = std::move(path);
+  f.text = std::move(text);
+  f.from_stdlib = from_stdlib;
+  f.line_starts.push_back(0);
+  for (std::uint32_t i = 0; i < f.text.size(); ++i)
+    if (f.text[i] == '\n' && i + 1 < f.text.size()) f.line_starts.push_back(i + 1);
+  files_.push_back(std::move(f));
+  return SourceId::from_index(files_.size() - 1);
+}
+
+}  // namespace fas

@@ -1,0 +1,37 @@
+// The subcommands of fasc: each file adds one to the app and returns how to run it.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "diag/diagnostic.h"
+#include "load/load.h"
+
+namespace fas::cli {
+
+// Exit statuses (README): 0 done, 1 errors in the input, 2 a usage error.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInputError = 1;
+inline constexpr int kExitUsage = 2;
+
+struct GlobalOptions {
+  std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones
+  std::string argv0;
+  [[nodiscard]] LoadOptions load_options() const;
+};
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_check(CLI::App& app, const GlobalOptions& global);
+Command add_compile(CLI::App& app, const GlobalOptions& global);
+
+// Prints every diagnostic (and the count) to stderr; returns kExitInputError if any is an error.
+int report(const Diagnostics& diags, const SourceManager& sources);
+
+}  // namespace fas::cli

@@ -1,0 +1,57 @@
+// fasc: the rule compiler and engine for flexible assembly systems.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "command.h"
+#include "diag/render.h"
+#include "fas/version.h"
+
+#ifndef FASC_STDLIB_DIR
+#define FASC_STDLIB_DIR ""
+#endif
+
+namespace fas::cli {
+
+LoadOptions GlobalOptions::load_options() const {
+  LoadOptions o;
+  o.stdlib_dirs = stdlib_dirs;
+  if (const char* env = std::getenv("FASC_STDLIB"); env && *env) o.stdlib_dirs.emplace_back(env);
+  // Installed next to the binary (prefix/share/fasc/stdlib), else the source tree it was built from.
+  std::error_code ec;
+  auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+  if (!ec) o.stdlib_dirs.push_back((exe.parent_path().parent_path() / "share/fasc/stdlib").string());
+  if (*FASC_STDLIB_DIR) o.stdlib_dirs.emplace_back(FASC_STDLIB_DIR);
+  return o;
+}
+
+int report(const Diagnostics& diags, const SourceManager& sources) {
+  std::cerr << render_all(diags, sources);
+  return diags.has_errors() ? kExitInputError : kExitOk;
+}
+
+}  // namespace fas::cli
+
+int main(int argc, char** argv) {
+  using namespace fas::cli;
+  CLI::App app{"fasc: a rule language and engine for scheduling flexible assembly systems"};
+  app.set_version_flag("--version", std::string("fasc ") + fas::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough();
+  GlobalOptions global;
+  global.argv0 = argc > 0 ? argv[0] : "fasc";
+  app.add_option("--stdlib", global.stdlib_dirs,
+                 "a folder of stdlib modules, searched before the built-in one (repeatable)")
+      ->type_name("DIR");
+
+  std::vector<Command> commands{add_check(app, global), add_compile(app, global)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  for (const Command& c : commands)
+    if (c.app->parsed()) return c.run();
+  return kExitUsage;
+}
