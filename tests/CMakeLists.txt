@@ -1,0 +1,72 @@
+# Unit tests (doctest, mirroring the source tree) and golden tests (fasc run on files, its
+# output compared with the expected file beside each case).
+
+add_executable(fasc_unit_tests
+  unit/main.cpp
+  unit/andor/check_graph_test.cpp
+  unit/diag/diagnostic_kinds_test.cpp
+  unit/diag/render_test.cpp
+  unit/load/load_test.cpp
+  unit/parse/parse_test.cpp
+  unit/runtime/base/distribution_test.cpp
+  unit/runtime/base/value_test.cpp
+  unit/sema/check_test.cpp
+  unit/sema/shape_index_test.cpp
+  unit/test_support.cpp)
+target_link_libraries(fasc_unit_tests PRIVATE fas_compiler doctest::doctest fasc_warnings)
+target_include_directories(fasc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(fasc_unit_tests PRIVATE
+  FASC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  FASC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(doctest)
+doctest_discover_tests(fasc_unit_tests)
+
+# Golden cases. A case file's first line may say `// fasc: ARGS`; else the command is
+# `check FILE`. The expected output is the case's name with .out.
+set(golden_runner ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+function(fasc_golden name dir args expected)
+  add_test(NAME golden/${name}
+           COMMAND ${CMAKE_COMMAND} -DFASC=$<TARGET_FILE:fasc> -DDIR=${dir} "-DARGS=${args}"
+                   -DEXPECTED=${expected} -P ${golden_runner})
+endfunction()
+
+file(GLOB diag_cases CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/golden/diagnostics/*.fas
+     ${CMAKE_CURRENT_SOURCE_DIR}/golden/diagnostics/*.aog)
+foreach(case ${diag_cases})
+  get_filename_component(name ${case} NAME_WE)
+  get_filename_component(file ${case} NAME)
+  file(STRINGS ${case} first LIMIT_COUNT 1)
+  if(first MATCHES "^// fasc: (.*)$")
+    set(args "${CMAKE_MATCH_1}")
+  else()
+    set(args "check ${file}")
+  endif()
+  fasc_golden(diagnostics/${name} ${CMAKE_CURRENT_SOURCE_DIR}/golden/diagnostics "${args}"
+              ${CMAKE_CURRENT_SOURCE_DIR}/golden/diagnostics/${name}.out)
+endforeach()
+
+# The examples: checked, and their dumps, run from the repository root so paths are stable.
+set(dumps ${CMAKE_CURRENT_SOURCE_DIR}/golden/dumps)
+fasc_golden(dumps/base-cylinder.check ${PROJECT_SOURCE_DIR}
+            "check examples/base-cylinder/base_cylinder.fas" ${dumps}/base-cylinder.check.out)
+fasc_golden(dumps/base-cylinder.ast ${PROJECT_SOURCE_DIR}
+            "compile examples/base-cylinder/base_cylinder.fas --dump=ast" ${dumps}/base-cylinder.ast.out)
+fasc_golden(dumps/base-cylinder.checked ${PROJECT_SOURCE_DIR}
+            "compile examples/base-cylinder/base_cylinder.fas --dump=checked" ${dumps}/base-cylinder.checked.out)
+fasc_golden(dumps/flashlight.check ${PROJECT_SOURCE_DIR}
+            "check examples/flashlight/flashlight.aog" ${dumps}/flashlight.check.out)
+fasc_golden(dumps/flashlight.ast ${PROJECT_SOURCE_DIR}
+            "compile examples/flashlight/flashlight.aog --dump=ast" ${dumps}/flashlight.ast.out)
+fasc_golden(dumps/flashlight.checked ${PROJECT_SOURCE_DIR}
+            "compile examples/flashlight/flashlight.aog --dump=checked" ${dumps}/flashlight.checked.out)
+fasc_golden(dumps/language-tour.checked ${PROJECT_SOURCE_DIR}
+            "compile tests/golden/dumps/language_tour.fas --dump=checked" ${dumps}/language-tour.checked.out)
+fasc_golden(dumps/language-tour.ast ${PROJECT_SOURCE_DIR}
+            "compile tests/golden/dumps/language_tour.fas --dump=ast" ${dumps}/language-tour.ast.out)
+
+# The command line's own contract: usage errors exit 2, --help and --version 0.
+fasc_golden(cli/no-arguments ${PROJECT_SOURCE_DIR} "" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/no-arguments.out)
+fasc_golden(cli/unknown-option ${PROJECT_SOURCE_DIR} "check --frobnicate x.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/unknown-option.out)
+fasc_golden(cli/bad-dump ${PROJECT_SOURCE_DIR} "compile --dump=rete examples/base-cylinder/base_cylinder.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/bad-dump.out)
+fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)

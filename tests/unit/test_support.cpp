@@ -1,0 +1,45 @@
+#include "test_support.h"
+
+#include <atomic>
+#include <fstream>
+#include <random>
+
+#include "diag/render.h"
+
+namespace fas::test {
+
+namespace fs = std::filesystem;
+
+Compilation::Compilation(Files files, std::vector<std::string> inputs) {
+  std::random_device rd;
+  dir_ = fs::temp_directory_path() / ("fasc-test-" + std::to_string(rd()) + std::to_string(rd()));
+  fs::create_directories(dir_);
+  for (auto& [name, text] : files) {
+    fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+  }
+  if (inputs.empty()) inputs.push_back(files.count("main.fas") ? "main.fas" : files.begin()->first);
+  for (auto& in : inputs) in = (dir_ / in).string();
+  result = run_front_end(inputs, LoadOptions{{(fs::path(FASC_SOURCE_DIR) / "stdlib").string()}}, sources, diags);
+}
+
+Compilation::~Compilation() {
+  std::error_code ec;
+  fs::remove_all(dir_, ec);
+}
+
+std::vector<std::string> Compilation::kinds() const {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : diags.sorted()) out.emplace_back(info(d.kind).name);
+  return out;
+}
+
+std::string Compilation::rendered() const { return render_all(diags, sources); }
+
+std::vector<std::string> kinds_of(const std::string& fas_text) {
+  Compilation c(Files{{"main.fas", fas_text}});
+  return c.kinds();
+}
+
+}  // namespace fas::test

@@ -1,0 +1,51 @@
+// Helpers for unit tests: compile source text held in memory, or files in a temporary folder.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "front_end.h"
+
+// Lists of diagnostic kinds print as such when a check fails.
+template <>
+struct doctest::StringMaker<std::vector<std::string>> {
+  static doctest::String convert(const std::vector<std::string>& v) {
+    std::string s = "{";
+    for (const auto& x : v) s += (s.size() > 1 ? ", " : "") + x;
+    return (s + "}").c_str();
+  }
+};
+
+namespace fas::test {
+
+// A compilation of files written to a fresh temporary folder (removed on destruction). The
+// inputs are `inputs`, else main.fas, else the only file.
+using Files = std::map<std::string, std::string>;
+
+class Compilation {
+ public:
+  explicit Compilation(Files files, std::vector<std::string> inputs = {});
+  ~Compilation();
+  Compilation(const Compilation&) = delete;
+  Compilation& operator=(const Compilation&) = delete;
+
+  SourceManager sources;
+  Diagnostics diags;
+  FrontEnd result;
+
+  // The kinds of all diagnostics, in output order.
+  [[nodiscard]] std::vector<std::string> kinds() const;
+  [[nodiscard]] std::string rendered() const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// One .fas file's text compiled alone.
+std::vector<std::string> kinds_of(const std::string& fas_text);
+
+}  // namespace fas::test
