@@ -1,14 +1,18 @@
-# The compiler: .fas and .aog sources to a checked program (and, later, a RETE network).
+# The compiler: .fas and .aog sources to a checked program, the rule IR and a RETE network.
 add_library(fas_compiler STATIC
   andor/check_graph.cpp
   ast/ast_dump.cpp
+  compile_rule_set.cpp
   diag/diagnostic.cpp
   diag/render.cpp
   front_end.cpp
+  ir/ir_dump.cpp
+  ir/lower.cpp
   load/load.cpp
   parse/error_listener.cpp
   parse/parse_aog.cpp
   parse/parse_fas.cpp
+  rete/build_network.cpp
   sema/check.cpp
   sema/check_expr.cpp
   sema/check_rule.cpp

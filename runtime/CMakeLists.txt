@@ -1,9 +1,15 @@
 # The runtime: what a host program links to load and run compiled rule sets. It never depends on
 # the compiler.
 add_library(fas_runtime STATIC
+  agenda/agenda.cpp
   base/distribution.cpp
   base/symbol_table.cpp
-  base/value.cpp)
-target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  base/value.cpp
+  match/eval.cpp
+  match/naive_matcher.cpp
+  match/rete_matcher.cpp
+  match/working_memory.cpp
+  network/network_dump.cpp)
+target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fas_runtime PUBLIC Boost::headers fmt::fmt PRIVATE fasc_warnings)

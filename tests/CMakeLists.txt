@@ -10,6 +10,9 @@ add_executable(fasc_unit_tests
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/value_test.cpp
+  unit/rete/build_network_test.cpp
+  unit/runtime/match/differential_test.cpp
+  unit/runtime/match/working_memory_test.cpp
   unit/sema/check_test.cpp
   unit/sema/shape_index_test.cpp
   unit/test_support.cpp)
@@ -54,6 +57,14 @@ fasc_golden(dumps/base-cylinder.ast ${PROJECT_SOURCE_DIR}
             "compile examples/base-cylinder/base_cylinder.fas --dump=ast" ${dumps}/base-cylinder.ast.out)
 fasc_golden(dumps/base-cylinder.checked ${PROJECT_SOURCE_DIR}
             "compile examples/base-cylinder/base_cylinder.fas --dump=checked" ${dumps}/base-cylinder.checked.out)
+fasc_golden(dumps/base-cylinder.ir ${PROJECT_SOURCE_DIR}
+            "compile examples/base-cylinder/base_cylinder.fas --dump=ir" ${dumps}/base-cylinder.ir.out)
+fasc_golden(dumps/base-cylinder.rete ${PROJECT_SOURCE_DIR}
+            "compile examples/base-cylinder/base_cylinder.fas --dump=rete" ${dumps}/base-cylinder.rete.out)
+fasc_golden(dumps/language-tour.ir ${PROJECT_SOURCE_DIR}
+            "compile tests/golden/dumps/language_tour.fas --dump=ir" ${dumps}/language-tour.ir.out)
+fasc_golden(dumps/language-tour.rete ${PROJECT_SOURCE_DIR}
+            "compile tests/golden/dumps/language_tour.fas --dump=rete" ${dumps}/language-tour.rete.out)
 fasc_golden(dumps/flashlight.check ${PROJECT_SOURCE_DIR}
             "check examples/flashlight/flashlight.aog" ${dumps}/flashlight.check.out)
 fasc_golden(dumps/flashlight.ast ${PROJECT_SOURCE_DIR}
@@ -68,5 +79,5 @@ fasc_golden(dumps/language-tour.ast ${PROJECT_SOURCE_DIR}
 # The command line's own contract: usage errors exit 2, --help and --version 0.
 fasc_golden(cli/no-arguments ${PROJECT_SOURCE_DIR} "" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/no-arguments.out)
 fasc_golden(cli/unknown-option ${PROJECT_SOURCE_DIR} "check --frobnicate x.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/unknown-option.out)
-fasc_golden(cli/bad-dump ${PROJECT_SOURCE_DIR} "compile --dump=rete examples/base-cylinder/base_cylinder.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/bad-dump.out)
+fasc_golden(cli/bad-dump ${PROJECT_SOURCE_DIR} "compile --dump=tokens examples/base-cylinder/base_cylinder.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/bad-dump.out)
 fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)

@@ -4,7 +4,10 @@
 #include <fstream>
 #include <random>
 
+#include "compile_rule_set.h"
 #include "diag/render.h"
+#include "parse/parse.h"
+#include "sema/check.h"
 
 namespace fas::test {
 
@@ -40,6 +43,21 @@ std::string Compilation::rendered() const { return render_all(diags, sources); }
 std::vector<std::string> kinds_of(const std::string& fas_text) {
   Compilation c(Files{{"main.fas", fas_text}});
   return c.kinds();
+}
+
+std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors) {
+  SourceManager sources;
+  Diagnostics diags;
+  SourceId id = sources.add("test.fas", fas_text);
+  ast::Program program;
+  program.modules.push_back(ast::Module{id, parse_fas(sources, id, diags)});
+  std::optional<sema::Program> checked;
+  if (!diags.has_errors()) checked = sema::check(program, sources, diags);
+  if (!checked) {
+    if (errors) *errors = render_all(diags, sources);
+    return std::nullopt;
+  }
+  return compile_rule_set(*checked);
 }
 
 }  // namespace fas::test

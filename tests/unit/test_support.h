@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include "fas/rule_set.h"
 #include "front_end.h"
 
 // Lists of diagnostic kinds print as such when a check fails.
@@ -47,5 +48,8 @@ class Compilation {
 
 // One .fas file's text compiled alone.
 std::vector<std::string> kinds_of(const std::string& fas_text);
+
+// One .fas text compiled in memory to a rule set; on errors, nothing and the rendered messages.
+std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors = nullptr);
 
 }  // namespace fas::test

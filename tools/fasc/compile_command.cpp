@@ -4,7 +4,11 @@
 
 #include "ast/ast_dump.h"
 #include "command.h"
+#include "compile_rule_set.h"
+#include "fas/network_dump.h"
 #include "front_end.h"
+#include "ir/lower.h"
+#include "output_file.h"
 #include "sema/checked_dump.h"
 
 namespace fas::cli {
@@ -13,6 +17,7 @@ namespace {
 struct CompileArgs {
   std::vector<std::string> files;
   std::string dump;
+  std::string dot;
 };
 }  // namespace
 
@@ -23,9 +28,11 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
       ->required()
       ->type_name("FILE");
   sub->add_option("--dump", args->dump,
-                  "print an intermediate form to stdout: ast (as parsed) or checked (resolved)")
-      ->check(CLI::IsMember({"ast", "checked"}))
+                  "print an intermediate form to stdout: ast (as parsed), checked (resolved), "
+                  "ir (rules as chains of conditions) or rete (the network)")
+      ->check(CLI::IsMember({"ast", "checked", "ir", "rete"}))
       ->type_name("FORM");
+  sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")->type_name("FILE");
   return {sub, [args, &global] {
             SourceManager sources;
             Diagnostics diags;
@@ -34,6 +41,18 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
             if (status != kExitOk) return status;  // nothing is printed from a program with errors
             if (args->dump == "ast") std::cout << ast::dump(fe.ast, sources);
             if (args->dump == "checked") std::cout << sema::dump(*fe.checked);
+            if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked));
+            if (args->dump == "rete" || !args->dot.empty()) {
+              RuleSet rs = compile_rule_set(*fe.checked);
+              if (args->dump == "rete") std::cout << dump_network(rs);
+              if (!args->dot.empty()) {
+                std::string err = write_file_atomically(args->dot, network_dot(rs));
+                if (!err.empty()) {
+                  std::cerr << "fasc: error: " << err << "\n";
+                  return kExitInputError;
+                }
+              }
+            }
             return status;
           }};
 }

@@ -1,0 +1,12 @@
+#include "compile_rule_set.h"
+
+#include "ir/lower.h"
+#include "rete/build_network.h"
+
+namespace fas {
+
+RuleSet compile_rule_set(const sema::Program& program) {
+  return rete::build_network(ir::lower(program));
+}
+
+}  // namespace fas

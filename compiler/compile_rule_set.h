@@ -1,0 +1,12 @@
+// The back end as one call: the checked program lowered to the rule IR, then built into a
+// RETE network: the compiled rule set a session runs.
+#pragma once
+
+#include "fas/rule_set.h"
+#include "sema/checked.h"
+
+namespace fas {
+
+RuleSet compile_rule_set(const sema::Program& program);
+
+}  // namespace fas

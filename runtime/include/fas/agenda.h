@@ -1,0 +1,66 @@
+// The conflict set: every activation (a rule with the facts of one match), updated in place as
+// facts come and go. Order: higher priority first; then recency, as CLIPS's depth strategy: the
+// time tags of each activation's facts, newest first, compared in turn, the newer wins (so the
+// match of the most recent fact comes first); then the rule declared first; then the facts' ids.
+// The order depends only on the facts and their tags, never on the history of matching, so every
+// matcher and every run gives the same order.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include <boost/container/small_vector.hpp>
+
+#include "fas/rule_set.h"
+#include "fas/working_memory.h"
+
+namespace fas {
+
+struct Activation {
+  RuleId rule;
+  std::int64_t priority = 1;
+  boost::container::small_vector<std::uint64_t, 6> tags;  // newest first
+  boost::container::small_vector<FactId, 6> facts;        // per level; invalid at a `not`
+};
+
+// Builds the activation of `rule` for the facts of a match.
+Activation make_activation(const RuleSet& rs, const WorkingMemory& wm, RuleId rule,
+                           std::span<const FactId> facts);
+// True when a fires before b.
+bool fires_before(const Activation& a, const Activation& b);
+
+class Agenda {
+ public:
+  using Handle = std::uint32_t;
+
+  Handle add(Activation a, bool periodic);
+  void remove(Handle h);
+  [[nodiscard]] const Activation& get(Handle h) const { return slots_[h].activation; }
+
+  // The ordinary (not unconditional) activations.
+  [[nodiscard]] bool empty() const { return order_.empty(); }
+  [[nodiscard]] std::size_t size() const { return order_.size(); }
+  [[nodiscard]] std::optional<Handle> best() const;
+  [[nodiscard]] std::vector<Handle> ordered() const;
+  // The activations of unconditional rules, which fire at their periods, not from the agenda.
+  [[nodiscard]] std::vector<Handle> periodic(RuleId rule) const;
+
+ private:
+  struct Before {
+    const Agenda* self;
+    bool operator()(Handle a, Handle b) const;
+  };
+  struct Slot {
+    Activation activation;
+    bool periodic = false;
+    bool used = false;
+  };
+  std::vector<Slot> slots_;
+  std::vector<Handle> free_;
+  std::set<Handle, Before> order_{Before{this}};
+  std::set<Handle, Before> periodic_{Before{this}};
+};
+
+}  // namespace fas

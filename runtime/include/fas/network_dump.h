@@ -1,0 +1,17 @@
+// Deterministic text of a compiled rule set's network (`fasc compile --dump=rete`), its Graphviz
+// form (`--dot`), and the text of one runtime expression (slots as L<level>[<field>]).
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "fas/rule_set.h"
+
+namespace fas {
+
+std::string expr_text(std::span<const Expr> exprs, const SymbolTable& symbols, ExprId id);
+std::string alpha_text(const AlphaNode& a, const SymbolTable& symbols);
+std::string dump_network(const RuleSet& rs);
+std::string network_dot(const RuleSet& rs);
+
+}  // namespace fas

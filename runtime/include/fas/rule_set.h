@@ -1,0 +1,148 @@
+// A compiled rule set: the RETE network, the rules' right-hand sides, the initial facts and the
+// symbol table. Immutable once built (by the compiler, or by loading a .fasb file) and shared by
+// every session that runs it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fas/distribution.h"
+#include "fas/id.h"
+#include "fas/symbol_table.h"
+#include "fas/value.h"
+
+namespace fas {
+
+using RuleId = Id<struct RuleTag>;
+using AlphaId = Id<struct AlphaTag>;
+using NodeId = Id<struct BetaNodeTag>;
+using ExprId = Id<struct RuntimeExprTag>;
+
+// Where a variable's value is in a match: field `field` of the fact at `level` (the level-th
+// condition of the rule, counted from 0 in network order).
+struct Slot {
+  std::uint16_t level = 0;
+  std::uint16_t field = 0;
+  friend bool operator==(const Slot&, const Slot&) = default;
+};
+
+enum class ExprOp : std::uint8_t {
+#define FASC_EXPR_OP(e, text) e,
+#include "fas/expr_ops.def"
+#undef FASC_EXPR_OP
+};
+
+// An expression over the facts of a match: a tree in the rule set's pool.
+struct Expr {
+  ExprOp op = ExprOp::Const;
+  Value value = Value::integer(0);  // Const
+  Slot slot;                        // Slot
+  ExprId lhs, rhs;
+};
+
+// --- the alpha network: tests on one fact ---
+
+struct ConstTest {
+  std::uint16_t field;
+  Value value;
+  friend bool operator==(const ConstTest&, const ConstTest&) = default;
+};
+
+struct SameTest {  // a variable repeated inside one pattern: (Pair ?x ?x)
+  std::uint16_t a, b;
+  friend bool operator==(const SameTest&, const SameTest&) = default;
+};
+
+// The facts of one arity that pass the constant tests; shared by every pattern of the same
+// shape and constants.
+struct AlphaNode {
+  std::uint16_t arity = 0;
+  std::vector<ConstTest> consts;
+  std::vector<SameTest> sames;
+  std::vector<NodeId> successors;  // join and negative nodes fed by this memory, deepest first
+};
+
+// --- the beta network: joins of facts into matches ---
+
+// token[left.level].field == fact[right_field]
+struct JoinTest {
+  Slot left;
+  std::uint16_t right_field;
+  friend bool operator==(const JoinTest&, const JoinTest&) = default;
+};
+
+enum class NodeKind : std::uint8_t {
+#define FASC_NODE_KIND(e, text) e,
+#include "fas/node_kinds.def"
+#undef FASC_NODE_KIND
+};
+
+// Each join or negative node keeps its own output matches (its beta memory). `level` is the
+// length of those matches; the fact a node joins is at level - 1.
+struct BetaNode {
+  NodeKind kind = NodeKind::Root;
+  NodeId parent;
+  AlphaId alpha;                  // Join, Negative
+  std::uint16_t level = 0;
+  std::vector<JoinTest> tests;    // equalities, hash-indexed on both sides
+  std::vector<ExprId> filters;    // other comparisons, evaluated once their variables are bound
+  std::vector<NodeId> children;
+  RuleId rule;                    // Terminal: the rule (invalid for the goal's terminal)
+};
+
+// --- right-hand sides ---
+
+struct Template {  // a fact to add or an action to emit
+  std::vector<ExprId> fields;
+};
+
+struct Delay {
+  enum class Kind : std::uint8_t { Fixed, Expr } kind = Kind::Fixed;
+  Distribution fixed = Distribution::constant(0);
+  std::optional<double> plan;
+  ExprId expr;
+  // The duration the search plans on (for Fixed): the plan value, else the mean.
+  [[nodiscard]] double plan_value() const { return plan ? *plan : fixed.mean(); }
+};
+
+struct VarInfo {  // for traces: a variable's name and where its value is
+  std::string name;
+  Slot slot;
+};
+
+struct Rule {
+  std::string name;
+  std::int64_t priority = 1;
+  NodeId terminal;
+  std::uint16_t levels = 0;                 // conditions in network order
+  std::vector<std::uint16_t> deletes;       // levels whose facts the rule deletes
+  std::vector<Template> adds;
+  std::vector<Template> actions;
+  Delay delay;
+  bool unconditional = false;
+  Distribution period;
+  std::optional<double> period_plan;
+  std::vector<VarInfo> vars;
+  std::vector<std::uint16_t> pattern_level;  // source pattern i is at level pattern_level[i]
+  std::vector<bool> negated_level;           // per level: a `not` (no fact)
+};
+
+struct RuleSet {
+  SymbolTable symbols;
+  std::vector<AlphaNode> alphas;
+  std::vector<BetaNode> nodes;  // nodes[0] is the root
+  std::vector<Expr> exprs;
+  std::vector<Rule> rules;
+  std::optional<NodeId> goal;   // the terminal whose matches mean the goal holds
+  std::vector<std::vector<Value>> init;
+  std::int64_t priority_levels = 10;
+
+  [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }
+  [[nodiscard]] const BetaNode& node(NodeId id) const { return nodes[id.index()]; }
+  [[nodiscard]] const AlphaNode& alpha(AlphaId id) const { return alphas[id.index()]; }
+  [[nodiscard]] const Rule& rule(RuleId id) const { return rules[id.index()]; }
+};
+
+}  // namespace fas

@@ -1,0 +1,69 @@
+// The state list of seed 000: a set of ground facts. Each distinct tuple is one fact (asserting
+// it again changes nothing); each fact has a time tag, the order in which facts entered, which
+// the agenda uses for recency. Ids and storage of removed facts are reused, so memory stays flat
+// under churn.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fas/id.h"
+#include "fas/value.h"
+
+namespace fas {
+
+using FactId = Id<struct FactTag>;
+
+class WorkingMemory {
+ public:
+  struct Insert {
+    FactId id;
+    bool inserted;  // false: the fact was already there
+  };
+
+  // Adds the fact `fields` (at least one field). `tag` restores a fact's former time tag when
+  // a search undoes its retraction; 0 takes the next tag.
+  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0);
+  // Removes a fact that is there; returns false (and changes nothing) for one that is not.
+  bool erase(FactId id);
+
+  [[nodiscard]] FactId find(std::span<const Value> fields) const;
+  [[nodiscard]] bool alive(FactId id) const {
+    return id.index() < facts_.size() && facts_[id.index()].alive;
+  }
+  [[nodiscard]] std::span<const Value> fields(FactId id) const {
+    const Record& r = facts_[id.index()];
+    return {values_.data() + r.offset, r.arity};
+  }
+  [[nodiscard]] std::uint64_t tag(FactId id) const { return facts_[id.index()].tag; }
+  [[nodiscard]] std::size_t size() const { return live_; }
+  // Ids below this bound may name facts; alive() says which do.
+  [[nodiscard]] std::size_t id_bound() const { return facts_.size(); }
+  // The live facts in the order they entered (by time tag).
+  [[nodiscard]] std::vector<FactId> by_tag() const;
+
+ private:
+  struct Record {
+    std::uint32_t offset = 0;
+    std::uint16_t arity = 0;
+    bool alive = false;
+    std::uint64_t tag = 0;
+    std::uint64_t hash = 0;
+  };
+
+  static std::uint64_t hash_of(std::span<const Value> fields);
+  std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
+  void grow_index();
+
+  std::vector<Record> facts_;
+  std::vector<Value> values_;
+  std::vector<std::vector<std::uint32_t>> free_storage_;  // by arity: offsets to reuse
+  std::vector<FactId> free_ids_;
+  std::vector<std::uint32_t> index_;  // open addressing: fact id + 1, 0 empty, kTombstone removed
+  std::size_t index_used_ = 0;        // live entries and tombstones
+  std::size_t live_ = 0;
+  std::uint64_t next_tag_ = 1;
+};
+
+}  // namespace fas

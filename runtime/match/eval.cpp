@@ -1,0 +1,64 @@
+#include "match/eval.h"
+
+namespace fas {
+
+std::string_view eval_error_text(EvalError e) {
+  switch (e) {
+    case EvalError::None: return "";
+    case EvalError::NotANumber: return "arithmetic or ordering on a value that is not a number";
+    case EvalError::Overflow: return "integer overflow";
+    case EvalError::DivisionByZero: return "division by zero";
+    case EvalError::NotAnInteger: return "'%' of a decimal";
+  }
+  return "";
+}
+
+namespace detail {
+
+EvalResult arith(ExprOp op, const Value& a, const Value& b) {
+  if (!a.is_number() || !b.is_number()) return {a, EvalError::NotANumber};
+  if (op == ExprOp::Mod) {
+    if (a.kind() != ValueKind::Int || b.kind() != ValueKind::Int) return {a, EvalError::NotAnInteger};
+    if (b.as_int() == 0) return {a, EvalError::DivisionByZero};
+    if (b.as_int() == -1) return {Value::integer(0)};
+    return {Value::integer(a.as_int() % b.as_int())};
+  }
+  if (op == ExprOp::Div) {
+    if (b.as_number() == 0) return {a, EvalError::DivisionByZero};
+    return {Value::decimal(a.as_number() / b.as_number())};
+  }
+  if (a.kind() == ValueKind::Int && b.kind() == ValueKind::Int) {
+    std::int64_t r = 0;
+    bool overflow = op == ExprOp::Add   ? __builtin_add_overflow(a.as_int(), b.as_int(), &r)
+                    : op == ExprOp::Sub ? __builtin_sub_overflow(a.as_int(), b.as_int(), &r)
+                                        : __builtin_mul_overflow(a.as_int(), b.as_int(), &r);
+    if (overflow) return {a, EvalError::Overflow};
+    return {Value::integer(r)};
+  }
+  double x = a.as_number(), y = b.as_number();
+  return {Value::decimal(op == ExprOp::Add ? x + y : op == ExprOp::Sub ? x - y : x * y)};
+}
+
+bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error) {
+  if (op == ExprOp::Eq) return a == b;
+  if (op == ExprOp::Ne) return !(a == b);
+  if (!a.is_number() || !b.is_number()) {
+    error = EvalError::NotANumber;
+    return false;
+  }
+  auto order = [op](auto x, auto y) {
+    switch (op) {
+      case ExprOp::Lt: return x < y;
+      case ExprOp::Le: return x <= y;
+      case ExprOp::Gt: return x > y;
+      case ExprOp::Ge: return x >= y;
+      default: return false;
+    }
+  };
+  // Two integers compare exactly; a decimal makes it a comparison of doubles.
+  if (a.kind() == ValueKind::Int && b.kind() == ValueKind::Int) return order(a.as_int(), b.as_int());
+  return order(a.as_number(), b.as_number());
+}
+
+}  // namespace detail
+}  // namespace fas

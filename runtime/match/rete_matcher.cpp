@@ -1,0 +1,344 @@
+#include "match/rete_matcher.h"
+
+#include <algorithm>
+#include <bit>
+
+#include "match/eval.h"
+
+namespace fas {
+
+namespace {
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
+  h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  return h * 0xFF51AFD7ED558CCDull;
+}
+
+std::uint64_t value_hash(std::uint64_t h, const Value& v) {
+  std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
+                                                      : static_cast<std::uint64_t>(v.as_int());
+  return mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
+}
+
+std::uint64_t head_key(std::size_t arity, const Value& v) { return value_hash(arity, v); }
+
+void bucket_erase(std::unordered_map<std::uint64_t, boost::container::small_vector<std::uint32_t, 2>>& index,
+                  std::uint64_t key, std::uint32_t item) {
+  auto it = index.find(key);
+  if (it == index.end()) return;
+  auto& b = it->second;
+  auto pos = std::find(b.begin(), b.end(), item);
+  if (pos != b.end()) {
+    *pos = b.back();
+    b.pop_back();
+  }
+  if (b.empty()) index.erase(it);
+}
+
+}  // namespace
+
+ReteMatcher::ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& agenda)
+    : rs_(rs), wm_(wm), agenda_(agenda), nodes_(rs.nodes.size()), alphas_(rs.alphas.size()) {
+  for (std::size_t i = 0; i < rs.alphas.size(); ++i) {
+    const AlphaNode& a = rs.alphas[i];
+    auto head = std::find_if(a.consts.begin(), a.consts.end(), [](const ConstTest& t) { return t.field == 0; });
+    if (head != a.consts.end()) {
+      alpha_by_head_[head_key(a.arity, head->value)].push_back(AlphaId::from_index(i));
+    } else {
+      if (a.arity >= alpha_by_arity_.size()) alpha_by_arity_.resize(a.arity + 1);
+      alpha_by_arity_[a.arity].push_back(AlphaId::from_index(i));
+    }
+  }
+  // The root's one empty match starts every chain.
+  root_token_ = make_token(NodeId(0), kNone, FactId());
+  for (NodeId c : rs_.node(NodeId(0)).children) left_activate(c, root_token_);
+}
+
+bool ReteMatcher::alpha_accepts(const AlphaNode& a, std::span<const Value> f) const {
+  if (f.size() != a.arity) return false;
+  for (const ConstTest& t : a.consts)
+    if (!(f[t.field] == t.value)) return false;
+  for (const SameTest& t : a.sames)
+    if (!(f[t.a] == f[t.b])) return false;
+  return true;
+}
+
+void ReteMatcher::for_each_alpha(FactId f, auto&& fn) const {
+  std::span<const Value> fields = wm_.fields(f);
+  if (auto it = alpha_by_head_.find(head_key(fields.size(), fields[0])); it != alpha_by_head_.end())
+    for (AlphaId a : it->second)
+      if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
+  if (fields.size() < alpha_by_arity_.size())
+    for (AlphaId a : alpha_by_arity_[fields.size()])
+      if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
+}
+
+std::uint64_t ReteMatcher::left_key(const BetaNode& n, TokenId t) const {
+  std::uint64_t h = 0;
+  for (const JoinTest& jt : n.tests) h = value_hash(h, wm_.fields(fact_at(t, jt.left.level))[jt.left.field]);
+  return h;
+}
+
+std::uint64_t ReteMatcher::right_key(const BetaNode& n, FactId f) const {
+  std::uint64_t h = 0;
+  std::span<const Value> fields = wm_.fields(f);
+  for (const JoinTest& jt : n.tests) h = value_hash(h, fields[jt.right_field]);
+  return h;
+}
+
+// Whether the fact f joins the match `parent` at node n: the equality tests, then the filters.
+bool ReteMatcher::joins(const BetaNode& n, TokenId parent, FactId f) const {
+  std::span<const Value> fields = wm_.fields(f);
+  for (const JoinTest& jt : n.tests)
+    if (!(wm_.fields(fact_at(parent, jt.left.level))[jt.left.field] == fields[jt.right_field])) return false;
+  if (n.filters.empty()) return true;
+  std::uint16_t last = n.level - 1;
+  auto at = [&](std::uint16_t level) { return level == last ? f : fact_at(parent, level); };
+  for (ExprId e : n.filters)
+    if (!holds(rs_.exprs, wm_, e, at)) return false;
+  return true;
+}
+
+ReteMatcher::TokenId ReteMatcher::make_token(NodeId node, TokenId parent, FactId fact) {
+  TokenId t;
+  if (!free_tokens_.empty()) {
+    t = free_tokens_.back();
+    free_tokens_.pop_back();
+  } else {
+    t = static_cast<TokenId>(tokens_.size());
+    tokens_.emplace_back();
+  }
+  const BetaNode& n = rs_.node(node);
+  std::uint16_t level = n.kind == NodeKind::Terminal ? rs_.node(n.parent).level : n.level;
+  std::uint32_t facts;
+  if (level < free_token_facts_.size() && !free_token_facts_[level].empty()) {
+    facts = free_token_facts_[level].back();
+    free_token_facts_[level].pop_back();
+  } else {
+    facts = static_cast<std::uint32_t>(token_facts_.size());
+    token_facts_.resize(token_facts_.size() + level);
+  }
+  Token& tok = tokens_[t];
+  tok = Token{};
+  tok.node = node;
+  tok.parent = parent;
+  tok.fact = fact;
+  tok.facts = facts;
+  if (parent != kNone) {
+    std::uint16_t plevel = static_cast<std::uint16_t>(level - (n.kind == NodeKind::Terminal ? 0 : 1));
+    for (std::uint16_t i = 0; i < plevel; ++i) token_facts_[facts + i] = fact_at(parent, i);
+    if (n.kind != NodeKind::Terminal) token_facts_[facts + level - 1] = fact;
+    Token& p = tokens_[parent];
+    tok.next_sibling = p.first_child;
+    if (p.first_child != kNone) tokens_[p.first_child].prev_sibling = t;
+    p.first_child = t;
+  }
+  if (fact.valid()) {
+    if (fact.index() >= fact_tokens_.size()) fact_tokens_.resize(fact.index() + 1, kNone);
+    tok.fact_next = fact_tokens_[fact.index()];
+    if (tok.fact_next != kNone) tokens_[tok.fact_next].fact_prev = t;
+    fact_tokens_[fact.index()] = t;
+  }
+  NodeState& ns = nodes_[node.index()];
+  tok.pos = static_cast<std::uint32_t>(ns.tokens.size());
+  ns.tokens.push_back(t);
+  ++live_tokens_;
+  return t;
+}
+
+// A `not` finds its own matches by key when a blocking fact comes or goes.
+void ReteMatcher::index_own(NodeId node, TokenId t, bool add) {
+  const BetaNode& n = rs_.node(node);
+  if (n.tests.empty()) return;
+  std::uint64_t key = left_key(n, t);
+  if (add) nodes_[node.index()].left[key].push_back(t);
+  else bucket_erase(nodes_[node.index()].left, key, t);
+}
+
+// A join finds its parent's matches by key when a fact comes. A blocked `not` match is no
+// parent of anything, so it is in no child's index.
+void ReteMatcher::index_for_children(NodeId node, TokenId t, bool add) {
+  for (NodeId c : rs_.node(node).children) {
+    const BetaNode& child = rs_.node(c);
+    if (child.kind != NodeKind::Join || child.tests.empty()) continue;
+    std::uint64_t key = left_key(child, t);
+    if (add) nodes_[c.index()].left[key].push_back(t);
+    else bucket_erase(nodes_[c.index()].left, key, t);
+  }
+}
+
+void ReteMatcher::block(TokenId t) {
+  remove_children(t);
+  index_for_children(tokens_[t].node, t, false);
+}
+
+void ReteMatcher::unblock(TokenId t) {
+  NodeId node = tokens_[t].node;
+  index_for_children(node, t, true);
+  for (NodeId c : rs_.node(node).children) left_activate(c, t);
+}
+
+void ReteMatcher::emit(NodeId node, TokenId t) {
+  index_for_children(node, t, true);
+  for (NodeId c : rs_.node(node).children) left_activate(c, t);
+}
+
+void ReteMatcher::left_activate(NodeId node, TokenId parent) {
+  const BetaNode& n = rs_.node(node);
+  switch (n.kind) {
+    case NodeKind::Join: {
+      const auto& items = alphas_[n.alpha.index()].items;
+      auto try_fact = [&](FactId f) {
+        if (joins(n, parent, f)) emit(node, make_token(node, parent, f));
+      };
+      if (n.tests.empty()) {
+        for (std::size_t i = 0; i < items.size(); ++i) try_fact(items[i]);
+      } else if (auto it = nodes_[node.index()].right.find(left_key(n, parent)); it != nodes_[node.index()].right.end()) {
+        // Propagation changes no right index (only facts coming and going do).
+        for (std::uint32_t f : it->second) try_fact(FactId(f));
+      }
+      break;
+    }
+    case NodeKind::Negative: {
+      TokenId t = make_token(node, parent, FactId());
+      std::uint32_t blockers = 0;
+      const auto& items = alphas_[n.alpha.index()].items;
+      if (n.tests.empty()) {
+        for (FactId f : items) blockers += joins(n, parent, f);
+      } else if (auto it = nodes_[node.index()].right.find(left_key(n, parent)); it != nodes_[node.index()].right.end()) {
+        for (std::uint32_t f : it->second) blockers += joins(n, parent, FactId(f));
+      }
+      tokens_[t].blockers = blockers;
+      index_own(node, t, true);
+      if (blockers == 0) unblock(t);
+      break;
+    }
+    case NodeKind::Terminal: {
+      TokenId t = make_token(node, parent, FactId());
+      if (!n.rule.valid()) {
+        ++goal_matches_;
+        break;
+      }
+      const Rule& r = rs_.rule(n.rule);
+      std::span<const FactId> facts(token_facts_.data() + tokens_[t].facts, r.levels);
+      tokens_[t].activation = agenda_.add(make_activation(rs_, wm_, n.rule, facts), r.unconditional);
+      tokens_[t].has_activation = true;
+      break;
+    }
+    case NodeKind::Root: break;
+  }
+}
+
+void ReteMatcher::right_activate(NodeId node, FactId f) {
+  const BetaNode& n = rs_.node(node);
+  NodeState& ns = nodes_[node.index()];
+  if (n.kind == NodeKind::Join) {
+    const NodeState& parent = nodes_[n.parent.index()];
+    Bucket candidates;
+    if (n.tests.empty()) {
+      candidates.assign(parent.tokens.begin(), parent.tokens.end());
+    } else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) {
+      candidates = it->second;
+    }
+    for (TokenId p : candidates)
+      if (tokens_[p].blockers == 0 && joins(n, p, f)) emit(node, make_token(node, p, f));
+    return;
+  }
+  // A `not`: each of its matches that f also matches is blocked once more.
+  Bucket candidates;
+  if (n.tests.empty()) candidates.assign(ns.tokens.begin(), ns.tokens.end());
+  else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) candidates = it->second;
+  for (TokenId t : candidates) {
+    if (!joins(n, tokens_[t].parent, f)) continue;
+    if (tokens_[t].blockers++ == 0) block(t);
+  }
+}
+
+void ReteMatcher::remove_children(TokenId t) {
+  while (tokens_[t].first_child != kNone) remove_token(tokens_[t].first_child);
+}
+
+void ReteMatcher::remove_token(TokenId t) {
+  remove_children(t);
+  Token& tok = tokens_[t];
+  const BetaNode& n = rs_.node(tok.node);
+  if (tok.has_activation) agenda_.remove(tok.activation);
+  if (n.kind == NodeKind::Terminal && !n.rule.valid()) --goal_matches_;
+  if (n.kind == NodeKind::Negative) index_own(tok.node, t, false);
+  if (n.kind != NodeKind::Terminal && tok.blockers == 0) index_for_children(tok.node, t, false);
+  if (tok.parent != kNone) {
+    if (tok.prev_sibling != kNone) tokens_[tok.prev_sibling].next_sibling = tok.next_sibling;
+    else tokens_[tok.parent].first_child = tok.next_sibling;
+    if (tok.next_sibling != kNone) tokens_[tok.next_sibling].prev_sibling = tok.prev_sibling;
+  }
+  if (tok.fact.valid()) {
+    if (tok.fact_prev != kNone) tokens_[tok.fact_prev].fact_next = tok.fact_next;
+    else fact_tokens_[tok.fact.index()] = tok.fact_next;
+    if (tok.fact_next != kNone) tokens_[tok.fact_next].fact_prev = tok.fact_prev;
+  }
+  NodeState& ns = nodes_[tok.node.index()];
+  TokenId moved = ns.tokens.back();
+  ns.tokens[tok.pos] = moved;
+  tokens_[moved].pos = tok.pos;
+  ns.tokens.pop_back();
+  std::uint16_t level = n.kind == NodeKind::Terminal ? rs_.node(n.parent).level : n.level;
+  if (level >= free_token_facts_.size()) free_token_facts_.resize(level + 1);
+  free_token_facts_[level].push_back(tok.facts);
+  tok.has_activation = false;
+  free_tokens_.push_back(t);
+  --live_tokens_;
+}
+
+void ReteMatcher::on_insert(FactId f) {
+  if (f.index() >= fact_alphas_.size()) fact_alphas_.resize(f.index() + 1);
+  fact_alphas_[f.index()].clear();
+  for_each_alpha(f, [&](AlphaId a) {
+    auto& items = alphas_[a.index()].items;
+    fact_alphas_[f.index()].emplace_back(a, static_cast<std::uint32_t>(items.size()));
+    items.push_back(f);
+    for (NodeId s : rs_.alpha(a).successors) {
+      const BetaNode& n = rs_.node(s);
+      if (!n.tests.empty()) nodes_[s.index()].right[right_key(n, f)].push_back(f.value);
+    }
+    // Deepest successors first, so a match made by a shallower one is not made twice.
+    for (NodeId s : rs_.alpha(a).successors) right_activate(s, f);
+  });
+}
+
+void ReteMatcher::on_erase(FactId f) {
+  // The matches that contain f go, with everything built on them.
+  if (f.index() < fact_tokens_.size())
+    while (fact_tokens_[f.index()] != kNone) remove_token(fact_tokens_[f.index()]);
+  auto memberships = fact_alphas_[f.index()];
+  for (auto [a, pos] : memberships) {
+    auto& items = alphas_[a.index()].items;
+    FactId moved = items.back();
+    items[pos] = moved;
+    items.pop_back();
+    if (moved != f)
+      for (auto& m : fact_alphas_[moved.index()])
+        if (m.first == a) m.second = pos;
+    for (NodeId s : rs_.alpha(a).successors) {
+      const BetaNode& n = rs_.node(s);
+      if (!n.tests.empty()) bucket_erase(nodes_[s.index()].right, right_key(n, f), f.value);
+    }
+  }
+  fact_alphas_[f.index()].clear();
+  // Then each `not` that f blocked is blocked once less; at zero its match goes on.
+  for (auto [a, pos] : memberships) {
+    for (NodeId s : rs_.alpha(a).successors) {
+      const BetaNode& n = rs_.node(s);
+      if (n.kind != NodeKind::Negative) continue;
+      NodeState& ns = nodes_[s.index()];
+      Bucket candidates;
+      if (n.tests.empty()) candidates.assign(ns.tokens.begin(), ns.tokens.end());
+      else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) candidates = it->second;
+      for (TokenId t : candidates) {
+        if (!joins(n, tokens_[t].parent, f)) continue;
+        if (--tokens_[t].blockers == 0) unblock(t);
+      }
+    }
+  }
+}
+
+}  // namespace fas

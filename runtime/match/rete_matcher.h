@@ -1,0 +1,99 @@
+// The incremental matcher: the RETE network's memories for one session. Each fact inserted or
+// erased is a delta pushed through the network; the agenda gains and loses exactly the
+// activations that delta makes or breaks, and nothing is rematched.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <boost/container/small_vector.hpp>
+
+#include "fas/agenda.h"
+#include "fas/rule_set.h"
+#include "fas/working_memory.h"
+
+namespace fas {
+
+class ReteMatcher {
+ public:
+  ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& agenda);
+
+  // Call after wm.insert(...) made a new fact.
+  void on_insert(FactId f);
+  // Call before wm.erase(f): the fact's fields are read while its matches are undone.
+  void on_erase(FactId f);
+
+  // The matches of the goal's conditions that hold now.
+  [[nodiscard]] std::size_t goal_matches() const { return goal_matches_; }
+  [[nodiscard]] std::size_t token_count() const { return live_tokens_; }
+
+ private:
+  using TokenId = std::uint32_t;
+  static constexpr TokenId kNone = 0xFFFFFFFFu;
+  using Bucket = boost::container::small_vector<std::uint32_t, 2>;
+  using Index = std::unordered_map<std::uint64_t, Bucket>;
+
+  struct Token {
+    NodeId node;
+    TokenId parent = kNone;
+    FactId fact;                       // the fact joined at this token's level (none at a `not`)
+    std::uint32_t facts = 0;           // offset of its level-long fact list in token_facts_
+    std::uint32_t pos = 0;             // index in its node's token list
+    TokenId first_child = kNone, next_sibling = kNone, prev_sibling = kNone;
+    TokenId fact_next = kNone, fact_prev = kNone;  // the tokens that joined the same fact
+    std::uint32_t blockers = 0;        // `not` tokens: facts matching the negated pattern
+    Agenda::Handle activation = 0;
+    bool has_activation = false;
+  };
+
+  struct NodeState {
+    std::vector<TokenId> tokens;
+    Index left;   // Join: the parent's tokens by join key; Negative: its own tokens by key
+    Index right;  // Join, Negative: the alpha memory's facts by join key
+  };
+
+  struct AlphaState {
+    std::vector<FactId> items;
+  };
+
+  // alpha
+  bool alpha_accepts(const AlphaNode& a, std::span<const Value> f) const;
+  void for_each_alpha(FactId f, auto&& fn) const;
+  // keys
+  std::uint64_t left_key(const BetaNode& n, TokenId t) const;
+  std::uint64_t right_key(const BetaNode& n, FactId f) const;
+  bool joins(const BetaNode& n, TokenId parent, FactId f) const;
+  // tokens
+  FactId fact_at(TokenId t, std::uint16_t level) const { return token_facts_[tokens_[t].facts + level]; }
+  TokenId make_token(NodeId node, TokenId parent, FactId fact);
+  void remove_token(TokenId t);
+  void remove_children(TokenId t);
+  void index_own(NodeId node, TokenId t, bool add);
+  void index_for_children(NodeId node, TokenId t, bool add);
+  void block(TokenId t);
+  void unblock(TokenId t);
+  // activations
+  void left_activate(NodeId node, TokenId parent);
+  void right_activate(NodeId node, FactId f);
+  void emit(NodeId node, TokenId t);
+
+  const RuleSet& rs_;
+  const WorkingMemory& wm_;
+  Agenda& agenda_;
+  std::vector<NodeState> nodes_;
+  std::vector<AlphaState> alphas_;
+  std::vector<boost::container::small_vector<std::pair<AlphaId, std::uint32_t>, 2>> fact_alphas_;
+  std::vector<TokenId> fact_tokens_;  // per fact: head of its token list
+  std::vector<Token> tokens_;
+  std::vector<TokenId> free_tokens_;
+  std::vector<FactId> token_facts_;
+  std::vector<std::vector<std::uint32_t>> free_token_facts_;  // by level
+  std::unordered_map<std::uint64_t, std::vector<AlphaId>> alpha_by_head_;  // (arity, field 0)
+  std::vector<std::vector<AlphaId>> alpha_by_arity_;  // alphas with no test on field 0
+  TokenId root_token_ = kNone;
+  std::size_t goal_matches_ = 0;
+  std::size_t live_tokens_ = 0;
+};
+
+}  // namespace fas

@@ -1,0 +1,127 @@
+#include "fas/working_memory.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+
+namespace fas {
+
+namespace {
+constexpr std::uint32_t kTombstone = 0xFFFFFFFFu;
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
+  h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  return h * 0xFF51AFD7ED558CCDull;
+}
+
+bool same(std::span<const Value> a, std::span<const Value> b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+}
+}  // namespace
+
+std::uint64_t WorkingMemory::hash_of(std::span<const Value> fields) {
+  std::uint64_t h = fields.size();
+  for (const Value& v : fields) {
+    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
+                                                        : static_cast<std::uint64_t>(v.as_int());
+    h = mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
+  }
+  return h ^ (h >> 29);
+}
+
+// The slot of `fields` in the index, or the empty slot where it would go.
+std::size_t WorkingMemory::probe(std::span<const Value> fields, std::uint64_t h) const {
+  std::size_t mask = index_.size() - 1;
+  std::size_t first_free = SIZE_MAX;
+  for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+    std::uint32_t e = index_[i];
+    if (e == 0) return first_free != SIZE_MAX ? first_free : i;
+    if (e == kTombstone) {
+      if (first_free == SIZE_MAX) first_free = i;
+      continue;
+    }
+    const Record& r = facts_[e - 1];
+    if (r.hash == h && same(this->fields(FactId(e - 1)), fields)) return i;
+  }
+}
+
+void WorkingMemory::grow_index() {
+  std::size_t size = std::max<std::size_t>(64, index_.size());
+  while (live_ * 2 + 2 > size) size *= 2;  // load at most 1/2, tombstones dropped on rebuild
+  index_.assign(size, 0);
+  index_used_ = 0;
+  for (std::size_t id = 0; id < facts_.size(); ++id) {
+    if (!facts_[id].alive) continue;
+    std::size_t mask = size - 1;
+    std::size_t i = facts_[id].hash & mask;
+    while (index_[i] != 0) i = (i + 1) & mask;
+    index_[i] = static_cast<std::uint32_t>(id + 1);
+    ++index_used_;
+  }
+}
+
+FactId WorkingMemory::find(std::span<const Value> fields) const {
+  if (index_.empty()) return {};
+  std::size_t slot = probe(fields, hash_of(fields));
+  std::uint32_t e = index_[slot];
+  return e == 0 || e == kTombstone ? FactId() : FactId(e - 1);
+}
+
+WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag) {
+  assert(!fields.empty());
+  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index();
+  std::uint64_t h = hash_of(fields);
+  std::size_t slot = probe(fields, h);
+  if (index_[slot] != 0 && index_[slot] != kTombstone) return {FactId(index_[slot] - 1), false};
+
+  std::uint16_t arity = static_cast<std::uint16_t>(fields.size());
+  std::uint32_t offset;
+  if (arity < free_storage_.size() && !free_storage_[arity].empty()) {
+    offset = free_storage_[arity].back();
+    free_storage_[arity].pop_back();
+  } else {
+    offset = static_cast<std::uint32_t>(values_.size());
+    values_.resize(values_.size() + arity, Value::integer(0));
+  }
+  std::copy(fields.begin(), fields.end(), values_.begin() + offset);
+
+  FactId id;
+  if (!free_ids_.empty()) {
+    id = free_ids_.back();
+    free_ids_.pop_back();
+  } else {
+    id = FactId::from_index(facts_.size());
+    facts_.emplace_back();
+  }
+  if (tag == 0) tag = next_tag_++;
+  else next_tag_ = std::max(next_tag_, tag + 1);
+  facts_[id.index()] = Record{offset, arity, true, tag, h};
+  if (index_[slot] == 0) ++index_used_;
+  index_[slot] = id.value + 1;
+  ++live_;
+  return {id, true};
+}
+
+bool WorkingMemory::erase(FactId id) {
+  if (!alive(id)) return false;
+  Record& r = facts_[id.index()];
+  std::size_t slot = probe(fields(id), r.hash);
+  index_[slot] = kTombstone;
+  r.alive = false;
+  if (r.arity >= free_storage_.size()) free_storage_.resize(r.arity + 1);
+  free_storage_[r.arity].push_back(r.offset);
+  free_ids_.push_back(id);
+  --live_;
+  return true;
+}
+
+std::vector<FactId> WorkingMemory::by_tag() const {
+  std::vector<FactId> out;
+  out.reserve(live_);
+  for (std::size_t i = 0; i < facts_.size(); ++i)
+    if (facts_[i].alive) out.push_back(FactId::from_index(i));
+  std::sort(out.begin(), out.end(), [&](FactId a, FactId b) { return tag(a) < tag(b); });
+  return out;
+}
+
+}  // namespace fas

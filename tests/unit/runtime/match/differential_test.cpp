@@ -1,0 +1,180 @@
+// The RETE matcher against the naive one (seed 000's Algorithms 1 and 2) on seeded random rule
+// sets and random sequences of asserts and retracts: after every single delta the agenda (every
+// activation, in order) and the goal's matches must be the same.
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include <fmt/format.h>
+
+#include "match/naive_matcher.h"
+#include "match/rete_matcher.h"
+#include "test_support.h"
+
+using namespace fas;
+
+namespace {
+
+struct Generator {
+  std::mt19937 rng;
+  int preds = 3;
+  std::vector<int> arity;
+  std::vector<std::string> values{"a", "b", "0", "1", "2"};
+
+  explicit Generator(unsigned seed) : rng(seed) {
+    for (int p = 0; p < preds; ++p) arity.push_back(1 + pick(3));
+  }
+  int pick(int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); }
+  bool chance(int percent) { return pick(100) < percent; }
+  std::string value() { return values[static_cast<std::size_t>(pick(static_cast<int>(values.size())))]; }
+
+  // A pattern over predicate p: constants, variables (bound ones to join, new ones to bind,
+  // repeated ones), wildcards. `bound` grows with what a positive pattern binds.
+  std::string pattern(int p, std::vector<std::string>& bound, bool negated, int& locals) {
+    std::string out = fmt::format("(P{}", p);
+    for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) {
+      int r = pick(100);
+      if (r < 30) {
+        out += " " + value();
+      } else if (r < 85) {
+        if (!bound.empty() && chance(60)) {
+          out += " " + bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
+        } else if (negated) {
+          out += fmt::format(" ?l{}", locals);
+          if (chance(50)) ++locals;
+        } else {
+          std::string v = fmt::format("?v{}", bound.size());
+          bound.push_back(v);
+          out += " " + v;
+        }
+      } else {
+        out += " ?_";
+      }
+    }
+    return out + ")";
+  }
+
+  std::string conditions(std::vector<std::string>& bound, std::string prefix_text) {
+    std::string out = prefix_text;
+    int positives = 1 + pick(3);
+    int locals = 0;
+    for (int i = 0; i < positives; ++i) out += " " + pattern(pick(preds), bound, false, locals);
+    int nots = pick(100) < 40 ? 1 + pick(2) : 0;
+    for (int i = 0; i < nots; ++i) {
+      int loc = 100 + i * 10;
+      out += " not " + pattern(pick(preds), bound, true, loc);
+    }
+    int tests = bound.empty() ? 0 : pick(3);
+    static const char* ops[] = {"==", "!=", "<", ">="};
+    for (int i = 0; i < tests; ++i) {
+      std::string a = bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
+      int op = pick(4);
+      // An ordering with a symbol constant is refused by the checker; with a variable bound to
+      // a symbol it is false at run time, in both matchers.
+      std::string b = chance(50) ? bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))]
+                      : op >= 2  ? std::to_string(pick(3))
+                                 : value();
+      out += fmt::format(" {} {} {}", a, ops[op], b);
+    }
+    return out;
+  }
+
+  std::string rule_set() {
+    std::string out = "states {";
+    for (int p = 0; p < preds; ++p) {
+      out += fmt::format(" (P{}", p);
+      for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) out += fmt::format(" ?f{}", f);
+      out += ")";
+    }
+    out += " }\npriorities 3;\n";
+    int rules = 1 + pick(5);
+    std::vector<std::pair<std::string, std::vector<std::string>>> prefixes;  // first pattern, its bindings
+    for (int r = 0; r < rules; ++r) {
+      std::vector<std::string> bound;
+      std::string prefix;
+      if (!prefixes.empty() && chance(40)) {
+        // Begin as an earlier rule does, so the two share their first nodes.
+        auto& [text, vars] = prefixes[static_cast<std::size_t>(pick(static_cast<int>(prefixes.size())))];
+        prefix = text;
+        bound = vars;
+      } else {
+        int locals = 0;
+        prefix = pattern(pick(preds), bound, false, locals);
+        prefixes.emplace_back(prefix, bound);
+      }
+      out += fmt::format("rule r{} {{ pre {} priority {} }}\n", r, conditions(bound, prefix), 1 + pick(3));
+    }
+    if (chance(50)) {
+      std::vector<std::string> bound;
+      out += "goal " + conditions(bound, "") + "\n";
+    }
+    return out;
+  }
+
+  std::vector<Value> fact(SymbolTable& symbols) {
+    int p = pick(preds);
+    std::vector<Value> f{Value::symbol(symbols.intern(fmt::format("P{}", p)))};
+    for (int i = 0; i < arity[static_cast<std::size_t>(p)]; ++i) {
+      std::string v = value();
+      f.push_back(std::isdigit(static_cast<unsigned char>(v[0])) ? Value::integer(std::stoi(v))
+                                                                 : Value::symbol(symbols.intern(v)));
+    }
+    return f;
+  }
+};
+
+std::string describe(const RuleSet& rs, const Activation& a) {
+  std::string out = rs.rule(a.rule).name + "(";
+  for (FactId f : a.facts) out += f.valid() ? fmt::format(" {}", f.value) : std::string(" -");
+  return out + " )";
+}
+
+}  // namespace
+
+TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
+  int checked = 0, activations_seen = 0;
+  for (unsigned seed = 1; seed <= 1000; ++seed) {
+    Generator gen(seed);
+    std::string text = gen.rule_set();
+    std::string errors;
+    auto compiled = test::compile_text(text, &errors);
+    INFO("seed " << seed << "\n" << text << errors);
+    REQUIRE(compiled);
+    RuleSet& rs = *compiled;
+    WorkingMemory wm;
+    Agenda agenda;
+    ReteMatcher rete(rs, wm, agenda);
+    NaiveMatcher naive(rs);
+    for (int step = 0; step < 40; ++step) {
+      bool retract = wm.size() > 0 && (gen.chance(35) || wm.size() > 14);
+      if (retract) {
+        auto live = wm.by_tag();
+        FactId f = live[static_cast<std::size_t>(gen.pick(static_cast<int>(live.size())))];
+        rete.on_erase(f);
+        wm.erase(f);
+      } else {
+        auto r = wm.insert(gen.fact(rs.symbols));
+        if (r.inserted) rete.on_insert(r.id);
+      }
+      std::vector<Activation> want = naive.activations(wm);
+      std::vector<Agenda::Handle> got = agenda.ordered();
+      std::string want_text, got_text;
+      for (const Activation& a : want) want_text += describe(rs, a) + "\n";
+      for (Agenda::Handle h : got) got_text += describe(rs, agenda.get(h)) + "\n";
+      INFO("step " << step);
+      REQUIRE(got_text == want_text);
+      REQUIRE(rete.goal_matches() == naive.goal_matches(wm));
+      activations_seen += static_cast<int>(want.size());
+      ++checked;
+    }
+    // Retracting everything leaves no match and no token but the root's.
+    for (FactId f : wm.by_tag()) {
+      rete.on_erase(f);
+      wm.erase(f);
+    }
+    CHECK(agenda.empty());
+    CHECK(rete.goal_matches() == naive.goal_matches(wm));
+  }
+  CHECK(checked == 40000);
+  CHECK(activations_seen > 10000);  // the sets are not trivially empty
+}

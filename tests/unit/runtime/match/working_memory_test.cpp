@@ -1,0 +1,54 @@
+#include <doctest/doctest.h>
+
+#include "fas/working_memory.h"
+
+using namespace fas;
+
+TEST_CASE("the state list is a set: a fact asserted twice is one fact") {
+  WorkingMemory wm;
+  std::vector<Value> f{Value::integer(1), Value::integer(2)};
+  auto a = wm.insert(f);
+  auto b = wm.insert(f);
+  CHECK(a.inserted);
+  CHECK_FALSE(b.inserted);
+  CHECK(a.id == b.id);
+  CHECK(wm.size() == 1);
+  CHECK(wm.find(f) == a.id);
+}
+
+TEST_CASE("erasing a fact that is not there is refused, not undefined") {
+  WorkingMemory wm;
+  auto a = wm.insert(std::vector<Value>{Value::integer(1)});
+  CHECK(wm.erase(a.id));
+  CHECK_FALSE(wm.erase(a.id));
+  CHECK_FALSE(wm.erase(FactId(12345)));
+  CHECK(wm.size() == 0);
+  CHECK_FALSE(wm.find(std::vector<Value>{Value::integer(1)}).valid());
+}
+
+TEST_CASE("time tags order facts by entry, and a restored tag is kept") {
+  WorkingMemory wm;
+  auto a = wm.insert(std::vector<Value>{Value::integer(1)});
+  auto b = wm.insert(std::vector<Value>{Value::integer(2)});
+  CHECK(wm.tag(a.id) < wm.tag(b.id));
+  std::uint64_t old = wm.tag(a.id);
+  wm.erase(a.id);
+  auto c = wm.insert(std::vector<Value>{Value::integer(1)}, old);
+  CHECK(wm.tag(c.id) == old);
+  CHECK(wm.by_tag().front() == c.id);
+}
+
+TEST_CASE("churn reuses ids and storage") {
+  WorkingMemory wm;
+  for (int i = 0; i < 100; ++i) wm.insert(std::vector<Value>{Value::integer(i), Value::integer(i)});
+  std::size_t bound = wm.id_bound();
+  for (int round = 0; round < 1000; ++round) {
+    auto f = std::vector<Value>{Value::integer(round % 100), Value::integer(round % 100)};
+    FactId id = wm.find(f);
+    REQUIRE(id.valid());
+    wm.erase(id);
+    wm.insert(f);
+  }
+  CHECK(wm.id_bound() == bound);
+  CHECK(wm.size() == 100);
+}
