@@ -5,6 +5,7 @@ add_library(fas_runtime STATIC
   base/distribution.cpp
   base/symbol_table.cpp
   base/value.cpp
+  engine/session.cpp
   match/eval.cpp
   match/naive_matcher.cpp
   match/rete_matcher.cpp

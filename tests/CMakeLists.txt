@@ -11,6 +11,7 @@ add_executable(fasc_unit_tests
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
+  unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
   unit/runtime/match/working_memory_test.cpp
   unit/sema/check_test.cpp

@@ -47,9 +47,16 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
   return h;
 }
 
-void Agenda::remove(Handle h) {
+void Agenda::retire(Handle h) {
+  if (slots_[h].retired) return;
   (slots_[h].periodic ? periodic_ : order_).erase(h);
+  slots_[h].retired = true;
+}
+
+void Agenda::remove(Handle h) {
+  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(h);
   slots_[h].used = false;
+  slots_[h].retired = false;
   slots_[h].activation.facts.clear();
   slots_[h].activation.tags.clear();
   free_.push_back(h);

@@ -12,10 +12,13 @@
 
 namespace fas::cli {
 
-// Exit statuses (README): 0 done, 1 errors in the input, 2 a usage error.
+// Exit statuses (README): 0 done, 1 errors in the input, 2 a usage error, 3 a budget ended the
+// run (--max-firings), 4 a rule's right-hand side could not be computed.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;
 inline constexpr int kExitUsage = 2;
+inline constexpr int kExitBudget = 3;
+inline constexpr int kExitRunError = 4;
 
 struct GlobalOptions {
   std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones
@@ -30,6 +33,7 @@ struct Command {
 
 Command add_check(CLI::App& app, const GlobalOptions& global);
 Command add_compile(CLI::App& app, const GlobalOptions& global);
+Command add_run(CLI::App& app, const GlobalOptions& global);
 
 // Prints every diagnostic (and the count) to stderr; returns kExitInputError if any is an error.
 int report(const Diagnostics& diags, const SourceManager& sources);

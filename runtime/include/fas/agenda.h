@@ -37,6 +37,9 @@ class Agenda {
 
   Handle add(Activation a, bool periodic);
   void remove(Handle h);
+  // Refraction: a fired activation leaves the order but lives on (its match still holds) until
+  // its match goes; it does not fire again.
+  void retire(Handle h);
   [[nodiscard]] const Activation& get(Handle h) const { return slots_[h].activation; }
 
   // The ordinary (not unconditional) activations.
@@ -56,6 +59,7 @@ class Agenda {
     Activation activation;
     bool periodic = false;
     bool used = false;
+    bool retired = false;
   };
   std::vector<Slot> slots_;
   std::vector<Handle> free_;

@@ -1,0 +1,183 @@
+// fasc run FILE... --mode chain: runs the rule set as a production system and prints the trace.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "compile_rule_set.h"
+#include "fas/session.h"
+#include "front_end.h"
+
+namespace fas::cli {
+
+namespace {
+
+struct RunArgs {
+  std::vector<std::string> files;
+  std::string mode = "chain";
+  long long max_firings = 1000000;
+  bool json = false;
+  std::string trace = "firings";
+  bool facts = false;
+};
+
+std::string time_text(double t) {
+  if (t == static_cast<double>(static_cast<long long>(t)) && t < 1e15 && t > -1e15)
+    return std::to_string(static_cast<long long>(t));
+  return fmt::format("{}", t);
+}
+
+std::string tuple_text(const RuleSet& rs, const std::vector<Value>& t) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(rs.symbols);
+  return out + ")";
+}
+
+nlohmann::json value_json(const RuleSet& rs, const Value& v) {
+  switch (v.kind()) {
+    case ValueKind::Int: return v.as_int();
+    case ValueKind::Decimal: return v.as_decimal();
+    default: return std::string(rs.symbols.text(v.as_symbol()));
+  }
+}
+
+nlohmann::json tuple_json(const RuleSet& rs, const std::vector<Value>& t) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Value& v : t) a.push_back(value_json(rs, v));
+  return a;
+}
+
+class Printer {
+ public:
+  Printer(const RuleSet& rs, const RunArgs& args) : rs_(rs), args_(args) {}
+
+  void firing(const Firing& f) {
+    const Rule& rule = rs_.rule(f.rule);
+    bool matches = args_.trace == "matches";
+    if (args_.json) {
+      nlohmann::json j{{"time", f.time}, {"rule", rule.name}, {"delay", f.delay}};
+      j["actions"] = nlohmann::json::array();
+      for (const auto& a : f.actions) j["actions"].push_back(tuple_json(rs_, a));
+      if (matches) {
+        j["matches"] = nlohmann::json::array();
+        for (const auto& m : f.matched) j["matches"].push_back(m.empty() ? nlohmann::json() : tuple_json(rs_, m));
+        j["bindings"] = nlohmann::json::object();
+        for (const VarInfo& v : rule.vars)
+          if (v.name[0] != '$') j["bindings"][v.name] = value_json(rs_, f.matched[v.slot.level][v.slot.field]);
+      }
+      std::cout << j.dump() << "\n";
+      return;
+    }
+    std::string actions;
+    for (const auto& a : f.actions) actions += (actions.empty() ? "" : " ") + tuple_text(rs_, a);
+    if (actions.empty()) actions = "-";
+    std::cout << fmt::format("{:>8}  {:<14} {}{}\n", time_text(f.time), rule.name, actions,
+                             f.delay ? "  delay " + time_text(f.delay) : "");
+    if (!matches) return;
+    for (std::size_t l = 0; l < f.matched.size(); ++l)
+      std::cout << fmt::format("{:>10}L{} {}\n", "", l,
+                               f.matched[l].empty() ? "not: nothing matches" : tuple_text(rs_, f.matched[l]));
+    std::string bindings;
+    for (const VarInfo& v : rule.vars)
+      if (v.name[0] != '$')
+        bindings += fmt::format(" ?{}={}", v.name, f.matched[v.slot.level][v.slot.field].to_string(rs_.symbols));
+    if (!bindings.empty()) std::cout << fmt::format("{:>10}{}\n", "", bindings.substr(1));
+  }
+
+  void goal(double t) {
+    if (args_.json) std::cout << nlohmann::json{{"time", t}, {"goal", true}}.dump() << "\n";
+    else std::cout << fmt::format("{:>8}  goal holds\n", time_text(t));
+  }
+
+  void end(const Session& s, const std::string& why, long long firings) {
+    if (args_.json) {
+      nlohmann::json j{{"end", why}, {"time", s.time()}, {"firings", firings}, {"goal", s.goal_holds()}};
+      if (args_.facts) j["facts"] = facts_json(s);
+      std::cout << j.dump() << "\n";
+      return;
+    }
+    std::string text = why == "quiescent" ? "nothing enabled, nothing pending"
+                       : why == "max-firings" ? fmt::format("--max-firings {} reached", args_.max_firings)
+                                              : why;
+    std::cout << fmt::format("end at {}: {}; {} firing{}\n", time_text(s.time()), text, firings, firings == 1 ? "" : "s");
+    if (!args_.facts) return;
+    std::cout << fmt::format("facts at {} ({}):\n", time_text(s.time()), s.facts().size());
+    for (FactId f : s.facts().by_tag()) {
+      auto fields = s.facts().fields(f);
+      std::cout << "  " << tuple_text(rs_, std::vector<Value>(fields.begin(), fields.end())) << "\n";
+    }
+  }
+
+ private:
+  nlohmann::json facts_json(const Session& s) {
+    nlohmann::json a = nlohmann::json::array();
+    for (FactId f : s.facts().by_tag()) {
+      auto fields = s.facts().fields(f);
+      a.push_back(tuple_json(rs_, std::vector<Value>(fields.begin(), fields.end())));
+    }
+    return a;
+  }
+
+  const RuleSet& rs_;
+  const RunArgs& args_;
+};
+
+}  // namespace
+
+Command add_run(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "run a rule set");
+  sub->add_option("files", args->files, "the .fas files (with their imports)")->required()->type_name("FILE");
+  sub->add_option("--mode", args->mode, "chain: fire the best activation until nothing is enabled or pending")
+      ->check(CLI::IsMember({"chain", "plan"}))
+      ->type_name("MODE");
+  sub->add_option("--max-firings", args->max_firings, "stop after this many firings (exit status 3)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  sub->add_flag("--json", args->json, "print JSON lines instead of text");
+  sub->add_option("--trace", args->trace, "firings, or matches: also the facts each condition matched")
+      ->check(CLI::IsMember({"firings", "matches"}))
+      ->type_name("WHAT");
+  sub->add_flag("--facts", args->facts, "print the facts at the end");
+  return {sub, [args, &global] {
+            if (args->mode == "plan") {
+              std::cerr << "fasc: error: --mode plan (the IDA* scheduler) is not built yet; use --mode chain\n";
+              return kExitUsage;
+            }
+            SourceManager sources;
+            Diagnostics diags;
+            FrontEnd fe = run_front_end(args->files, global.load_options(), sources, diags);
+            int status = report(diags, sources);
+            if (status != kExitOk) return status;
+            auto rs = std::make_shared<const RuleSet>(compile_rule_set(*fe.checked));
+            Printer out(*rs, *args);
+            try {
+              Session session(rs);
+              long long firings = 0;
+              bool goal = session.goal_holds();
+              if (goal) out.goal(session.time());
+              while (firings < args->max_firings) {
+                auto f = session.step();
+                if (!f) {
+                  if (!goal && session.goal_holds()) out.goal(session.time());
+                  out.end(session, "quiescent", firings);
+                  return kExitOk;
+                }
+                ++firings;
+                out.firing(*f);
+                if (!goal && session.goal_holds()) out.goal(session.time());
+                goal = session.goal_holds();
+              }
+              out.end(session, "max-firings", firings);
+              return kExitBudget;
+            } catch (const RunError& e) {
+              std::cout.flush();
+              std::cerr << "fasc: run error: " << e.what() << "\n";
+              return kExitRunError;
+            }
+          }};
+}
+
+}  // namespace fas::cli
