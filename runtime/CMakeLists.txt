@@ -2,6 +2,9 @@
 # the compiler.
 add_library(fas_runtime STATIC
   agenda/agenda.cpp
+  artifact/fasb.cpp
+  artifact/validate.cpp
+  andor/graph_dump.cpp
   base/distribution.cpp
   base/symbol_table.cpp
   base/value.cpp

@@ -11,6 +11,7 @@ add_executable(fasc_unit_tests
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
+  unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
   unit/runtime/match/working_memory_test.cpp
@@ -82,3 +83,17 @@ fasc_golden(cli/no-arguments ${PROJECT_SOURCE_DIR} "" ${CMAKE_CURRENT_SOURCE_DIR
 fasc_golden(cli/unknown-option ${PROJECT_SOURCE_DIR} "check --frobnicate x.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/unknown-option.out)
 fasc_golden(cli/bad-dump ${PROJECT_SOURCE_DIR} "compile --dump=tokens examples/base-cylinder/base_cylinder.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/bad-dump.out)
 fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)
+
+# Runs: each from source and from its compiled .fasb (identical output required), against the
+# expected trace in golden/runs/.
+set(runs ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs)
+function(fasc_golden_run name file args)
+  add_test(NAME golden/runs/${name}
+           COMMAND ${CMAKE_COMMAND} -DFASC=$<TARGET_FILE:fasc> -DDIR=${PROJECT_SOURCE_DIR} -DFILE=${file}
+                   "-DARGS=${args}" -DEXPECTED=${runs}/${name}.out -DEXPECTED_NAME=${name}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_both.cmake)
+endfunction()
+fasc_golden_run(base-cylinder examples/base-cylinder/base_cylinder.fas "--mode chain --facts")
+fasc_golden_run(base-cylinder.matches examples/base-cylinder/base_cylinder.fas "--trace=matches")
+fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--json --trace=matches --facts")
+fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--max-firings 12 --facts")

@@ -37,7 +37,6 @@ class GraphChecker {
   std::optional<Graph> run() {
     int errors = diags_.error_count();
     g_.name = file_.graph.text;
-    g_.loc = file_.graph.loc;
     declare_names();
     if (g_.part_count == 0)
       diags_.report(DiagKind::NoParts, file_.graph.loc,
@@ -67,7 +66,8 @@ class GraphChecker {
     names_.emplace(file_.graph.text, NameInfo{NameKind::Graph, file_.graph.loc, 0});
     for (const ast::Name& p : file_.parts) {
       if (!define(p, NameKind::Part, g_.nodes.size())) continue;
-      g_.nodes.push_back(Node{p.text, p.loc, {}, true, {}});
+      g_.nodes.push_back(Node{p.text, {}, true, {}});
+      node_locs_.push_back(p.loc);
     }
     g_.part_count = g_.nodes.size();
     for (const ast::NodeDecl& n : file_.nodes) {
@@ -76,11 +76,13 @@ class GraphChecker {
         node_decl_.back() = SIZE_MAX;
         continue;
       }
-      g_.nodes.push_back(Node{n.name.text, n.name.loc, {}, false, {}});
+      g_.nodes.push_back(Node{n.name.text, {}, false, {}});
+      node_locs_.push_back(n.name.loc);
     }
     g_.root = NodeId::from_index(g_.nodes.size());
     names_[file_.graph.text].index = g_.nodes.size();
-    g_.nodes.push_back(Node{g_.name, g_.loc, PartSet(g_.part_count), false, {}});
+    g_.nodes.push_back(Node{g_.name, PartSet(g_.part_count), false, {}});
+    node_locs_.push_back(file_.graph.loc);
     for (std::size_t i = 0; i < g_.part_count; ++i) {
       g_.nodes[i].parts = PartSet(g_.part_count);
       g_.nodes[i].parts.insert(i);
@@ -129,11 +131,12 @@ class GraphChecker {
         if (!(g_.nodes[j].parts == n.parts)) continue;
         // The root is created last; report on the declared node.
         bool root = i == g_.root.index();
-        const Node& later = root ? g_.nodes[j] : n;
-        const Node& earlier = root ? n : g_.nodes[j];
-        Diagnostic& d = diags_.report(DiagKind::SamePartSet, later.loc,
+        std::size_t later_i = root ? j : i, earlier_i = root ? i : j;
+        const Node& later = g_.nodes[later_i];
+        const Node& earlier = g_.nodes[earlier_i];
+        Diagnostic& d = diags_.report(DiagKind::SamePartSet, node_locs_[later_i],
             fmt::format("node '{}' has the same parts as '{}'", later.name, earlier.name));
-        d.notes.push_back({earlier.loc, root ? fmt::format("'{}' is the whole product", earlier.name)
+        d.notes.push_back({node_locs_[earlier_i], root ? fmt::format("'{}' is the whole product", earlier.name)
                                              : fmt::format("'{}' is defined here", earlier.name)});
       }
       bucket.push_back(i);
@@ -203,7 +206,6 @@ class GraphChecker {
     Op op;
     op.name = decl.name.text;
     op.kind = decl.kind.text;
-    op.loc = decl.name.loc;
     if (decl.weight) {
       if (!decl.weight->is_int || decl.weight->i < 0)
         diags_.report(DiagKind::InvalidWeight, decl.weight->loc,
@@ -293,13 +295,13 @@ class GraphChecker {
       const Node& n = g_.nodes[i];
       if (i == g_.root.index()) continue;
       if (n.made_by.empty())
-        diags_.report(DiagKind::NodeUnmade, n.loc, fmt::format("no operation makes node '{}'", n.name));
+        diags_.report(DiagKind::NodeUnmade, node_locs_[i], fmt::format("no operation makes node '{}'", n.name));
       if (!reached[i])
-        diags_.report(DiagKind::NodeUnreachable, n.loc,
+        diags_.report(DiagKind::NodeUnreachable, node_locs_[i],
                       fmt::format("node '{}' is not reached from the root '{}' by any operation", n.name, g_.name));
     }
     if (!solvable[g_.root.index()])
-      diags_.report(DiagKind::RootUnsolvable, g_.loc,
+      diags_.report(DiagKind::RootUnsolvable, file_.graph.loc,
                     fmt::format("'{}' has no solution tree: no way to assemble it from its parts with "
                                 "the operations given", g_.name));
   }
@@ -309,37 +311,13 @@ class GraphChecker {
   Graph g_;
   std::map<std::string, NameInfo> names_;
   std::vector<std::size_t> node_decl_;  // node index of each declared node, SIZE_MAX if a duplicate
+  std::vector<Loc> node_locs_;          // where each node of g_ is defined
 };
 
 }  // namespace
 
 std::optional<Graph> check_graph(const ast::AogFile& file, Diagnostics& diags) {
   return GraphChecker(file, diags).run();
-}
-
-std::string dump(const Graph& g) {
-  std::string out = fmt::format("graph {}: {} parts, {} subassemblies, {} operations\n", g.name,
-                                g.part_count, g.nodes.size() - g.part_count - 1, g.ops.size());
-  auto parts = [&](const PartSet& s) {
-    std::string t;
-    s.for_each([&](std::size_t p) { t += (t.empty() ? "" : " ") + g.nodes[p].name; });
-    return t;
-  };
-  for (std::size_t i = g.part_count; i < g.nodes.size(); ++i) {
-    const Node& n = g.nodes[i];
-    out += fmt::format("  {} #{} {} {{ {} }}", i == g.root.index() ? "root" : "node", i, n.name, parts(n.parts));
-    if (!n.made_by.empty()) {
-      out += " made by";
-      for (OpId o : n.made_by) out += " " + g.op(o).name;
-    }
-    out += "\n";
-  }
-  for (const Op& o : g.ops) {
-    out += fmt::format("  op {} {} {} <-", o.name, o.kind, g.node(o.parent).name);
-    for (NodeId c : o.children) out += " " + g.node(c).name;
-    out += fmt::format(" weight {} time {}\n", o.weight, o.time.to_string());
-  }
-  return out;
 }
 
 }  // namespace fas::andor

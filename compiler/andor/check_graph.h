@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "andor/graph.h"
+#include "fas/graph.h"
 #include "ast/ast.h"
 #include "diag/diagnostic.h"
 

@@ -154,6 +154,13 @@ Program lower(const sema::Program& in) {
   out.priority_levels = in.priority_levels;
   out.graphs = in.graphs;
   for (const sema::Fact& f : in.init) out.init.push_back(f.fields);
+  static_assert(static_cast<int>(sema::Type::Str) == static_cast<int>(SlotType::Str));
+  for (const sema::Shape& shape : in.shapes) {
+    State st;
+    for (const sema::Slot& sl : shape.slots)
+      st.slots.push_back(StateSlot{sl.is_const, sl.constant, static_cast<SlotType>(sl.type), sl.name});
+    out.states.push_back(std::move(st));
+  }
   Lowering l(in, out);
   for (const sema::Rule& r : in.rules) out.rules.push_back(l.rule(r));
   if (in.goal) out.goal = l.goal(*in.goal);

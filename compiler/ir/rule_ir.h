@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "andor/graph.h"
+#include "fas/graph.h"
 #include "fas/rule_set.h"
 
 namespace fas::ir {
@@ -32,6 +32,7 @@ struct Rule {
 
 struct Program {
   SymbolTable symbols;
+  std::vector<State> states;
   std::vector<Expr> exprs;
   std::vector<Rule> rules;
   std::optional<Rule> goal;

@@ -13,6 +13,8 @@ class Builder {
     rs_.exprs = p.exprs;
     rs_.init = p.init;
     rs_.priority_levels = p.priority_levels;
+    rs_.states = p.states;
+    rs_.graphs = p.graphs;
     rs_.nodes.push_back(BetaNode{});  // the root, level 0
   }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "andor/graph.h"
+#include "fas/graph.h"
 #include "ast/ast.h"
 #include "fas/distribution.h"
 #include "fas/symbol_table.h"

@@ -9,6 +9,7 @@
 #include "front_end.h"
 #include "ir/lower.h"
 #include "output_file.h"
+#include "rule_set_input.h"
 #include "sema/checked_dump.h"
 
 namespace fas::cli {
@@ -18,6 +19,7 @@ struct CompileArgs {
   std::vector<std::string> files;
   std::string dump;
   std::string dot;
+  std::string output;
 };
 }  // namespace
 
@@ -33,6 +35,7 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({"ast", "checked", "ir", "rete"}))
       ->type_name("FORM");
   sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")->type_name("FILE");
+  sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")->type_name("FILE");
   return {sub, [args, &global] {
             SourceManager sources;
             Diagnostics diags;
@@ -42,16 +45,17 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
             if (args->dump == "ast") std::cout << ast::dump(fe.ast, sources);
             if (args->dump == "checked") std::cout << sema::dump(*fe.checked);
             if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked));
-            if (args->dump == "rete" || !args->dot.empty()) {
+            if (args->dump == "rete" || !args->dot.empty() || !args->output.empty()) {
               RuleSet rs = compile_rule_set(*fe.checked);
               if (args->dump == "rete") std::cout << dump_network(rs);
-              if (!args->dot.empty()) {
-                std::string err = write_file_atomically(args->dot, network_dot(rs));
-                if (!err.empty()) {
-                  std::cerr << "fasc: error: " << err << "\n";
-                  return kExitInputError;
-                }
-              }
+              auto write = [](const std::string& path, const std::string& text) {
+                std::string err = write_file_atomically(path, text);
+                if (!err.empty()) std::cerr << "fasc: error: " << err << "\n";
+                return err.empty();
+              };
+              if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitInputError;
+              if (!args->output.empty() && !write(args->output, save_rule_set(rs, artifact_info(sources))))
+                return kExitInputError;
             }
             return status;
           }};

@@ -6,9 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "compile_rule_set.h"
 #include "fas/session.h"
-#include "front_end.h"
+#include "rule_set_input.h"
 
 namespace fas::cli {
 
@@ -129,7 +128,9 @@ class Printer {
 Command add_run(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run a rule set");
-  sub->add_option("files", args->files, "the .fas files (with their imports)")->required()->type_name("FILE");
+  sub->add_option("files", args->files, "the .fas files (with their imports), or one compiled .fasb")
+      ->required()
+      ->type_name("FILE");
   sub->add_option("--mode", args->mode, "chain: fire the best activation until nothing is enabled or pending")
       ->check(CLI::IsMember({"chain", "plan"}))
       ->type_name("MODE");
@@ -146,12 +147,9 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
               std::cerr << "fasc: error: --mode plan (the IDA* scheduler) is not built yet; use --mode chain\n";
               return kExitUsage;
             }
-            SourceManager sources;
-            Diagnostics diags;
-            FrontEnd fe = run_front_end(args->files, global.load_options(), sources, diags);
-            int status = report(diags, sources);
-            if (status != kExitOk) return status;
-            auto rs = std::make_shared<const RuleSet>(compile_rule_set(*fe.checked));
+            int status = kExitOk;
+            auto rs = load_rule_set_input(args->files, global, status);
+            if (!rs) return status;
             Printer out(*rs, *args);
             try {
               Session session(rs);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fas/distribution.h"
+#include "fas/graph.h"
 #include "fas/id.h"
 #include "fas/symbol_table.h"
 #include "fas/value.h"
@@ -129,8 +130,21 @@ struct Rule {
   std::vector<bool> negated_level;           // per level: a `not` (no fact)
 };
 
+// A declared state (`states { ... }`): constants and slots, a slot optionally typed.
+enum class SlotType : std::uint8_t { Any, Sym, Int, Num, Str };
+struct StateSlot {
+  bool is_const = false;
+  Value constant = Value::integer(0);
+  SlotType type = SlotType::Any;
+  std::string name;
+};
+struct State {
+  std::vector<StateSlot> slots;
+};
+
 struct RuleSet {
   SymbolTable symbols;
+  std::vector<State> states;
   std::vector<AlphaNode> alphas;
   std::vector<BetaNode> nodes;  // nodes[0] is the root
   std::vector<Expr> exprs;
@@ -138,6 +152,7 @@ struct RuleSet {
   std::optional<NodeId> goal;   // the terminal whose matches mean the goal holds
   std::vector<std::vector<Value>> init;
   std::int64_t priority_levels = 10;
+  std::vector<andor::Graph> graphs;
 
   [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }
   [[nodiscard]] const BetaNode& node(NodeId id) const { return nodes[id.index()]; }

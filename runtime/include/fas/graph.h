@@ -6,10 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "andor/part_set.h"
+#include "fas/part_set.h"
 #include "fas/distribution.h"
 #include "fas/id.h"
-#include "source/source_manager.h"
 
 namespace fas::andor {
 
@@ -18,7 +17,6 @@ using OpId = Id<struct OpTag>;
 
 struct Node {
   std::string name;
-  Loc loc;
   PartSet parts;
   bool is_part = false;
   std::vector<OpId> made_by;  // the ops whose parent this is, in file order
@@ -31,12 +29,10 @@ struct Op {
   std::vector<NodeId> children;
   std::int64_t weight = 1;
   Distribution time = Distribution::constant(1);
-  Loc loc;
 };
 
 struct Graph {
   std::string name;
-  Loc loc;
   std::size_t part_count = 0;  // nodes [0, part_count) are the parts
   std::vector<Node> nodes;
   std::vector<Op> ops;
@@ -46,6 +42,7 @@ struct Graph {
   [[nodiscard]] const Op& op(OpId id) const { return ops[id.index()]; }
 };
 
+// Deterministic text of the graph, as `fasc compile --dump=checked` shows it.
 std::string dump(const Graph& graph);
 
 }  // namespace fas::andor

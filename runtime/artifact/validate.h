@@ -1,0 +1,12 @@
+// Checks a loaded rule set's references: every id in range, every slot on a level that has a
+// fact with that field, node links consistent, expressions acyclic and shallow. Throws
+// ArtifactError on the first problem.
+#pragma once
+
+#include "fas/artifact.h"
+
+namespace fas::artifact {
+
+void validate(const RuleSet& rs);
+
+}  // namespace fas::artifact

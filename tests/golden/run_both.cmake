@@ -1,0 +1,36 @@
+# Runs `fasc run FILE ARGS` from the source, then compiles FILE to a .fasb and runs that: the two
+# outputs must be identical, and equal CASE.out (FASC_UPDATE_GOLDEN=1 rewrites it instead).
+#   cmake -DFASC=... -DDIR=... -DFILE=... -DARGS=... -DEXPECTED=... -DWORK=... -P run_both.cmake
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+function(run_fasc out_var)
+  execute_process(COMMAND ${FASC} ${ARGN} WORKING_DIRECTORY ${DIR}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(${out_var} "[exit ${status}]\n--- stdout\n${out}--- stderr\n${err}" PARENT_SCOPE)
+endfunction()
+
+run_fasc(from_source run ${FILE} ${args})
+get_filename_component(stem ${FILE} NAME_WE)
+set(fasb ${WORK}/${stem}-${EXPECTED_NAME}.fasb)
+execute_process(COMMAND ${FASC} compile ${FILE} -o ${fasb} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "fasc compile ${FILE} -o ${fasb} failed")
+endif()
+run_fasc(from_fasb run ${fasb} ${args})
+if(NOT from_source STREQUAL from_fasb)
+  file(WRITE ${fasb}.source.out "${from_source}")
+  file(WRITE ${fasb}.fasb.out "${from_fasb}")
+  execute_process(COMMAND diff -u ${fasb}.source.out ${fasb}.fasb.out)
+  message(FATAL_ERROR "running ${FILE} from source and from its .fasb differ")
+endif()
+
+set(actual "$ fasc run ${FILE} ${ARGS}  (and from its .fasb)\n${from_source}")
+if("$ENV{FASC_UPDATE_GOLDEN}" STREQUAL "1")
+  file(WRITE ${EXPECTED} "${actual}")
+  return()
+endif()
+file(READ ${EXPECTED} expected)
+if(NOT actual STREQUAL expected)
+  file(WRITE ${fasb}.actual.out "${actual}")
+  execute_process(COMMAND diff -u ${EXPECTED} ${fasb}.actual.out)
+  message(FATAL_ERROR "output differs from ${EXPECTED}")
+endif()
