@@ -23,6 +23,8 @@ add_subdirectory(runtime)
 add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(tools/fasc)
+add_subdirectory(examples/manners)
+add_subdirectory(examples/cell-throughput)
 
 if(FASC_TESTS)
   enable_testing()

@@ -1,17 +1,17 @@
-# Runs `fasc run FILE ARGS` from the source, then compiles FILE to a .fasb and runs that: the two
+# Runs `fasc run FILE ARGS` from the sources (FILE: one or more), then compiles them to a .fasb and runs that: the two
 # outputs must be identical, and equal CASE.out (FASC_UPDATE_GOLDEN=1 rewrites it instead).
 #   cmake -DFASC=... -DDIR=... -DFILE=... -DARGS=... -DEXPECTED=... -DWORK=... -P run_both.cmake
 separate_arguments(args UNIX_COMMAND "${ARGS}")
+separate_arguments(files UNIX_COMMAND "${FILE}")  # the rule file and any data files
 function(run_fasc out_var)
   execute_process(COMMAND ${FASC} ${ARGN} WORKING_DIRECTORY ${DIR}
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${out_var} "[exit ${status}]\n--- stdout\n${out}--- stderr\n${err}" PARENT_SCOPE)
 endfunction()
 
-run_fasc(from_source run ${FILE} ${args})
-get_filename_component(stem ${FILE} NAME_WE)
-set(fasb ${WORK}/${stem}-${EXPECTED_NAME}.fasb)
-execute_process(COMMAND ${FASC} compile ${FILE} -o ${fasb} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status)
+run_fasc(from_source run ${files} ${args})
+set(fasb ${WORK}/golden-run-${EXPECTED_NAME}.fasb)
+execute_process(COMMAND ${FASC} compile ${files} -o ${fasb} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "fasc compile ${FILE} -o ${fasb} failed")
 endif()

@@ -1,0 +1,2 @@
+add_executable(gen_manners gen_manners.cpp)
+target_link_libraries(gen_manners PRIVATE fasc_warnings)
