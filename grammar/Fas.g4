@@ -41,8 +41,11 @@ goalDecl : GOAL ':'? ('{' condition* '}' | condition+) ;
 condition
   : (VAR '<-')? tuple                      # patternCond
   | NOT tuple                              # notCond
-  | expr op=('=='|'!='|'<'|'<='|'>'|'>=') expr  # testCond
+  | NOT '{' tuple test* '}'                # notBlockCond
+  | test                                   # testCond
   ;
+// `not { (edge ?b ?p ?_) ?p != ?q }`: no fact matches the pattern with these tests holding.
+test : expr op=('=='|'!='|'<'|'<='|'>'|'>=') expr ;
 
 deleteItem
   : tuple    # deleteTuple

@@ -66,6 +66,7 @@ struct Condition {
   Loc fact_var_loc;
   CmpOp op = CmpOp::Eq;    // Test
   ExprId lhs, rhs;
+  std::vector<Condition> tests;  // Not: `not { (pattern) tests... }`
 };
 
 struct DeleteItem {

@@ -65,7 +65,12 @@ std::string condition_text(const FasFile& f, const Condition& c) {
   switch (c.kind) {
     case CondKind::Pattern:
       return (c.fact_var.empty() ? "" : "?" + c.fact_var + " <- ") + tuple_text(f, c.tuple);
-    case CondKind::Not: return "not " + tuple_text(f, c.tuple);
+    case CondKind::Not: {
+      if (c.tests.empty()) return "not " + tuple_text(f, c.tuple);
+      std::string out = "not { " + tuple_text(f, c.tuple);
+      for (const Condition& t : c.tests) out += " " + condition_text(f, t).substr(5);  // without "test "
+      return out + " }";
+    }
     case CondKind::Test:
       return fmt::format("test {} {} {}", expr_text(f, c.lhs), cmp_text(c.op), expr_text(f, c.rhs));
   }

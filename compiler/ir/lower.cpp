@@ -54,34 +54,36 @@ class Lowering {
       const sema::Pattern& p = b.patterns[order[level]];
       out.info.pattern_level[order[level]] = static_cast<std::uint16_t>(level);
       out.info.negated_level.push_back(p.negated);
-      out.conditions.push_back(condition(p, static_cast<std::uint16_t>(level)));
+      std::map<std::uint32_t, std::uint16_t> locals;
+      out.conditions.push_back(condition(p, static_cast<std::uint16_t>(level), locals));
+      // A `not { ... }`'s tests read its own fact (its local variables) and the outer slots.
+      for (auto [var, field] : locals) slots_[var] = Slot{static_cast<std::uint16_t>(level), field};
+      for (const sema::Test& t : p.tests) out.conditions.back().filters.push_back(test(t));
+      for (auto [var, field] : locals) slots_[var].reset();
     }
     for (std::size_t v = 0; v < b.vars.size(); ++v)
       if (slots_[v] && !b.vars[v].is_fact && !b.vars[v].local)
         out.info.vars.push_back(VarInfo{b.vars[v].name, *slots_[v]});
     for (const sema::Test& t : b.tests) {
-      ExprOp op = static_cast<ExprOp>(static_cast<int>(ExprOp::Eq) + static_cast<int>(t.op));
-      ExprId lhs = expr(t.lhs), rhs = expr(t.rhs);
-      out_.exprs.push_back(Expr{op, Value::integer(0), {}, lhs, rhs});
-      ExprId test = ExprId::from_index(out_.exprs.size() - 1);
-      int level = deepest(test);
+      ExprId filter = test(t);
+      int level = deepest(filter);
       if (level < 0) {
         // No variables: decided now, once.
         WorkingMemory none;
         auto at = [](std::uint16_t) { return FactId(); };
-        if (!holds(out_.exprs, none, test, at)) out.never = true;
+        if (!holds(out_.exprs, none, filter, at)) out.never = true;
         continue;
       }
-      out.conditions[static_cast<std::size_t>(level)].filters.push_back(test);
+      out.conditions[static_cast<std::size_t>(level)].filters.push_back(filter);
     }
     return out;
   }
 
-  Condition condition(const sema::Pattern& p, std::uint16_t level) {
+  // `local` gets a `not`'s own variables, each with the field where it first stands.
+  Condition condition(const sema::Pattern& p, std::uint16_t level, std::map<std::uint32_t, std::uint16_t>& local) {
     Condition c;
     c.negated = p.negated;
     c.arity = static_cast<std::uint16_t>(p.terms.size());
-    std::map<std::uint32_t, std::uint16_t> local;  // a `not`'s own variables: first field
     for (std::uint16_t i = 0; i < p.terms.size(); ++i) {
       const sema::Term& t = p.terms[i];
       if (t.kind == sema::Term::Kind::Const) {
@@ -103,15 +105,19 @@ class Lowering {
     return c;
   }
 
+  ExprId test(const sema::Test& t) {
+    ExprOp op = static_cast<ExprOp>(static_cast<int>(ExprOp::Eq) + static_cast<int>(t.op));
+    ExprId lhs = expr(t.lhs), rhs = expr(t.rhs);
+    out_.exprs.push_back(Expr{op, Value::integer(0), {}, lhs, rhs});
+    return ExprId::from_index(out_.exprs.size() - 1);
+  }
+
   // The deepest level an expression reads, or -1 for a constant one.
   int deepest(ExprId id) const {
     const Expr& e = out_.exprs[id.index()];
-    switch (e.op) {
-      case ExprOp::Const: return -1;
-      case ExprOp::Slot: return e.slot.level;
-      case ExprOp::Neg: return deepest(e.lhs);
-      default: return std::max(deepest(e.lhs), deepest(e.rhs));
-    }
+    if (e.op == ExprOp::Const) return -1;
+    if (e.op == ExprOp::Slot) return e.slot.level;
+    return std::max(deepest(e.lhs), operand_count(e.op) == 2 ? deepest(e.rhs) : -1);
   }
 
   ExprId expr(sema::ExprId id) {
@@ -126,11 +132,15 @@ class Lowering {
       case sema::ExprOp::Mul: x.op = ExprOp::Mul; break;
       case sema::ExprOp::Div: x.op = ExprOp::Div; break;
       case sema::ExprOp::Mod: x.op = ExprOp::Mod; break;
+      case sema::ExprOp::Abs: x.op = ExprOp::Abs; break;
+      case sema::ExprOp::Min: x.op = ExprOp::Min; break;
+      case sema::ExprOp::Max: x.op = ExprOp::Max; break;
+      case sema::ExprOp::Atan2: x.op = ExprOp::Atan2; break;
+      case sema::ExprOp::Sqrt: x.op = ExprOp::Sqrt; break;
+      case sema::ExprOp::Floor: x.op = ExprOp::Floor; break;
     }
-    if (x.op >= ExprOp::Add && x.op <= ExprOp::Mod) {
-      x.lhs = expr(e.lhs);
-      x.rhs = expr(e.rhs);
-    }
+    if (x.op != ExprOp::Neg && operand_count(x.op) >= 1) x.lhs = expr(e.lhs);
+    if (operand_count(x.op) == 2) x.rhs = expr(e.rhs);
     out_.exprs.push_back(x);
     return ExprId::from_index(out_.exprs.size() - 1);
   }

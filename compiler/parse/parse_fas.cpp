@@ -213,19 +213,29 @@ class FasBuilder {
     } else if (auto* n = dynamic_cast<G::NotCondContext*>(c)) {
       cond.kind = ast::CondKind::Not;
       cond.tuple = tuple(n->tuple());
-    } else if (auto* t = dynamic_cast<G::TestCondContext*>(c)) {
-      cond.kind = ast::CondKind::Test;
-      std::string op = t->op->getText();
-      cond.op = op == "==" ? ast::CmpOp::Eq
-              : op == "!=" ? ast::CmpOp::Ne
-              : op == "<"  ? ast::CmpOp::Lt
-              : op == "<=" ? ast::CmpOp::Le
-              : op == ">"  ? ast::CmpOp::Gt
-                           : ast::CmpOp::Ge;
-      cond.lhs = expr(t->expr(0));
-      cond.rhs = expr(t->expr(1));
-      cond.loc = loc(t->op);
+    } else if (auto* nb = dynamic_cast<G::NotBlockCondContext*>(c)) {
+      cond.kind = ast::CondKind::Not;
+      cond.tuple = tuple(nb->tuple());
+      for (auto* t : nb->test()) cond.tests.push_back(test(t));
+    } else if (auto* tc = dynamic_cast<G::TestCondContext*>(c)) {
+      return test(tc->test());
     }
+    return cond;
+  }
+
+  ast::Condition test(G::TestContext* t) {
+    ast::Condition cond;
+    cond.kind = ast::CondKind::Test;
+    std::string op = t->op->getText();
+    cond.op = op == "==" ? ast::CmpOp::Eq
+            : op == "!=" ? ast::CmpOp::Ne
+            : op == "<"  ? ast::CmpOp::Lt
+            : op == "<=" ? ast::CmpOp::Le
+            : op == ">"  ? ast::CmpOp::Gt
+                         : ast::CmpOp::Ge;
+    cond.lhs = expr(t->expr(0));
+    cond.rhs = expr(t->expr(1));
+    cond.loc = loc(t->op);
     return cond;
   }
 

@@ -37,12 +37,9 @@ class Builder {
   bool same_expr(ExprId a, ExprId b) const {
     const Expr &x = rs_.expr(a), &y = rs_.expr(b);
     if (x.op != y.op) return false;
-    switch (x.op) {
-      case ExprOp::Const: return x.value == y.value;
-      case ExprOp::Slot: return x.slot == y.slot;
-      case ExprOp::Neg: return same_expr(x.lhs, y.lhs);
-      default: return same_expr(x.lhs, y.lhs) && same_expr(x.rhs, y.rhs);
-    }
+    if (x.op == ExprOp::Const) return x.value == y.value;
+    if (x.op == ExprOp::Slot) return x.slot == y.slot;
+    return same_expr(x.lhs, y.lhs) && (operand_count(x.op) < 2 || same_expr(x.rhs, y.rhs));
   }
 
   bool same_filters(const std::vector<ExprId>& a, const std::vector<ExprId>& b) const {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "ast/ast_dump.h"
+#include "match/eval.h"
 #include "sema/checker.h"
 
 namespace fas::sema {
@@ -25,6 +26,27 @@ std::string_view use_text(Use use) {
 
 bool numeric(Type t) { return t == Type::Any || t == Type::Int || t == Type::Num; }
 
+}  // namespace
+
+// The math functions of expressions, as CLIPS has them.
+struct Builtin {
+  std::string_view name;
+  ExprOp op;
+  fas::ExprOp runtime;
+  int arity;
+};
+constexpr Builtin kBuiltins[] = {
+    {"abs", ExprOp::Abs, fas::ExprOp::Abs, 1},       {"min", ExprOp::Min, fas::ExprOp::Min, 2},
+    {"max", ExprOp::Max, fas::ExprOp::Max, 2},       {"atan2", ExprOp::Atan2, fas::ExprOp::Atan2, 2},
+    {"sqrt", ExprOp::Sqrt, fas::ExprOp::Sqrt, 1},    {"floor", ExprOp::Floor, fas::ExprOp::Floor, 1},
+};
+
+namespace {
+const Builtin* find_builtin(std::string_view name) {
+  for (const Builtin& b : kBuiltins)
+    if (b.name == name) return &b;
+  return nullptr;
+}
 }  // namespace
 
 ExprId Checker::add_expr(Expr e) {
@@ -85,11 +107,12 @@ std::optional<ExprId> Checker::check_expr(ast::ExprId id, Scope* scope, Use use)
       return add_expr(Expr{ExprOp::Var, var.type, Value::integer(0), *v, {}, {}});
     }
     case ast::ExprKind::Call: {
+      if (const Builtin* b = find_builtin(e.name)) return check_call(e, *b, scope, use);
       auto sig = find_distribution(e.name);
       if (!sig)
         diags_.report(DiagKind::UnknownFunction, e.loc,
-                      fmt::format("unknown function '{}' (the distributions uniform, gauss, triangular "
-                                  "and exponential are the functions there are)", e.name));
+                      fmt::format("unknown function '{}' (abs, min, max, atan2, sqrt, floor, and the "
+                                  "distributions uniform, gauss, triangular and exponential)", e.name));
       else
         diags_.report(DiagKind::InvalidDistribution, e.loc,
                       fmt::format("a distribution stands alone as a delay or a period, not in {}", use_text(use)));
@@ -174,6 +197,42 @@ std::optional<ExprId> Checker::check_expr(ast::ExprId id, Scope* scope, Use use)
     return add_expr(Expr{ExprOp::Const, t, v, {}, {}, {}});
   }
   return add_expr(Expr{xop, t, Value::integer(0), {}, *lhs, *rhs});
+}
+
+std::optional<ExprId> Checker::check_call(const ast::Expr& e, const Builtin& b, Scope* scope, Use use) {
+  if (static_cast<int>(e.args.size()) != b.arity) {
+    diags_.report(DiagKind::WrongArgumentCount, e.loc,
+                  fmt::format("{} takes {} argument{}, not {}", b.name, b.arity, b.arity == 1 ? "" : "s", e.args.size()));
+    return std::nullopt;
+  }
+  std::vector<ExprId> args;
+  for (ast::ExprId a : e.args) {
+    auto x = check_expr(a, scope, use);
+    if (!x) return std::nullopt;
+    if (!numeric(out_.expr(*x).type)) {
+      diags_.report(DiagKind::TypeMismatch, file_->expr(a).loc,
+                    fmt::format("{} takes numbers, not a value of type {}", b.name, type_name(out_.expr(*x).type)));
+      return std::nullopt;
+    }
+    args.push_back(*x);
+  }
+  const Expr lhs = out_.expr(args[0]);
+  const Expr rhs = out_.expr(args.size() > 1 ? args[1] : args[0]);
+  bool ints = lhs.type == Type::Int && rhs.type == Type::Int;
+  Type t = b.op == ExprOp::Floor ? Type::Int
+         : (b.op == ExprOp::Abs || b.op == ExprOp::Min || b.op == ExprOp::Max)
+             ? (ints ? Type::Int : (lhs.type == Type::Any || rhs.type == Type::Any) ? Type::Any : Type::Num)
+             : Type::Num;
+  if (lhs.op == ExprOp::Const && rhs.op == ExprOp::Const) {
+    EvalResult r = detail::function(b.runtime, lhs.value, rhs.value);
+    if (!r.ok()) {
+      diags_.report(DiagKind::NumberOutOfRange, e.loc, fmt::format("{}: {}", b.name, eval_error_text(r.error)));
+      return std::nullopt;
+    }
+    out_.exprs.resize(out_.exprs.size() - args.size());
+    return add_expr(Expr{ExprOp::Const, type_of(r.value), r.value, {}, {}, {}});
+  }
+  return add_expr(Expr{b.op, t, Value::integer(0), {}, args[0], args.size() > 1 ? args[1] : ExprId()});
 }
 
 std::optional<Distribution> Checker::check_distribution(const ast::Expr& call) {

@@ -139,27 +139,34 @@ void Checker::check_conditions(const std::vector<ast::Condition>& conds, Scope& 
     if (conds[i].kind != ast::CondKind::Not) continue;
     std::map<std::string, VarId> local;
     scope.local = &local;
-    if (auto p = check_pattern(conds[i].tuple, scope, true)) found.emplace_back(i, std::move(*p));
+    if (auto p = check_pattern(conds[i].tuple, scope, true)) {
+      for (const ast::Condition& t : conds[i].tests)
+        if (auto test = check_test(t, scope)) p->tests.push_back(*test);
+      found.emplace_back(i, std::move(*p));
+    }
     scope.local = nullptr;
   }
   std::stable_sort(found.begin(), found.end(), [](auto& a, auto& b) { return a.first < b.first; });
   for (auto& [i, p] : found) scope.body->patterns.push_back(std::move(p));
 
-  for (const ast::Condition& c : conds) {
-    if (c.kind != ast::CondKind::Test) continue;
-    auto lhs = check_expr(c.lhs, &scope, Use::Test);
-    auto rhs = check_expr(c.rhs, &scope, Use::Test);
-    if (!lhs || !rhs) continue;
-    bool ordered = c.op != ast::CmpOp::Eq && c.op != ast::CmpOp::Ne;
-    if (ordered && (!numeric(out_.expr(*lhs).type) || !numeric(out_.expr(*rhs).type))) {
-      Type bad = numeric(out_.expr(*lhs).type) ? out_.expr(*rhs).type : out_.expr(*lhs).type;
-      diags_.report(DiagKind::TypeMismatch, c.loc,
-                    fmt::format("this comparison orders numbers, not values of type {} (== and != "
-                                "compare anything)", type_name(bad)));
-      continue;
-    }
-    scope.body->tests.push_back(Test{c.loc, c.op, *lhs, *rhs});
+  for (const ast::Condition& c : conds)
+    if (c.kind == ast::CondKind::Test)
+      if (auto t = check_test(c, scope)) scope.body->tests.push_back(*t);
+}
+
+std::optional<Test> Checker::check_test(const ast::Condition& c, Scope& scope) {
+  auto lhs = check_expr(c.lhs, &scope, Use::Test);
+  auto rhs = check_expr(c.rhs, &scope, Use::Test);
+  if (!lhs || !rhs) return std::nullopt;
+  bool ordered = c.op != ast::CmpOp::Eq && c.op != ast::CmpOp::Ne;
+  if (ordered && (!numeric(out_.expr(*lhs).type) || !numeric(out_.expr(*rhs).type))) {
+    Type bad = numeric(out_.expr(*lhs).type) ? out_.expr(*rhs).type : out_.expr(*lhs).type;
+    diags_.report(DiagKind::TypeMismatch, c.loc,
+                  fmt::format("this comparison orders numbers, not values of type {} (== and != "
+                              "compare anything)", type_name(bad)));
+    return std::nullopt;
   }
+  return Test{c.loc, c.op, *lhs, *rhs};
 }
 
 std::optional<std::uint32_t> Checker::check_delete(const ast::DeleteItem& d, Scope& scope) {

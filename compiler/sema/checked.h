@@ -46,16 +46,19 @@ struct Term {
   static Term variable(VarId v) { return Term{Kind::Var, Value::integer(0), v}; }
 };
 
+struct Test;
+
 struct Pattern {
   Loc loc;
   ShapeId shape;
   std::vector<Term> terms;
   bool negated = false;
+  std::vector<Test> tests;  // a `not { ... }`'s own tests, over its local and outer variables
   bool from_delay = false;  // the lookup of `delay (Time ...)`, whose last term is the duration
   VarId fact_var;           // `?f <- (...)`
 };
 
-enum class ExprOp : std::uint8_t { Const, Var, Neg, Add, Sub, Mul, Div, Mod };
+enum class ExprOp : std::uint8_t { Const, Var, Neg, Add, Sub, Mul, Div, Mod, Abs, Min, Max, Atan2, Sqrt, Floor };
 
 struct Expr {
   ExprOp op = ExprOp::Const;

@@ -47,11 +47,19 @@ class Dumper {
 
   std::string expr(const Body& b, ExprId id) {
     const Expr& e = p_.expr(id);
-    static constexpr std::string_view kOps[] = {"", "", "-", "+", "-", "*", "/", "%"};
+    static constexpr std::string_view kOps[] = {"", "", "-", "+", "-", "*", "/", "%",
+                                                "abs", "min", "max", "atan2", "sqrt", "floor"};
     switch (e.op) {
       case ExprOp::Const: return e.value.to_string(p_.symbols);
       case ExprOp::Var: return var(b, e.var);
       case ExprOp::Neg: return "-" + expr(b, e.lhs);
+      case ExprOp::Abs:
+      case ExprOp::Sqrt:
+      case ExprOp::Floor: return fmt::format("{}({})", kOps[static_cast<std::size_t>(e.op)], expr(b, e.lhs));
+      case ExprOp::Min:
+      case ExprOp::Max:
+      case ExprOp::Atan2:
+        return fmt::format("{}({}, {})", kOps[static_cast<std::size_t>(e.op)], expr(b, e.lhs), expr(b, e.rhs));
       default:
         return fmt::format("({} {} {})", expr(b, e.lhs), kOps[static_cast<std::size_t>(e.op)], expr(b, e.rhs));
     }
@@ -68,7 +76,11 @@ class Dumper {
         case Term::Kind::Wildcard: t += "?_"; break;
       }
     }
-    t += fmt::format(") state #{}", pt.shape.value);
+    t += ")";
+    static constexpr std::string_view kCmp[] = {"==", "!=", "<", "<=", ">", ">="};
+    for (const Test& test : pt.tests)
+      t += fmt::format(" where {} {} {}", expr(b, test.lhs), kCmp[static_cast<std::size_t>(test.op)], expr(b, test.rhs));
+    t += fmt::format(" state #{}", pt.shape.value);
     if (pt.fact_var.valid()) t += " as " + var(b, pt.fact_var);
     if (pt.from_delay) t += " (delay lookup)";
     return t;

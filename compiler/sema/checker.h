@@ -20,6 +20,8 @@ struct Scope {
   [[nodiscard]] std::optional<VarId> find(const std::string& name) const;
 };
 
+struct Builtin;  // a math function of expressions (check_expr.cpp)
+
 // Where an expression stands: it decides what may appear in it.
 enum class Use { Test, Add, Action, Delay, Period, Init, Param };
 
@@ -41,6 +43,7 @@ class Checker {
   void check_rule(const ast::FasFile& f, const ast::Rule& r);
   void check_goal(const ast::FasFile& f, const ast::Goal& g);
   void check_conditions(const std::vector<ast::Condition>& conds, Scope& scope);
+  std::optional<Test> check_test(const ast::Condition& c, Scope& scope);
   std::optional<Pattern> check_pattern(const ast::Tuple& t, Scope& scope, bool negated);
   std::optional<std::uint32_t> check_delete(const ast::DeleteItem& d, Scope& scope);
   std::optional<Tuple> check_tuple(const ast::Tuple& t, Scope& scope, Use use);
@@ -52,6 +55,7 @@ class Checker {
   std::optional<ExprId> check_expr(ast::ExprId id, Scope* scope, Use use);
   std::optional<Value> constant(ast::ExprId id, Use use);
   std::optional<Distribution> check_distribution(const ast::Expr& call);
+  std::optional<ExprId> check_call(const ast::Expr& call, const Builtin& b, Scope* scope, Use use);
   ExprId add_expr(Expr e);
   std::string tuple_text(const ast::Tuple& t) const;
 

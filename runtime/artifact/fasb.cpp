@@ -306,7 +306,7 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
       rs.exprs = list<Expr>(r, 22, [&] {
         Expr x;
         std::uint8_t op = r.u8();
-        if (op > static_cast<std::uint8_t>(ExprOp::Ge)) r.fail("an expression operation does not exist");
+        if (op > static_cast<std::uint8_t>(ExprOp::Floor)) r.fail("an expression operation does not exist");
         x.op = static_cast<ExprOp>(op);
         x.value = value(r, syms);
         x.slot.level = r.u16();

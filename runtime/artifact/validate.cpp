@@ -35,7 +35,7 @@ class Validator {
     depth_.assign(rs_.exprs.size(), 1);
     for (std::size_t i = 0; i < rs_.exprs.size(); ++i) {
       const Expr& e = rs_.exprs[i];
-      int kids = e.op == ExprOp::Const || e.op == ExprOp::Slot ? 0 : e.op == ExprOp::Neg ? 1 : 2;
+      int kids = operand_count(e.op);
       // Children come before their parent: no cycle can be written.
       for (ExprId c : {e.lhs, e.rhs}) {
         if (kids-- <= 0) break;
@@ -100,8 +100,10 @@ class Validator {
         slot(levels_[i], t.left, n.level - 1, fmt::format("a join test of n{}", i));
         if (t.right_field >= a.arity) fail(fmt::format("a join test of n{} reads a field past the fact's end", i));
       }
-      if (n.kind == NodeKind::Negative && !n.filters.empty()) fail("a `not` node has filters");
-      for (ExprId f : n.filters) expr(levels_[i], f, n.level, fmt::format("a filter of n{}", i));
+      // A `not`'s filters read the fact it looks for at its own level; nothing below reads it.
+      std::vector<int> seen = levels_[i];
+      seen.back() = a.arity;
+      for (ExprId f : n.filters) expr(seen, f, n.level, fmt::format("a filter of n{}", i));
     }
     if (links != rs_.nodes.size() - 1) fail("a node is missing from its parent's children");
   }
@@ -117,9 +119,8 @@ class Validator {
     if (id.index() >= rs_.exprs.size()) fail(what + " names an expression that does not exist");
     const Expr& e = rs_.expr(id);
     if (e.op == ExprOp::Slot) slot(levels, e.slot, below, what);
-    if (e.op == ExprOp::Const || e.op == ExprOp::Slot) return;
-    expr(levels, e.lhs, below, what);
-    if (e.op != ExprOp::Neg) expr(levels, e.rhs, below, what);
+    if (operand_count(e.op) >= 1) expr(levels, e.lhs, below, what);
+    if (operand_count(e.op) == 2) expr(levels, e.rhs, below, what);
   }
 
   void rules() {

@@ -1,5 +1,8 @@
 #include "match/eval.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fas {
 
 std::string_view eval_error_text(EvalError e) {
@@ -37,6 +40,36 @@ EvalResult arith(ExprOp op, const Value& a, const Value& b) {
   }
   double x = a.as_number(), y = b.as_number();
   return {Value::decimal(op == ExprOp::Add ? x + y : op == ExprOp::Sub ? x - y : x * y)};
+}
+
+EvalResult function(ExprOp op, const Value& a, const Value& b) {
+  if (!a.is_number() || !b.is_number()) return {a, EvalError::NotANumber};
+  bool ints = a.kind() == ValueKind::Int && b.kind() == ValueKind::Int;
+  switch (op) {
+    case ExprOp::Abs:
+      if (a.kind() == ValueKind::Int) {
+        if (a.as_int() == INT64_MIN) return {a, EvalError::Overflow};
+        return {Value::integer(a.as_int() < 0 ? -a.as_int() : a.as_int())};
+      }
+      return {Value::decimal(std::fabs(a.as_decimal()))};
+    case ExprOp::Min:
+      if (ints) return {Value::integer(std::min(a.as_int(), b.as_int()))};
+      return {Value::decimal(std::min(a.as_number(), b.as_number()))};
+    case ExprOp::Max:
+      if (ints) return {Value::integer(std::max(a.as_int(), b.as_int()))};
+      return {Value::decimal(std::max(a.as_number(), b.as_number()))};
+    case ExprOp::Atan2: return {Value::decimal(std::atan2(a.as_number(), b.as_number()))};
+    case ExprOp::Sqrt:
+      if (a.as_number() < 0) return {a, EvalError::NotANumber};
+      return {Value::decimal(std::sqrt(a.as_number()))};
+    case ExprOp::Floor: {
+      if (a.kind() == ValueKind::Int) return {a};
+      double f = std::floor(a.as_decimal());
+      if (!(f >= -9.2e18 && f <= 9.2e18)) return {a, EvalError::Overflow};
+      return {Value::integer(static_cast<std::int64_t>(f))};
+    }
+    default: return {a, EvalError::NotANumber};
+  }
 }
 
 bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error) {

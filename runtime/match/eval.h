@@ -23,6 +23,7 @@ struct EvalResult {
 
 namespace detail {
 EvalResult arith(ExprOp op, const Value& a, const Value& b);
+EvalResult function(ExprOp op, const Value& a, const Value& b);
 bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error);
 }  // namespace detail
 
@@ -32,6 +33,13 @@ EvalResult eval(std::span<const Expr> exprs, const WorkingMemory& wm, ExprId id,
   switch (e.op) {
     case ExprOp::Const: return {e.value};
     case ExprOp::Slot: return {wm.fields(fact_at(e.slot.level))[e.slot.field]};
+    case ExprOp::Abs:
+    case ExprOp::Sqrt:
+    case ExprOp::Floor: {
+      EvalResult x = eval(exprs, wm, e.lhs, fact_at);
+      if (!x.ok()) return x;
+      return detail::function(e.op, x.value, x.value);
+    }
     case ExprOp::Neg: {
       EvalResult x = eval(exprs, wm, e.lhs, fact_at);
       if (!x.ok()) return x;
@@ -48,7 +56,8 @@ EvalResult eval(std::span<const Expr> exprs, const WorkingMemory& wm, ExprId id,
   if (!a.ok()) return a;
   EvalResult b = eval(exprs, wm, e.rhs, fact_at);
   if (!b.ok()) return b;
-  if (e.op >= ExprOp::Eq) {
+  if (is_function(e.op)) return detail::function(e.op, a.value, b.value);
+  if (is_comparison(e.op)) {
     EvalError err = EvalError::None;
     bool r = detail::compare(e.op, a.value, b.value, err);
     return {Value::integer(r ? 1 : 0), err};

@@ -44,6 +44,9 @@ std::string expr_text(std::span<const Expr> exprs, const SymbolTable& symbols, E
     case ExprOp::Slot: return slot_text(e.slot);
     case ExprOp::Neg: return "-" + expr_text(exprs, symbols, e.lhs);
     default:
+      if (is_function(e.op))
+        return fmt::format("{}({}{})", kOpText[static_cast<std::size_t>(e.op)], expr_text(exprs, symbols, e.lhs),
+                           operand_count(e.op) == 2 ? ", " + expr_text(exprs, symbols, e.rhs) : std::string());
       return fmt::format("({} {} {})", expr_text(exprs, symbols, e.lhs),
                          kOpText[static_cast<std::size_t>(e.op)], expr_text(exprs, symbols, e.rhs));
   }

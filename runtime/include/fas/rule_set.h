@@ -35,6 +35,21 @@ enum class ExprOp : std::uint8_t {
 #undef FASC_EXPR_OP
 };
 
+constexpr bool is_comparison(ExprOp op) { return op >= ExprOp::Eq && op <= ExprOp::Ge; }
+constexpr bool is_function(ExprOp op) { return op >= ExprOp::Abs; }
+// How many operands (lhs, then rhs) an operation reads.
+constexpr int operand_count(ExprOp op) {
+  switch (op) {
+    case ExprOp::Const:
+    case ExprOp::Slot: return 0;
+    case ExprOp::Neg:
+    case ExprOp::Abs:
+    case ExprOp::Sqrt:
+    case ExprOp::Floor: return 1;
+    default: return 2;
+  }
+}
+
 // An expression over the facts of a match: a tree in the rule set's pool.
 struct Expr {
   ExprOp op = ExprOp::Const;

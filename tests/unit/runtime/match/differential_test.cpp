@@ -30,7 +30,10 @@ struct Generator {
 
   // A pattern over predicate p: constants, variables (bound ones to join, new ones to bind,
   // repeated ones), wildcards. `bound` grows with what a positive pattern binds.
+  std::vector<std::string> locals_used;  // the local variables of the `not` pattern just made
+
   std::string pattern(int p, std::vector<std::string>& bound, bool negated, int& locals) {
+    locals_used.clear();
     std::string out = fmt::format("(P{}", p);
     for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) {
       int r = pick(100);
@@ -41,6 +44,7 @@ struct Generator {
           out += " " + bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
         } else if (negated) {
           out += fmt::format(" ?l{}", locals);
+          locals_used.push_back(fmt::format("?l{}", locals));
           if (chance(50)) ++locals;
         } else {
           std::string v = fmt::format("?v{}", bound.size());
@@ -60,14 +64,31 @@ struct Generator {
     int locals = 0;
     for (int i = 0; i < positives; ++i) out += " " + pattern(pick(preds), bound, false, locals);
     int nots = pick(100) < 40 ? 1 + pick(2) : 0;
+    static const char* ops[] = {"==", "!=", "<", ">="};
     for (int i = 0; i < nots; ++i) {
       int loc = 100 + i * 10;
-      out += " not " + pattern(pick(preds), bound, true, loc);
+      std::string pat = pattern(pick(preds), bound, true, loc);
+      if (locals_used.empty() || chance(40)) {
+        out += " not " + pat;
+        continue;
+      }
+      // not { (pattern) tests over its own variables and the outer ones }
+      out += " not { " + pat;
+      int tests = 1 + pick(2);
+      for (int t = 0; t < tests; ++t) {
+        std::string a = locals_used[static_cast<std::size_t>(pick(static_cast<int>(locals_used.size())))];
+        int op = pick(4);
+        std::string b = !bound.empty() && chance(60) ? bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))]
+                        : op >= 2 ? std::to_string(pick(3))
+                                  : value();
+        out += fmt::format(" {} {} {}", a, ops[op], b);
+      }
+      out += " }";
     }
     int tests = bound.empty() ? 0 : pick(3);
-    static const char* ops[] = {"==", "!=", "<", ">="};
     for (int i = 0; i < tests; ++i) {
       std::string a = bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
+      if (chance(20)) a = fmt::format("abs({} - 1)", a);  // a computed test (false on a symbol)
       int op = pick(4);
       // An ordering with a symbol constant is refused by the checker; with a variable bound to
       // a symbol it is false at run time, in both matchers.
@@ -132,15 +153,17 @@ std::string describe(const RuleSet& rs, const Activation& a) {
 }  // namespace
 
 TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
-  int checked = 0, activations_seen = 0;
+  int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0;
   for (unsigned seed = 1; seed <= 1000; ++seed) {
     Generator gen(seed);
     std::string text = gen.rule_set();
+    not_blocks += text.find("not {") != std::string::npos;
     std::string errors;
     auto compiled = test::compile_text(text, &errors);
     INFO("seed " << seed << "\n" << text << errors);
     REQUIRE(compiled);
     RuleSet& rs = *compiled;
+    for (const BetaNode& n : rs.nodes) shared += n.kind != NodeKind::Terminal && n.children.size() > 1;
     WorkingMemory wm;
     Agenda agenda;
     ReteMatcher rete(rs, wm, agenda);
@@ -176,5 +199,8 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     CHECK(rete.goal_matches() == naive.goal_matches(wm));
   }
   CHECK(checked == 40000);
-  CHECK(activations_seen > 10000);  // the sets are not trivially empty
+  // The sets are not trivially empty, and they hold what they claim to test.
+  CHECK(activations_seen > 10000);
+  CHECK(not_blocks > 100);
+  CHECK(shared > 200);
 }
