@@ -25,6 +25,7 @@ add_subdirectory(compiler)
 add_subdirectory(tools/fasc)
 add_subdirectory(examples/manners)
 add_subdirectory(examples/cell-throughput)
+add_subdirectory(examples/waltz)
 
 if(FASC_TESTS)
   enable_testing()

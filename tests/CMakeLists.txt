@@ -8,6 +8,7 @@ add_executable(fasc_unit_tests
   unit/diag/render_test.cpp
   unit/examples/cell_throughput_test.cpp
   unit/examples/manners_test.cpp
+  unit/examples/waltz_test.cpp
   unit/load/load_test.cpp
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
@@ -100,4 +101,5 @@ fasc_golden_run(base-cylinder.matches examples/base-cylinder/base_cylinder.fas "
 fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--json --trace=matches --facts")
 fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--max-firings 12 --facts")
 fasc_golden_run(manners-8 "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--facts")
+fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--facts")
 fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--facts")
