@@ -64,3 +64,14 @@ TEST_CASE("a comparison of constants is decided at compile time") {
   CHECK(rs->nodes[rs->rules[0].terminal.index()].parent.valid());
   CHECK_FALSE(rs->rules[1].terminal.valid());  // it can never fire: no terminal
 }
+
+TEST_CASE("the Graphviz form names every alpha memory and node and links each to its parent") {
+  auto rs = test::compile_text(std::string(kStates) + "rule r { pre (A ?x ?y) not (C ?y) }");
+  REQUIRE(rs);
+  std::string dot = network_dot(*rs);
+  CHECK(dot.starts_with("digraph rete {"));
+  for (std::size_t i = 0; i < rs->alphas.size(); ++i) CHECK(dot.find(fmt::format("a{} [", i)) != std::string::npos);
+  for (std::size_t i = 1; i < rs->nodes.size(); ++i)
+    CHECK(dot.find(fmt::format("n{} -> n{};", rs->nodes[i].parent.value, i)) != std::string::npos);
+  CHECK(dot.find("invtrapezium") != std::string::npos);  // the `not`
+}
