@@ -5,6 +5,7 @@ add_library(fas_runtime STATIC
   artifact/fasb.cpp
   artifact/validate.cpp
   andor/graph_dump.cpp
+  andor/solution_trees.cpp
   base/distribution.cpp
   base/symbol_table.cpp
   base/value.cpp

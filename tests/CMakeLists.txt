@@ -14,6 +14,7 @@ add_executable(fasc_unit_tests
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
+  unit/runtime/andor/solution_trees_test.cpp
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
@@ -80,6 +81,17 @@ fasc_golden(dumps/language-tour.checked ${PROJECT_SOURCE_DIR}
             "compile tests/golden/dumps/language_tour.fas --dump=checked" ${dumps}/language-tour.checked.out)
 fasc_golden(dumps/language-tour.ast ${PROJECT_SOURCE_DIR}
             "compile tests/golden/dumps/language_tour.fas --dump=ast" ${dumps}/language-tour.ast.out)
+
+fasc_golden(graph/flashlight ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --trees --sequences" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.out)
+fasc_golden(graph/flashlight.json ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --json" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.json.out)
+fasc_golden(graph/flashlight.sequence ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --sequence h13,h7,h4" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.sequence.out)
+fasc_golden(graph/flashlight.precedence ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --only h13,h7,h11,h5,h4 --sequences" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.precedence.out)
+fasc_golden(graph/bad-sequence ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --sequence h7,h13,h4" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/bad-sequence.out)
 
 # The command line's own contract: usage errors exit 2, --help and --version 0.
 fasc_golden(cli/no-arguments ${PROJECT_SOURCE_DIR} "" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/no-arguments.out)

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
                  "a folder of stdlib modules, searched before the built-in one (repeatable)")
       ->type_name("DIR");
 
-  std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global)};
+  std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global), add_graph(app, global)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
