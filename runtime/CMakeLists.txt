@@ -9,12 +9,15 @@ add_library(fas_runtime STATIC
   base/distribution.cpp
   base/symbol_table.cpp
   base/value.cpp
+  engine/firing.cpp
   engine/session.cpp
   match/eval.cpp
   match/naive_matcher.cpp
   match/rete_matcher.cpp
   match/working_memory.cpp
-  network/network_dump.cpp)
+  network/network_dump.cpp
+  search/environment.cpp
+  search/ida_star.cpp)
 target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fas_runtime PUBLIC Boost::headers fmt::fmt PRIVATE fasc_warnings)

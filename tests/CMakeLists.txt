@@ -18,6 +18,7 @@ add_executable(fasc_unit_tests
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
+  unit/runtime/search/ida_star_test.cpp
   unit/runtime/match/working_memory_test.cpp
   unit/sema/check_test.cpp
   unit/sema/shape_index_test.cpp
@@ -113,5 +114,6 @@ fasc_golden_run(base-cylinder.matches examples/base-cylinder/base_cylinder.fas "
 fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--json --trace=matches --facts")
 fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--max-firings 12 --facts")
 fasc_golden_run(manners-8 "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--facts")
+fasc_golden_run(base-cylinder.plan examples/base-cylinder/base_cylinder.fas "--mode plan")
 fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--facts")
 fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--facts")

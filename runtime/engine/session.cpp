@@ -4,10 +4,7 @@
 #include <cmath>
 #include <queue>
 
-#include <fmt/format.h>
-
-#include "fas/network_dump.h"
-#include "match/eval.h"
+#include "engine/firing.h"
 #include "match/rete_matcher.h"
 
 namespace fas {
@@ -55,22 +52,6 @@ struct Session::Impl {
     return true;
   }
 
-  Value value(const Rule& rule, ExprId e, std::span<const FactId> facts, std::string_view what) {
-    auto at = [&](std::uint16_t level) { return facts[level]; };
-    EvalResult r = eval(rs->exprs, wm, e, at);
-    if (!r.ok())
-      throw RunError(fmt::format("rule {}: {} computing {} {}", rule.name, eval_error_text(r.error), what,
-                                 expr_text(rs->exprs, rs->symbols, e)));
-    return r.value;
-  }
-
-  std::vector<Value> tuple(const Rule& rule, const Template& t, std::span<const FactId> facts, std::string_view what) {
-    std::vector<Value> out;
-    out.reserve(t.fields.size());
-    for (ExprId e : t.fields) out.push_back(value(rule, e, facts, what));
-    return out;
-  }
-
   Firing fire(Agenda::Handle h) {
     const Activation& a = agenda.get(h);
     const Rule& rule = rs->rule(a.rule);
@@ -81,22 +62,13 @@ struct Session::Impl {
     for (FactId id : f.facts)
       f.matched.push_back(id.valid() ? std::vector<Value>(wm.fields(id).begin(), wm.fields(id).end())
                                      : std::vector<Value>{});
-    // Everything is computed from the match before the match is changed.
-    std::vector<std::vector<Value>> adds;
-    for (const Template& t : rule.adds) adds.push_back(tuple(rule, t, f.facts, "an added fact:"));
-    for (const Template& t : rule.actions) f.actions.push_back(tuple(rule, t, f.facts, "an action:"));
-    if (rule.delay.kind == Delay::Kind::Expr) {
-      Value d = value(rule, rule.delay.expr, f.facts, "the delay");
-      if (!d.is_number() || !std::isfinite(d.as_number()) || d.as_number() < 0)
-        throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number", rule.name,
-                                   d.to_string(rs->symbols)));
-      f.delay = d.as_number();
-    } else {
-      f.delay = rule.delay.plan_value();
-    }
+    EvaluatedFiring e;
+    evaluate_firing(*rs, wm, a, e);  // from the match, before the match changes
+    f.actions = std::move(e.actions);
+    f.delay = e.delay;
     if (!rule.unconditional) agenda.retire(h);  // refraction; an unconditional rule fires every period
-    for (std::uint16_t level : rule.deletes) erase(f.facts[level]);  // a fact matched twice goes once
-    for (auto& fields : adds) {
+    for (FactId d : e.deletes) erase(d);
+    for (auto& fields : e.adds) {
       if (f.delay == 0) insert(fields);
       else delayed.push(Delayed{now + f.delay, seq++, std::move(fields)});
     }

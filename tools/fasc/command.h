@@ -13,12 +13,14 @@
 namespace fas::cli {
 
 // Exit statuses (README): 0 done, 1 errors in the input, 2 a usage error, 3 a budget ended the
-// run (--max-firings), 4 a rule's right-hand side could not be computed.
+// run (--max-firings, --max-nodes, --time-limit), 4 a rule's right-hand side could not be
+// computed, 5 the search found no schedule at all.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitBudget = 3;
 inline constexpr int kExitRunError = 4;
+inline constexpr int kExitNoSchedule = 5;
 
 struct GlobalOptions {
   std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones

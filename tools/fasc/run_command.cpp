@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "fas/search.h"
 #include "fas/session.h"
 #include "rule_set_input.h"
 
@@ -20,6 +21,8 @@ struct RunArgs {
   bool json = false;
   std::string trace = "firings";
   bool facts = false;
+  SearchOptions search;
+  std::string match = "incremental";
 };
 
 std::string time_text(double t) {
@@ -123,6 +126,51 @@ class Printer {
   const RunArgs& args_;
 };
 
+int run_plan(const RuleSet& rs, const RunArgs& args) {
+  SearchOptions o = args.search;
+  o.naive = args.match == "naive";
+  SearchResult r = plan_schedule(rs, o);
+  auto actions_text = [&](const ScheduleStep& s) {
+    std::string out;
+    for (const auto& a : s.actions) out += (out.empty() ? "" : " ") + tuple_text(rs, a);
+    return out.empty() ? std::string("-") : out;
+  };
+  const SearchStats& st = r.stats;
+  double rate = st.seconds > 0 ? static_cast<double>(st.expanded) / st.seconds : 0;
+  if (args.json) {
+    nlohmann::json j;
+    j["makespan"] = r.found ? nlohmann::json(r.makespan) : nlohmann::json();
+    j["optimal"] = r.optimal;
+    if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
+    j["schedule"] = nlohmann::json::array();
+    for (const ScheduleStep& s : r.schedule) {
+      std::string a;
+      for (const auto& t : s.actions) a += (a.empty() ? "" : " ") + tuple_text(rs, t);
+      j["schedule"].push_back({{"time", s.time}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration}});
+    }
+    j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
+                  {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes}, {"seconds", st.seconds},
+                  {"nodes_per_second", rate}};
+    std::cout << j.dump() << "\n";
+  } else {
+    if (r.found) {
+      std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", "time", "rule", "action", "duration");
+      for (const ScheduleStep& s : r.schedule)
+        std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", time_text(s.time), rs.rule(s.rule).name, actions_text(s),
+                                 time_text(s.duration));
+      std::cout << fmt::format("makespan {} ({})\n", time_text(r.makespan),
+                               r.optimal ? "optimal" : "not proven optimal: " + r.stopped_by + " reached");
+    } else {
+      std::cout << (r.stopped_by.empty() ? std::string("no schedule reaches the goal\n")
+                                         : fmt::format("no schedule found before {} was reached\n", r.stopped_by));
+    }
+    std::cout << fmt::format("iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}\n",
+                             st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes);
+  }
+  if (!r.found) return r.stopped_by.empty() ? kExitNoSchedule : kExitBudget;
+  return r.optimal ? kExitOk : kExitBudget;
+}
+
 }  // namespace
 
 Command add_run(CLI::App& app, const GlobalOptions& global) {
@@ -131,7 +179,9 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("files", args->files, "the .fas files (with their imports), or one compiled .fasb")
       ->required()
       ->type_name("FILE");
-  sub->add_option("--mode", args->mode, "chain: fire the best activation until nothing is enabled or pending")
+  sub->add_option("--mode", args->mode,
+                  "chain: fire the best activation until nothing is enabled or pending; "
+                  "plan: the schedule that reaches the goal earliest (IDA*)")
       ->check(CLI::IsMember({"chain", "plan"}))
       ->type_name("MODE");
   sub->add_option("--max-firings", args->max_firings, "stop after this many firings (exit status 3)")
@@ -142,14 +192,28 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({"firings", "matches"}))
       ->type_name("WHAT");
   sub->add_flag("--facts", args->facts, "print the facts at the end");
+  sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");
+  sub->add_flag("!--no-cycle", args->search.cycle, "plan: do not prune states already on the path");
+  sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
+  sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB")->type_name("MB");
+  sub->add_flag("--wait", args->search.wait, "plan: also wait for the next event when something is enabled");
+  sub->add_option("--match", args->match, "plan: incremental (RETE deltas) or naive (rematch every node)")
+      ->check(CLI::IsMember({"incremental", "naive"}))
+      ->type_name("HOW");
+  sub->add_option("--max-nodes", args->search.max_nodes, "plan: stop after expanding this many nodes")->type_name("N");
+  sub->add_option("--time-limit", args->search.time_limit, "plan: stop after this many seconds")->type_name("S");
   return {sub, [args, &global] {
-            if (args->mode == "plan") {
-              std::cerr << "fasc: error: --mode plan (the IDA* scheduler) is not built yet; use --mode chain\n";
-              return kExitUsage;
-            }
             int status = kExitOk;
             auto rs = load_rule_set_input(args->files, global, status);
             if (!rs) return status;
+            if (args->mode == "plan") {
+              try {
+                return run_plan(*rs, *args);
+              } catch (const RunError& e) {
+                std::cerr << "fasc: run error: " << e.what() << "\n";
+                return kExitRunError;
+              }
+            }
             Printer out(*rs, *args);
             try {
               Session session(rs);

@@ -1,0 +1,50 @@
+#include "engine/firing.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fas/network_dump.h"
+#include "fas/session.h"
+#include "match/eval.h"
+
+namespace fas {
+
+void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
+  const Rule& rule = rs.rule(a.rule);
+  std::span<const FactId> facts(a.facts.data(), a.facts.size());
+  auto at = [&](std::uint16_t level) { return facts[level]; };
+  auto value = [&](ExprId e, std::string_view what) {
+    EvalResult r = eval(rs.exprs, wm, e, at);
+    if (!r.ok())
+      throw RunError(fmt::format("rule {}: {} computing {} {}", rule.name, eval_error_text(r.error), what,
+                                 expr_text(rs.exprs, rs.symbols, e)));
+    return r.value;
+  };
+  auto tuples = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into, std::string_view what) {
+    into.resize(ts.size());
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      into[i].clear();
+      for (ExprId e : ts[i].fields) into[i].push_back(value(e, what));
+    }
+  };
+  tuples(rule.adds, out.adds, "an added fact:");
+  tuples(rule.actions, out.actions, "an action:");
+  if (rule.delay.kind == Delay::Kind::Expr) {
+    Value d = value(rule.delay.expr, "the delay");
+    if (!d.is_number() || !std::isfinite(d.as_number()) || d.as_number() < 0)
+      throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number", rule.name, d.to_string(rs.symbols)));
+    out.delay = d.as_number();
+  } else {
+    out.delay = rule.delay.plan_value();
+  }
+  out.deletes.clear();
+  for (std::uint16_t level : rule.deletes) {
+    FactId f = facts[level];
+    // A fact matched by two deleted patterns is deleted once.
+    if (std::find(out.deletes.begin(), out.deletes.end(), f) == out.deletes.end()) out.deletes.push_back(f);
+  }
+}
+
+}  // namespace fas

@@ -1,0 +1,48 @@
+// The scheduler of seed 000, section 4: IDA* over environments, minimising the time at which the
+// goal holds (the makespan). Each enhancement can be switched off to measure it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fas/rule_set.h"
+
+namespace fas {
+
+struct SearchOptions {
+  bool sort = true;     // Sort: children by f (here: by priority when h ties)
+  bool cycle = true;    // Cycle: prune a state already on the path
+  bool trans = true;    // Trans: a transposition table of searched states
+  std::size_t tt_mb = 64;
+  bool wait = false;    // also wait for the next event when something is enabled
+  bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
+  std::uint64_t max_nodes = 0;  // 0: no limit
+  double time_limit = 0;        // seconds; 0: no limit
+};
+
+struct ScheduleStep {
+  double time = 0;
+  RuleId rule;
+  std::vector<std::vector<Value>> actions;
+  double duration = 0;
+};
+
+struct SearchStats {
+  std::uint64_t iterations = 0, expanded = 0, generated = 0, tt_hits = 0, cycle_prunes = 0;
+  double seconds = 0;
+};
+
+struct SearchResult {
+  bool found = false;
+  bool optimal = false;      // proven: IDA* with an admissible estimate finished
+  std::string stopped_by;    // "", "max-nodes" or "time-limit"
+  double makespan = 0;
+  std::vector<ScheduleStep> schedule;
+  SearchStats stats;
+};
+
+// Throws RunError when a rule's right-hand side cannot be computed.
+SearchResult plan_schedule(const RuleSet& rs, const SearchOptions& options);
+
+}  // namespace fas

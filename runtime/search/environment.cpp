@@ -1,0 +1,156 @@
+#include "search/environment.h"
+
+#include <bit>
+#include <cmath>
+
+namespace fas::search {
+
+namespace {
+// MurmurHash3's finalizer: every input bit reaches every output bit. The environment's hash is a
+// sum of such terms (so equal multisets hash alike in any order); a weaker mix lets differences
+// confined to the top bit cancel in the sum, and distinct states collide.
+std::uint64_t avalanche(std::uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ull;
+  return x ^ (x >> 33);
+}
+std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return avalanche(h ^ avalanche(x + 0x9E3779B97F4A7C15ull)); }
+std::uint64_t time_bits(double t) { return std::bit_cast<std::uint64_t>(t + 0.0); }
+}  // namespace
+
+std::uint64_t Environment::fields_hash(std::span<const Value> fields) {
+  std::uint64_t h = fields.size();
+  for (const Value& v : fields) {
+    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
+                                                        : static_cast<std::uint64_t>(v.as_int());
+    h = mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
+  }
+  return avalanche(h);
+}
+
+Environment::Environment(const RuleSet& rs, MatchKind kind) : rs_(rs), kind_(kind), ticks_(rs.rules.size(), INFINITY) {
+  if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
+  else naive_ = std::make_unique<NaiveMatcher>(rs);
+  for (const auto& f : rs.init) insert(f, 0, false);
+  for (std::size_t r = 0; r < rs.rules.size(); ++r)
+    if (rs.rules[r].unconditional)
+      ticks_[r] = rs.rules[r].period_plan ? *rs.rules[r].period_plan : rs.rules[r].period.mean();
+}
+
+bool Environment::goal_holds() const {
+  return rete_ ? rete_->goal_matches() > 0 : naive_->goal_matches(wm_) > 0;
+}
+
+void Environment::activations(std::vector<Activation>& out) const {
+  out.clear();
+  if (naive_) {
+    out = naive_->activations(wm_);
+    return;
+  }
+  for (Agenda::Handle h : agenda_.ordered()) out.push_back(agenda_.get(h));
+}
+
+std::uint64_t Environment::hash() const { return mix(mix(facts_hash_, delayed_hash_), time_bits(now_)); }
+
+void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
+  auto r = wm_.insert(fields, tag);
+  if (!r.inserted) return;
+  facts_hash_ += fields_hash(fields);
+  if (rete_) rete_->on_insert(r.id);
+  if (record) trail_.push_back(Inserted{r.id});
+}
+
+void Environment::erase(FactId f, bool record) {
+  if (!wm_.alive(f)) return;
+  auto fields = wm_.fields(f);
+  if (record) trail_.push_back(Erased{{fields.begin(), fields.end()}, wm_.tag(f)});
+  facts_hash_ -= fields_hash(fields);
+  if (rete_) rete_->on_erase(f);
+  wm_.erase(f);
+}
+
+void Environment::fire(const Activation& a, EvaluatedFiring& out) {
+  evaluate_firing(rs_, wm_, a, out);
+  for (FactId d : out.deletes) erase(d, true);
+  for (const auto& fields : out.adds) {
+    if (out.delay == 0) {
+      insert(fields, 0, true);
+      continue;
+    }
+    auto key = std::pair(now_ + out.delay, seq_++);
+    delayed_.emplace(key, fields);
+    delayed_hash_ += mix(fields_hash(fields), time_bits(key.first));
+    trail_.push_back(DelayedIn{key});
+  }
+}
+
+bool Environment::advance() {
+  double next = delayed_.empty() ? INFINITY : delayed_.begin()->first.first;
+  // An unconditional rule's tick is a next instant only while it has a match to fire.
+  std::vector<Activation> periodic;
+  if (naive_) periodic = naive_->activations(wm_, true);
+  else
+    for (std::size_t r = 0; r < rs_.rules.size(); ++r)
+      for (Agenda::Handle h : agenda_.periodic(RuleId::from_index(r))) periodic.push_back(agenda_.get(h));
+  for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
+  if (!std::isfinite(next)) return false;
+  trail_.push_back(TimeWas{now_});
+  now_ = next;
+  while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
+    auto it = delayed_.begin();
+    delayed_hash_ -= mix(fields_hash(it->second), time_bits(it->first.first));
+    trail_.push_back(DelayedOut{it->first, it->second});
+    std::vector<Value> fields = std::move(it->second);
+    delayed_.erase(it);
+    insert(fields, 0, true);
+  }
+  // Unconditional rules due now fire, each match that held at the tick, in agenda order.
+  for (std::size_t r = 0; r < rs_.rules.size(); ++r) {
+    if (!rs_.rules[r].unconditional || ticks_[r] > now_) continue;
+    const Rule& rule = rs_.rules[r];
+    double period = rule.period_plan ? *rule.period_plan : rule.period.mean();
+    trail_.push_back(TickWas{r, ticks_[r]});
+    while (ticks_[r] < now_) ticks_[r] += period;
+    if (ticks_[r] == now_) {
+      EvaluatedFiring e;
+      for (const Activation& a : periodic)
+        if (a.rule.index() == r) {
+          bool alive = true;
+          for (FactId f : a.facts) alive = alive && (!f.valid() || wm_.alive(f));
+          if (alive) fire(a, e);
+        }
+      ticks_[r] += period;
+    }
+  }
+  return true;
+}
+
+void Environment::undo(Mark m) {
+  while (trail_.size() > m) {
+    Entry e = std::move(trail_.back());
+    trail_.pop_back();
+    std::visit([&](auto& x) {
+      using T = std::decay_t<decltype(x)>;
+      if constexpr (std::is_same_v<T, Inserted>) {
+        erase(x.id, false);
+      } else if constexpr (std::is_same_v<T, Erased>) {
+        insert(x.fields, x.tag, false);
+      } else if constexpr (std::is_same_v<T, DelayedIn>) {
+        auto it = delayed_.find(x.key);
+        delayed_hash_ -= mix(fields_hash(it->second), time_bits(x.key.first));
+        delayed_.erase(it);
+      } else if constexpr (std::is_same_v<T, DelayedOut>) {
+        delayed_hash_ += mix(fields_hash(x.fields), time_bits(x.key.first));
+        delayed_.emplace(x.key, std::move(x.fields));
+      } else if constexpr (std::is_same_v<T, TimeWas>) {
+        now_ = x.time;
+      } else {
+        ticks_[x.rule] = x.time;
+      }
+    }, e);
+  }
+}
+
+}  // namespace fas::search

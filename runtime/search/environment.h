@@ -1,0 +1,73 @@
+// A search node's environment (seed 000, Definition 2), kept as one mutable state with an undo
+// trail: firing a child or advancing time records what it changed, and backtracking undoes
+// exactly that. The matcher follows every fact in and out, so the agenda of each node comes
+// from the deltas (incremental), or is rematched from scratch (naive, the reference).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "engine/firing.h"
+#include "fas/agenda.h"
+#include "fas/rule_set.h"
+#include "fas/working_memory.h"
+#include "match/naive_matcher.h"
+#include "match/rete_matcher.h"
+
+namespace fas::search {
+
+enum class MatchKind { Incremental, Naive };
+
+class Environment {
+ public:
+  Environment(const RuleSet& rs, MatchKind kind);
+
+  [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] bool goal_holds() const;
+  [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
+  [[nodiscard]] bool pending() const { return !delayed_.empty(); }
+  // The enabled (ordinary) activations, in agenda order.
+  void activations(std::vector<Activation>& out) const;
+  // A 64-bit hash of the environment: facts, delayed list and time (kept incrementally).
+  [[nodiscard]] std::uint64_t hash() const;
+
+  using Mark = std::size_t;
+  [[nodiscard]] Mark mark() const { return trail_.size(); }
+  // Fires `a` (which must be enabled): deletes now, adds at time + delay. `out` gets what it did.
+  void fire(const Activation& a, EvaluatedFiring& out);
+  // Definition 4's time update: to the earliest delayed facts (and unconditional firings due
+  // then). False, changing nothing, when nothing is pending.
+  bool advance();
+  void undo(Mark m);
+
+ private:
+  struct Inserted { FactId id; };
+  struct Erased { std::vector<Value> fields; std::uint64_t tag; };
+  struct DelayedIn { std::pair<double, std::uint64_t> key; };
+  struct DelayedOut { std::pair<double, std::uint64_t> key; std::vector<Value> fields; };
+  struct TimeWas { double time; };
+  struct TickWas { std::size_t rule; double time; };
+  using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
+
+  void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
+  void erase(FactId f, bool record);
+  static std::uint64_t fields_hash(std::span<const Value> fields);
+
+  const RuleSet& rs_;
+  MatchKind kind_;
+  WorkingMemory wm_;
+  Agenda agenda_;
+  std::unique_ptr<ReteMatcher> rete_;
+  std::unique_ptr<NaiveMatcher> naive_;
+  double now_ = 0;
+  std::map<std::pair<double, std::uint64_t>, std::vector<Value>> delayed_;
+  std::vector<double> ticks_;  // per rule: the next tick of an unconditional rule
+  std::uint64_t seq_ = 0;
+  std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
+  std::vector<Entry> trail_;
+};
+
+}  // namespace fas::search
