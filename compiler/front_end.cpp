@@ -9,7 +9,7 @@ FrontEnd run_front_end(std::span<const std::string> inputs, const LoadOptions& o
   FrontEnd out;
   out.ast = load(inputs, options, sources, diags);
   if (diags.has_errors()) return out;
-  out.checked = sema::check(out.ast, sources, diags);
+  out.checked = sema::check(out.ast, sources, diags, options.only_ops);
   return out;
 }
 

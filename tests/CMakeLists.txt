@@ -9,6 +9,7 @@ add_executable(fasc_unit_tests
   unit/examples/cell_throughput_test.cpp
   unit/examples/manners_test.cpp
   unit/examples/waltz_test.cpp
+  unit/examples/workstation_test.cpp
   unit/load/load_test.cpp
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
@@ -109,11 +110,12 @@ function(fasc_golden_run name file args)
                    "-DARGS=${args}" -DEXPECTED=${runs}/${name}.out -DEXPECTED_NAME=${name}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_both.cmake)
 endfunction()
-fasc_golden_run(base-cylinder examples/base-cylinder/base_cylinder.fas "--mode chain --facts")
+fasc_golden_run(base-cylinder examples/base-cylinder/base_cylinder.fas "--mode chain --final-facts")
 fasc_golden_run(base-cylinder.matches examples/base-cylinder/base_cylinder.fas "--trace=matches")
-fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--json --trace=matches --facts")
-fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--max-firings 12 --facts")
-fasc_golden_run(manners-8 "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--facts")
+fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--json --trace=matches --final-facts")
+fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--max-firings 12 --final-facts")
+fasc_golden_run(manners-8 "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--final-facts")
 fasc_golden_run(base-cylinder.plan examples/base-cylinder/base_cylinder.fas "--mode plan")
-fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--facts")
-fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--facts")
+fasc_golden_run(workstation-SHRC "examples/workstation/workstation.fas examples/workstation/orders/SHRC.fas" "--mode plan")
+fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--final-facts")
+fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--final-facts")

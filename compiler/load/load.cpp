@@ -56,6 +56,10 @@ class Loader {
   };
 
   std::optional<Target> resolve(const SourceFile& from, const ast::Import& imp) {
+    if (!options_.graph_override.empty() && imp.path.ends_with(".aog")) {
+      fs::path p = fs::path(options_.graph_override).lexically_normal();
+      return Target{p.string(), p, false};
+    }
     if (is_bare_name(imp.path)) {
       for (const std::string& dir : options_.stdlib_dirs) {
         fs::path p = fs::path(dir) / (imp.path + ".fas");

@@ -15,6 +15,11 @@ namespace fas {
 struct LoadOptions {
   // Where `import "name";` (a bare name) finds stdlib modules, first match wins.
   std::vector<std::string> stdlib_dirs;
+  // `--graph FILE.aog`: read this graph wherever a rule file imports an .aog, so one rule
+  // file serves any product.
+  std::string graph_override;
+  // `--only OPS`: the graph's ops the rules may use (all when empty).
+  std::vector<std::string> only_ops;
 };
 
 ast::Program load(std::span<const std::string> inputs, const LoadOptions& options,

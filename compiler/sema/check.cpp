@@ -171,6 +171,9 @@ void Checker::warn_unused(ShapeIndex& index) {
 std::optional<Program> Checker::run(const ast::Program& program) {
   int errors = diags_.error_count();
   for_each_fas(program, [&](const ast::FasFile& f) { declare_shapes(f); });
+  // The graphs first: their static facts and states are there for the rules to match.
+  check_graphs(program);
+  add_graph_facts();
   index_.emplace(out_.shapes, out_.symbols);
   check_priorities(program);
 
@@ -200,7 +203,6 @@ std::optional<Program> Checker::run(const ast::Program& program) {
       check_goal(f, g);
     }
   });
-  check_graphs(program);
   // With errors, a state may look unused only because the code using it did not check.
   if (diags_.error_count() == errors) warn_unused(*index_);
   if (diags_.error_count() > errors) return std::nullopt;
@@ -208,8 +210,8 @@ std::optional<Program> Checker::run(const ast::Program& program) {
 }
 
 std::optional<Program> check(const ast::Program& program, const SourceManager& sources,
-                             Diagnostics& diags) {
-  return Checker(sources, diags).run(program);
+                             Diagnostics& diags, const std::vector<std::string>& only_ops) {
+  return Checker(sources, diags, only_ops).run(program);
 }
 
 }  // namespace fas::sema

@@ -10,7 +10,8 @@
 
 namespace fas::sema {
 
+// `only_ops` restricts the graph facts to those ops (all when empty).
 std::optional<Program> check(const ast::Program& program, const SourceManager& sources,
-                             Diagnostics& diags);
+                             Diagnostics& diags, const std::vector<std::string>& only_ops = {});
 
 }  // namespace fas::sema

@@ -27,7 +27,8 @@ enum class Use { Test, Add, Action, Delay, Period, Init, Param };
 
 class Checker {
  public:
-  Checker(const SourceManager& sources, Diagnostics& diags) : sources_(sources), diags_(diags) {}
+  Checker(const SourceManager& sources, Diagnostics& diags, const std::vector<std::string>& only_ops)
+      : sources_(sources), diags_(diags), only_ops_(only_ops) {}
   std::optional<Program> run(const ast::Program& program);
 
  private:
@@ -36,6 +37,7 @@ class Checker {
   void check_init(const ast::FasFile& f);
   void check_priorities(const ast::Program& program);
   void check_graphs(const ast::Program& program);
+  void add_graph_facts();  // graph_facts.cpp
   void warn_unused(ShapeIndex& index);
   Value intern(const ast::Literal& lit);
 
@@ -64,6 +66,7 @@ class Checker {
   Program out_;
   std::optional<ShapeIndex> index_;
   const ast::FasFile* file_ = nullptr;  // the file whose rules are being checked
+  const std::vector<std::string>& only_ops_;
 };
 
 }  // namespace fas::sema

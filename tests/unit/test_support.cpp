@@ -24,7 +24,9 @@ Compilation::Compilation(Files files, std::vector<std::string> inputs) {
   }
   if (inputs.empty()) inputs.push_back(files.count("main.fas") ? "main.fas" : files.begin()->first);
   for (auto& in : inputs) in = (dir_ / in).string();
-  result = run_front_end(inputs, LoadOptions{{(fs::path(FASC_SOURCE_DIR) / "stdlib").string()}}, sources, diags);
+  LoadOptions options;
+  options.stdlib_dirs.push_back((fs::path(FASC_SOURCE_DIR) / "stdlib").string());
+  result = run_front_end(inputs, options, sources, diags);
 }
 
 Compilation::~Compilation() {

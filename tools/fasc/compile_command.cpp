@@ -16,7 +16,7 @@ namespace fas::cli {
 
 namespace {
 struct CompileArgs {
-  std::vector<std::string> files;
+  RuleSetInputs in;
   std::string dump;
   std::string dot;
   std::string output;
@@ -26,9 +26,10 @@ struct CompileArgs {
 Command add_compile(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CompileArgs>();
   CLI::App* sub = app.add_subcommand("compile", "compile .fas rule files (with their .aog graphs)");
-  sub->add_option("files", args->files, "the .fas and .aog files (their imports follow)")
+  sub->add_option("files", args->in.files, "the .fas and .aog files (their imports follow)")
       ->required()
       ->type_name("FILE");
+  args->in.add_options(*sub);
   sub->add_option("--dump", args->dump,
                   "print an intermediate form to stdout: ast (as parsed), checked (resolved), "
                   "ir (rules as chains of conditions) or rete (the network)")
@@ -37,11 +38,12 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")->type_name("FILE");
   sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")->type_name("FILE");
   return {sub, [args, &global] {
-            SourceManager sources;
-            Diagnostics diags;
-            FrontEnd fe = run_front_end(args->files, global.load_options(), sources, diags);
-            int status = report(diags, sources);
-            if (status != kExitOk) return status;  // nothing is printed from a program with errors
+            CompiledInputs c;
+            compile_inputs(args->in, global, c);
+            int status = c.status;
+            if (!c.fe.checked) return status;  // nothing is printed from a program with errors
+            SourceManager& sources = c.sources;
+            FrontEnd& fe = c.fe;
             if (args->dump == "ast") std::cout << ast::dump(fe.ast, sources);
             if (args->dump == "checked") std::cout << sema::dump(*fe.checked);
             if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked));

@@ -8,6 +8,7 @@
 
 #include "compile_rule_set.h"
 #include "fas/version.h"
+#include "fas/solution_trees.h"
 #include "front_end.h"
 
 namespace fas::cli {
@@ -24,13 +25,87 @@ ArtifactInfo artifact_info(const SourceManager& sources) {
   return info;
 }
 
-std::shared_ptr<const RuleSet> load_rule_set_input(const std::vector<std::string>& files,
-                                                   const GlobalOptions& global, int& status) {
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s + ",") {
+    if (c == ',' || c == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  return out;
+}
+
+void RuleSetInputs::add_options(CLI::App& sub) {
+  sub.add_option("--facts", facts, "a .fas of init facts joined to the rule file's (repeatable)")->type_name("FILE");
+  sub.add_option("--graph", graph, "this .aog in place of the graph the rule file imports")->type_name("FILE");
+  auto* o = sub.add_option("--only", only, "the graph's ops the rules may use, e.g. a precedence diagram's")
+                ->type_name("OPS");
+  sub.add_option("--sequence", sequence, "a fixed sequence: ops that make one solution tree, in order")
+      ->type_name("OPS")
+      ->excludes(o);
+}
+
+void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out) {
+  LoadOptions options = global.load_options();
+  options.graph_override = in.graph;
+  options.only_ops = split_list(in.sequence.empty() ? in.only : in.sequence);
+  std::vector<std::string> files = in.files;
+  files.insert(files.end(), in.facts.begin(), in.facts.end());
+  Diagnostics diags;
+  out.fe = run_front_end(files, options, out.sources, diags);
+  FrontEnd& fe = out.fe;
+  out.status = report(diags, out.sources);
+  if (out.status != kExitOk) return;
+  if (!in.sequence.empty()) {
+    // The ops must make exactly one solution tree, and the order must be one it allows.
+    std::vector<std::string> order = split_list(in.sequence);
+    std::string why = "no imported graph has these ops";
+    for (const andor::Graph& g : fe.checked->graphs) {
+      andor::OpFilter all;
+      std::vector<std::string> unknown;
+      andor::OpFilter f = andor::only_ops(g, order, unknown);
+      if (!unknown.empty()) continue;
+      auto trees = andor::list_solution_trees(g, g.root, 2, f);
+      if (trees.size() != 1 || trees[0].ops.size() != order.size()) {
+        why = fmt::format("in {} they make {} solution trees, not one", g.name, trees.size() > 1 ? "several" : "no");
+        continue;
+      }
+      bool ok = false;
+      for (const auto& seq : andor::assembly_sequences(g, trees[0], 100000)) {
+        std::vector<std::string> names;
+        for (andor::OpId o : seq) names.push_back(g.op(o).name);
+        ok = ok || names == order;
+      }
+      if (ok) {
+        why.clear();
+        break;
+      }
+      why = "that order makes an op before the ops that make its parts";
+    }
+    if (!why.empty()) {
+      std::cerr << fmt::format("fasc: error: --sequence {} is not an assembly sequence: {}\n", in.sequence, why);
+      out.status = kExitInputError;
+      fe.checked.reset();
+    }
+  }
+}
+
+std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
+  const auto& files = in.files;
   if (files.size() == 1 && files[0].ends_with(".fasb")) {
-    std::ifstream in(files[0], std::ios::binary);
+    if (!in.facts.empty() || !in.graph.empty() || !in.only.empty() || !in.sequence.empty()) {
+      std::cerr << "fasc: error: --facts, --graph, --only and --sequence apply to sources; a .fasb is compiled already\n";
+      status = kExitUsage;
+      return nullptr;
+    }
+    std::ifstream file(files[0], std::ios::binary);
     std::ostringstream bytes;
-    if (in) bytes << in.rdbuf();
-    if (!in) {
+    if (file) bytes << file.rdbuf();
+    if (!file) {
       std::cerr << fmt::format("{}: error: cannot read this file\n", files[0]);
       status = kExitInputError;
       return nullptr;
@@ -49,12 +124,11 @@ std::shared_ptr<const RuleSet> load_rule_set_input(const std::vector<std::string
       status = kExitUsage;
       return nullptr;
     }
-  SourceManager sources;
-  Diagnostics diags;
-  FrontEnd fe = run_front_end(files, global.load_options(), sources, diags);
-  status = report(diags, sources);
-  if (status != kExitOk) return nullptr;
-  return std::make_shared<const RuleSet>(compile_rule_set(*fe.checked));
+  CompiledInputs c;
+  compile_inputs(in, global, c);
+  status = c.status;
+  if (!c.fe.checked) return nullptr;
+  return std::make_shared<const RuleSet>(compile_rule_set(*c.fe.checked));
 }
 
 }  // namespace fas::cli

@@ -9,12 +9,37 @@
 #include "command.h"
 #include "fas/artifact.h"
 #include "fas/rule_set.h"
+#include "front_end.h"
 
 namespace fas::cli {
 
+// What a rule set is made of, on the command line: the files, extra facts (`--facts`: a .fas
+// holding init blocks, joined to the rule file's), a graph in place of the imported one
+// (`--graph`), and a restriction of its ops (`--only`, or `--sequence`: ops that make one
+// solution tree, in an order it allows).
+struct RuleSetInputs {
+  std::vector<std::string> files;
+  std::vector<std::string> facts;
+  std::string graph;
+  std::string only;
+  std::string sequence;
+
+  void add_options(CLI::App& sub);
+};
+
 // The rule set, or nothing with the errors printed and `status` set.
-std::shared_ptr<const RuleSet> load_rule_set_input(const std::vector<std::string>& files,
-                                                   const GlobalOptions& global, int& status);
+std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status);
+
+// Compiles the sources of `in` (not a .fasb): the front end's result, diagnostics printed.
+struct CompiledInputs {
+  SourceManager sources;
+  FrontEnd fe;  // fe.checked is empty when status is not kExitOk
+  int status = 0;
+};
+void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out);
+
+// "a,b c" -> {a, b, c}
+std::vector<std::string> split_list(const std::string& s);
 
 // The version and source hash stamped into a .fasb compiled from `sources`.
 ArtifactInfo artifact_info(const SourceManager& sources);

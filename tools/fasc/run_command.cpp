@@ -15,7 +15,7 @@ namespace fas::cli {
 namespace {
 
 struct RunArgs {
-  std::vector<std::string> files;
+  RuleSetInputs in;
   std::string mode = "chain";
   long long max_firings = 1000000;
   bool json = false;
@@ -176,9 +176,10 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
 Command add_run(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run a rule set");
-  sub->add_option("files", args->files, "the .fas files (with their imports), or one compiled .fasb")
+  sub->add_option("files", args->in.files, "the .fas files (with their imports), or one compiled .fasb")
       ->required()
       ->type_name("FILE");
+  args->in.add_options(*sub);
   sub->add_option("--mode", args->mode,
                   "chain: fire the best activation until nothing is enabled or pending; "
                   "plan: the schedule that reaches the goal earliest (IDA*)")
@@ -191,7 +192,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--trace", args->trace, "firings, or matches: also the facts each condition matched")
       ->check(CLI::IsMember({"firings", "matches"}))
       ->type_name("WHAT");
-  sub->add_flag("--facts", args->facts, "print the facts at the end");
+  sub->add_flag("--final-facts", args->facts, "print the facts at the end");
   sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");
   sub->add_flag("!--no-cycle", args->search.cycle, "plan: do not prune states already on the path");
   sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
@@ -204,7 +205,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--time-limit", args->search.time_limit, "plan: stop after this many seconds")->type_name("S");
   return {sub, [args, &global] {
             int status = kExitOk;
-            auto rs = load_rule_set_input(args->files, global, status);
+            auto rs = load_rule_set_input(args->in, global, status);
             if (!rs) return status;
             if (args->mode == "plan") {
               try {
