@@ -202,3 +202,23 @@ OpFilter only_ops(const Graph& g, const std::vector<std::string>& names, std::ve
 }
 
 }  // namespace fas::andor
+
+namespace fas::andor {
+
+std::string fixed_sequence_problem(const Graph& g, const std::vector<std::string>& order) {
+  std::vector<std::string> unknown;
+  OpFilter f = only_ops(g, order, unknown);
+  if (!unknown.empty()) return "graph " + g.name + " has no operation " + unknown.front();
+  auto trees = list_solution_trees(g, g.root, 2, f);
+  if (trees.size() != 1)
+    return "its ops make " + std::string(trees.empty() ? "no" : "several") + " solution trees, not one";
+  if (trees[0].ops.size() != order.size()) return "some of its ops are not in the solution tree they make";
+  for (const auto& seq : assembly_sequences(g, trees[0], 1000000)) {
+    bool same = true;
+    for (std::size_t i = 0; i < seq.size() && same; ++i) same = g.op(seq[i]).name == order[i];
+    if (same) return {};
+  }
+  return "that order makes an op before the ops that make its parts";
+}
+
+}  // namespace fas::andor

@@ -3,24 +3,14 @@
 #include <algorithm>
 #include <bit>
 
+#include "fas/hash.h"
 #include "match/eval.h"
 
 namespace fas {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
-  h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-  return h * 0xFF51AFD7ED558CCDull;
-}
-
-std::uint64_t value_hash(std::uint64_t h, const Value& v) {
-  std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                      : static_cast<std::uint64_t>(v.as_int());
-  return mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
-}
-
-std::uint64_t head_key(std::size_t arity, const Value& v) { return value_hash(arity, v); }
+std::uint64_t head_key(std::size_t arity, const Value& v) { return hash_value(arity, v); }
 
 void bucket_erase(std::unordered_map<std::uint64_t, boost::container::small_vector<std::uint32_t, 2>>& index,
                   std::uint64_t key, std::uint32_t item) {
@@ -75,14 +65,14 @@ void ReteMatcher::for_each_alpha(FactId f, auto&& fn) const {
 
 std::uint64_t ReteMatcher::left_key(const BetaNode& n, TokenId t) const {
   std::uint64_t h = 0;
-  for (const JoinTest& jt : n.tests) h = value_hash(h, wm_.fields(fact_at(t, jt.left.level))[jt.left.field]);
+  for (const JoinTest& jt : n.tests) h = hash_value(h, wm_.fields(fact_at(t, jt.left.level))[jt.left.field]);
   return h;
 }
 
 std::uint64_t ReteMatcher::right_key(const BetaNode& n, FactId f) const {
   std::uint64_t h = 0;
   std::span<const Value> fields = wm_.fields(f);
-  for (const JoinTest& jt : n.tests) h = value_hash(h, fields[jt.right_field]);
+  for (const JoinTest& jt : n.tests) h = hash_value(h, fields[jt.right_field]);
   return h;
 }
 

@@ -1,5 +1,7 @@
 #include "fas/working_memory.h"
 
+#include "fas/hash.h"
+
 #include <algorithm>
 #include <bit>
 #include <cassert>
@@ -9,25 +11,12 @@ namespace fas {
 namespace {
 constexpr std::uint32_t kTombstone = 0xFFFFFFFFu;
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
-  h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-  return h * 0xFF51AFD7ED558CCDull;
-}
-
 bool same(std::span<const Value> a, std::span<const Value> b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
 }
 }  // namespace
 
-std::uint64_t WorkingMemory::hash_of(std::span<const Value> fields) {
-  std::uint64_t h = fields.size();
-  for (const Value& v : fields) {
-    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                        : static_cast<std::uint64_t>(v.as_int());
-    h = mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
-  }
-  return h ^ (h >> 29);
-}
+std::uint64_t WorkingMemory::hash_of(std::span<const Value> fields) { return hash_fields(fields); }
 
 // The slot of `fields` in the index, or the empty slot where it would go.
 std::size_t WorkingMemory::probe(std::span<const Value> fields, std::uint64_t h) const {

@@ -1,34 +1,19 @@
 #include "search/environment.h"
 
+#include "fas/hash.h"
+
 #include <bit>
 #include <cmath>
 
 namespace fas::search {
 
 namespace {
-// MurmurHash3's finalizer: every input bit reaches every output bit. The environment's hash is a
-// sum of such terms (so equal multisets hash alike in any order); a weaker mix lets differences
-// confined to the top bit cancel in the sum, and distinct states collide.
-std::uint64_t avalanche(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDull;
-  x ^= x >> 33;
-  x *= 0xC4CEB9FE1A85EC53ull;
-  return x ^ (x >> 33);
-}
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) { return avalanche(h ^ avalanche(x + 0x9E3779B97F4A7C15ull)); }
 std::uint64_t time_bits(double t) { return std::bit_cast<std::uint64_t>(t + 0.0); }
 }  // namespace
 
-std::uint64_t Environment::fields_hash(std::span<const Value> fields) {
-  std::uint64_t h = fields.size();
-  for (const Value& v : fields) {
-    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                        : static_cast<std::uint64_t>(v.as_int());
-    h = mix(mix(h, static_cast<std::uint64_t>(v.kind())), bits);
-  }
-  return avalanche(h);
-}
+// The environment's hash is a sum of avalanched terms, so equal multisets hash alike in any
+// order; a weaker mix lets differences confined to the top bit cancel in the sum.
+std::uint64_t Environment::fields_hash(std::span<const Value> fields) { return hash_fields(fields); }
 
 Environment::Environment(const RuleSet& rs, MatchKind kind) : rs_(rs), kind_(kind), ticks_(rs.rules.size(), INFINITY) {
   if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
@@ -52,7 +37,7 @@ void Environment::activations(std::vector<Activation>& out) const {
   for (Agenda::Handle h : agenda_.ordered()) out.push_back(agenda_.get(h));
 }
 
-std::uint64_t Environment::hash() const { return mix(mix(facts_hash_, delayed_hash_), time_bits(now_)); }
+std::uint64_t Environment::hash() const { return hash_combine(hash_combine(facts_hash_, delayed_hash_), time_bits(now_)); }
 
 void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
   auto r = wm_.insert(fields, tag);
@@ -81,7 +66,7 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
     }
     auto key = std::pair(now_ + out.delay, seq_++);
     delayed_.emplace(key, fields);
-    delayed_hash_ += mix(fields_hash(fields), time_bits(key.first));
+    delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
     trail_.push_back(DelayedIn{key});
   }
 }
@@ -100,7 +85,7 @@ bool Environment::advance() {
   now_ = next;
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
-    delayed_hash_ -= mix(fields_hash(it->second), time_bits(it->first.first));
+    delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(it->first.first));
     trail_.push_back(DelayedOut{it->first, it->second});
     std::vector<Value> fields = std::move(it->second);
     delayed_.erase(it);
@@ -139,10 +124,10 @@ void Environment::undo(Mark m) {
         insert(x.fields, x.tag, false);
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
         auto it = delayed_.find(x.key);
-        delayed_hash_ -= mix(fields_hash(it->second), time_bits(x.key.first));
+        delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(x.key.first));
         delayed_.erase(it);
       } else if constexpr (std::is_same_v<T, DelayedOut>) {
-        delayed_hash_ += mix(fields_hash(x.fields), time_bits(x.key.first));
+        delayed_hash_ += hash_combine(fields_hash(x.fields), time_bits(x.key.first));
         delayed_.emplace(x.key, std::move(x.fields));
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;

@@ -13,6 +13,7 @@
 #include "fas/solution_trees.h"
 #include "front_end.h"
 #include "output_file.h"
+#include "rule_set_input.h"
 
 namespace fas::cli {
 
@@ -30,20 +31,6 @@ struct GraphArgs {
   std::string only, sequence;
   std::size_t limit = 10000;
 };
-
-std::vector<std::string> split_ops(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s + ",") {
-    if (c == ',' || c == ' ') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
 
 std::string ops_text(const Graph& g, const std::vector<OpId>& ops, const char* sep = " ") {
   std::string out;
@@ -75,7 +62,7 @@ std::string dot_of(const Graph& g, const std::vector<SolutionTree>& best) {
     out += fmt::format("  \"op:{}\" [shape=point width=0.08{}];\n", o.name, style);
     out += fmt::format("  \"{}\" -> \"op:{}\" [arrowhead=none label=\"{} {} w{}\"{}];\n", g.node(o.parent).name, o.name,
                        o.name, o.kind, o.weight, style);
-    for (NodeId c : o.children) out += fmt::format("  \"op:{}\" -> \"{}\" [{}];\n", o.name, g.node(c).name, style.empty() ? "" : style.substr(1));
+    for (andor::NodeId c : o.children) out += fmt::format("  \"op:{}\" -> \"{}\" [{}];\n", o.name, g.node(c).name, style.empty() ? "" : style.substr(1));
   }
   return out + "}\n";
 }
@@ -114,11 +101,11 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
   }
 
   OpFilter filter;
-  std::vector<std::string> fixed = split_ops(args.sequence);
+  std::vector<std::string> fixed = split_list(args.sequence);
   std::string restriction = !args.sequence.empty() ? args.sequence : args.only;
   if (!restriction.empty()) {
     std::vector<std::string> unknown;
-    filter = only_ops(*g, split_ops(restriction), unknown);
+    filter = only_ops(*g, split_list(restriction), unknown);
     if (!unknown.empty()) {
       std::cerr << fmt::format("fasc: error: graph {} has no operation {}\n", g->name, fmt::join(unknown, ", "));
       return kExitInputError;
@@ -128,23 +115,13 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
   BigCount count = count_solution_trees(*g, g->root, filter);
   AoStarResult best = best_solution_trees(*g, g->root, args.limit, filter);
   std::vector<SolutionTree> trees;
-  if (args.trees || args.sequences || !fixed.empty()) trees = list_solution_trees(*g, g->root, args.limit, filter);
+  if (args.trees || args.sequences) trees = list_solution_trees(*g, g->root, args.limit, filter);
 
-  // A fixed sequence is one solution tree with its ops in one order the tree allows.
-  if (!fixed.empty()) {
-    std::string why;
-    if (trees.size() != 1) why = fmt::format("its ops make {} solution trees, not one", trees.size());
-    else if (trees[0].ops.size() != fixed.size()) why = "some of its ops are not in the solution tree they make";
-    else {
-      bool ok = false;
-      for (const auto& s : assembly_sequences(*g, trees[0], args.limit)) ok = ok || ops_text(*g, s) == fmt::format("{}", fmt::join(fixed, " "));
-      if (!ok) why = "that order makes an op before the ops that make its parts";
-    }
-    if (!why.empty()) {
+  if (!fixed.empty())
+    if (std::string why = fixed_sequence_problem(*g, fixed); !why.empty()) {
       std::cerr << fmt::format("fasc: error: --sequence {} is not an assembly sequence of {}: {}\n", args.sequence, g->name, why);
       return kExitInputError;
     }
-  }
 
   std::string count_text = count.str();
   if (args.json) {

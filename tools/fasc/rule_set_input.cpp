@@ -61,30 +61,11 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   out.status = report(diags, out.sources);
   if (out.status != kExitOk) return;
   if (!in.sequence.empty()) {
-    // The ops must make exactly one solution tree, and the order must be one it allows.
     std::vector<std::string> order = split_list(in.sequence);
     std::string why = "no imported graph has these ops";
     for (const andor::Graph& g : fe.checked->graphs) {
-      andor::OpFilter all;
-      std::vector<std::string> unknown;
-      andor::OpFilter f = andor::only_ops(g, order, unknown);
-      if (!unknown.empty()) continue;
-      auto trees = andor::list_solution_trees(g, g.root, 2, f);
-      if (trees.size() != 1 || trees[0].ops.size() != order.size()) {
-        why = fmt::format("in {} they make {} solution trees, not one", g.name, trees.size() > 1 ? "several" : "no");
-        continue;
-      }
-      bool ok = false;
-      for (const auto& seq : andor::assembly_sequences(g, trees[0], 100000)) {
-        std::vector<std::string> names;
-        for (andor::OpId o : seq) names.push_back(g.op(o).name);
-        ok = ok || names == order;
-      }
-      if (ok) {
-        why.clear();
-        break;
-      }
-      why = "that order makes an op before the ops that make its parts";
+      why = andor::fixed_sequence_problem(g, order);
+      if (why.empty()) break;
     }
     if (!why.empty()) {
       std::cerr << fmt::format("fasc: error: --sequence {} is not an assembly sequence: {}\n", in.sequence, why);

@@ -48,6 +48,10 @@ AoStarResult best_solution_trees(const Graph& g, NodeId node, std::size_t limit,
 // ops that make its children (at most `limit`).
 std::vector<std::vector<OpId>> assembly_sequences(const Graph& g, const SolutionTree& tree, std::size_t limit);
 
+// Why `order` (op names) is no fixed sequence of `g`: a fixed sequence's ops make exactly one
+// solution tree, in an order it allows. Empty when it is one.
+std::string fixed_sequence_problem(const Graph& g, const std::vector<std::string>& order);
+
 // The restriction to the named ops; an unknown name is returned in `unknown`.
 OpFilter only_ops(const Graph& g, const std::vector<std::string>& names, std::vector<std::string>& unknown);
 

@@ -1,0 +1,38 @@
+// Hashing of values and tuples, one definition for working memory, the network's join indexes
+// and the search's state hash. avalanche() is MurmurHash3's finalizer: every input bit reaches
+// every output bit, which sums of hashes (the search's multiset hash) need.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <span>
+
+#include "fas/value.h"
+
+namespace fas {
+
+constexpr std::uint64_t avalanche(std::uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ull;
+  return x ^ (x >> 33);
+}
+
+constexpr std::uint64_t hash_combine(std::uint64_t h, std::uint64_t x) {
+  return avalanche(h ^ avalanche(x + 0x9E3779B97F4A7C15ull));
+}
+
+inline std::uint64_t hash_value(std::uint64_t h, const Value& v) {
+  std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
+                                                      : static_cast<std::uint64_t>(v.as_int());
+  return hash_combine(hash_combine(h, static_cast<std::uint64_t>(v.kind())), bits);
+}
+
+inline std::uint64_t hash_fields(std::span<const Value> fields) {
+  std::uint64_t h = fields.size();
+  for (const Value& v : fields) h = hash_value(h, v);
+  return h;
+}
+
+}  // namespace fas
