@@ -10,7 +10,18 @@ item
   | ruleDecl
   | goalDecl
   | prioritiesDecl
+  | heuristicDecl
   ;
+
+// The search's estimate: `heuristic zero`, or `heuristic assembly { held (Holds ?_ ?a) ... }`.
+heuristicDecl : HEURISTIC ID ('{' heuristicItem* '}')? ;
+heuristicItem
+  : HELD tuple            # heldItem
+  | ROBOTS INT            # robotsItem
+  | FETCH number          # fetchItem
+  | OP_TIME number        # opTimeItem
+  ;
+number : INT | DECIMAL ;
 
 importDecl     : IMPORT STRING ';'? ;
 prioritiesDecl : PRIORITIES signedInt ';'? ;
@@ -82,7 +93,7 @@ word : ID | keyword ;
 // plain symbols, so `(Robot add)` is a fact like any other.
 keyword
   : IMPORT | PRIORITIES | STATES | INIT | RULE | PRE | DELETE | ADD | ACTION | DELAY | PRIORITY
-  | UNCONDITIONAL | EVERY | KW_NULL | GOAL | NOT | PLAN
+  | UNCONDITIONAL | EVERY | KW_NULL | GOAL | NOT | PLAN | HEURISTIC | HELD | ROBOTS | FETCH | OP_TIME
   ;
 
 IMPORT        : 'import' ;
@@ -102,6 +113,11 @@ KW_NULL          : 'NULL' ;
 GOAL          : 'goal' ;
 NOT           : 'not' ;
 PLAN          : 'plan' ;
+HEURISTIC     : 'heuristic' ;
+HELD          : 'held' ;
+ROBOTS        : 'robots' ;
+FETCH         : 'fetch' ;
+OP_TIME       : 'op_time' ;
 
 VAR     : '?' [A-Za-z_] [A-Za-z0-9_]* ;
 // A call is a name glued to its '(' (`uniform(1, 3)`), so `(A B (1 + 2))` stays a tuple of three.

@@ -17,6 +17,7 @@ add_library(fas_runtime STATIC
   match/working_memory.cpp
   network/network_dump.cpp
   search/environment.cpp
+  search/estimator.cpp
   search/ida_star.cpp)
 target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

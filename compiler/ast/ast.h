@@ -117,6 +117,15 @@ struct Goal {
   std::vector<Condition> conditions;
 };
 
+struct HeuristicDecl {
+  std::string name;
+  Loc loc;
+  std::optional<Tuple> held;
+  std::optional<std::int64_t> robots;
+  std::optional<double> fetch, op_time;
+  Loc robots_loc, fetch_loc, op_time_loc;
+};
+
 struct Priorities {
   std::int64_t levels = 0;
   Loc loc;
@@ -130,6 +139,7 @@ struct FasFile {
   std::vector<Rule> rules;
   std::vector<Goal> goals;
   std::vector<Priorities> priorities;
+  std::vector<HeuristicDecl> heuristics;
   std::vector<Expr> exprs;
 
   [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }

@@ -122,6 +122,13 @@ void dump_fas(std::string& out, const FasFile& f) {
     if (r.priority) out += fmt::format("    priority {} {}\n", *r.priority, at(r.priority_loc));
     if (r.unconditional) out += fmt::format("    unconditional every {} {}\n", delay_text(f, r.period), at(r.period.loc));
   }
+  for (const HeuristicDecl& h : f.heuristics) {
+    out += fmt::format("  heuristic {} {}\n", h.name, at(h.loc));
+    if (h.held) out += fmt::format("    held {}\n", tuple_text(f, *h.held));
+    if (h.robots) out += fmt::format("    robots {}\n", *h.robots);
+    if (h.fetch) out += fmt::format("    fetch {}\n", format_decimal(*h.fetch));
+    if (h.op_time) out += fmt::format("    op_time {}\n", format_decimal(*h.op_time));
+  }
   for (const Goal& g : f.goals) {
     out += fmt::format("  goal {}\n", at(g.loc));
     for (const Condition& c : g.conditions) out += fmt::format("    {} {}\n", condition_text(f, c), at(c.loc));

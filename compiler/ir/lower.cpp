@@ -171,6 +171,21 @@ Program lower(const sema::Program& in) {
       st.slots.push_back(StateSlot{sl.is_const, sl.constant, static_cast<SlotType>(sl.type), sl.name});
     out.states.push_back(std::move(st));
   }
+  if (in.heuristic.assembly) {
+    const sema::HeuristicChoice& h = in.heuristic;
+    Heuristic& r = out.heuristic;
+    r.kind = Heuristic::Kind::Assembly;
+    r.held.arity = static_cast<std::uint16_t>(h.held.terms.size());
+    for (std::uint16_t i = 0; i < h.held.terms.size(); ++i) {
+      const sema::Term& t = h.held.terms[i];
+      if (t.kind == sema::Term::Kind::Const) r.held.consts.push_back(ConstTest{i, t.value});
+      else if (t.kind == sema::Term::Kind::Var && i != h.field) r.held.sames.push_back(SameTest{h.field, i});
+    }
+    r.field = h.field;
+    r.robots = h.robots;
+    r.fetch = h.fetch;
+    r.op_time = h.op_time;
+  }
   Lowering l(in, out);
   for (const sema::Rule& r : in.rules) out.rules.push_back(l.rule(r));
   if (in.goal) out.goal = l.goal(*in.goal);

@@ -39,6 +39,7 @@ struct Program {
   std::vector<std::vector<Value>> init;
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
+  Heuristic heuristic;
 };
 
 std::string dump(const Program& program);

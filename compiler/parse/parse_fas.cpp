@@ -32,6 +32,8 @@ class FasBuilder {
         for (auto* t : in->tuple()) out_.init.push_back(tuple(t));
       } else if (auto* r = item->ruleDecl()) {
         out_.rules.push_back(rule(r));
+      } else if (auto* h = item->heuristicDecl()) {
+        out_.heuristics.push_back(heuristic(h));
       } else if (auto* g = item->goalDecl()) {
         ast::Goal goal;
         goal.loc = loc(g->GOAL());
@@ -255,6 +257,31 @@ class FasBuilder {
       if (e->PLAN()) d.plan = expr(e->expr(1));
     }
     return d;
+  }
+
+  double number(G::NumberContext* n) {
+    return n->INT() ? static_cast<double>(parse_int(n->INT()->getText(), loc(n)))
+                    : parse_decimal(n->DECIMAL()->getText(), loc(n));
+  }
+
+  ast::HeuristicDecl heuristic(G::HeuristicDeclContext* c) {
+    ast::HeuristicDecl h;
+    h.name = c->ID() ? c->ID()->getText() : "";
+    h.loc = loc(c->ID());
+    for (auto* item : c->heuristicItem()) {
+      if (auto* held = dynamic_cast<G::HeldItemContext*>(item)) h.held = tuple(held->tuple());
+      else if (auto* r = dynamic_cast<G::RobotsItemContext*>(item)) {
+        h.robots = parse_int(r->INT()->getText(), loc(r->INT()));
+        h.robots_loc = loc(r->INT());
+      } else if (auto* f = dynamic_cast<G::FetchItemContext*>(item)) {
+        h.fetch = number(f->number());
+        h.fetch_loc = loc(f->number());
+      } else if (auto* o = dynamic_cast<G::OpTimeItemContext*>(item)) {
+        h.op_time = number(o->number());
+        h.op_time_loc = loc(o->number());
+      }
+    }
+    return h;
   }
 
   ast::Rule rule(G::RuleDeclContext* c) {

@@ -15,6 +15,7 @@ class Builder {
     rs_.priority_levels = p.priority_levels;
     rs_.states = p.states;
     rs_.graphs = p.graphs;
+    rs_.heuristic = p.heuristic;
     rs_.nodes.push_back(BetaNode{});  // the root, level 0
   }
 

@@ -143,6 +143,67 @@ void Checker::check_priorities(const ast::Program& program) {
   });
 }
 
+void Checker::check_heuristic(const ast::Program& program) {
+  const ast::HeuristicDecl* first = nullptr;
+  for_each_fas(program, [&](const ast::FasFile& f) {
+    for (const ast::HeuristicDecl& h : f.heuristics) {
+      if (first) {
+        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, h.loc, "a rule set has one heuristic");
+        d.notes.push_back({first->loc, "the heuristic is first chosen here"});
+        continue;
+      }
+      first = &h;
+      file_ = &f;
+      if (h.name == "zero") continue;
+      if (h.name != "assembly") {
+        diags_.report(DiagKind::InvalidHeuristic, h.loc,
+                      fmt::format("unknown heuristic '{}' (zero, or assembly: from the AND/OR graphs)", h.name));
+        continue;
+      }
+      HeuristicChoice c;
+      c.assembly = true;
+      if (out_.graphs.empty()) {
+        diags_.report(DiagKind::InvalidHeuristic, h.loc, "the assembly heuristic estimates from a graph; import one");
+        continue;
+      }
+      if (!h.held) {
+        diags_.report(DiagKind::InvalidHeuristic, h.loc,
+                      "the assembly heuristic needs `held (pattern)`: the facts saying an assembly is at a robot");
+        continue;
+      }
+      Body body;
+      Scope scope;
+      scope.body = &body;
+      auto p = check_pattern(*h.held, scope, false);
+      if (!p) continue;
+      int vars = 0;
+      for (std::size_t i = 0; i < p->terms.size(); ++i)
+        if (p->terms[i].kind == Term::Kind::Var && (vars == 0 || p->terms[i].var != p->terms[c.field].var)) {
+          ++vars;
+          c.field = static_cast<std::uint16_t>(i);
+        }
+      if (vars != 1) {
+        diags_.report(DiagKind::InvalidHeuristic, h.held->loc,
+                      "the held pattern names the assembly with one variable (use ?_ for the other fields)");
+        continue;
+      }
+      c.held = std::move(*p);
+      if (h.robots) {
+        if (*h.robots < 1) {
+          diags_.report(DiagKind::InvalidHeuristic, h.robots_loc, "robots: at least one works");
+          continue;
+        }
+        c.robots = *h.robots;
+      }
+      for (auto [v, l, name] : {std::tuple{h.fetch, h.fetch_loc, "fetch"}, std::tuple{h.op_time, h.op_time_loc, "op_time"}})
+        if (v && *v < 0) diags_.report(DiagKind::InvalidHeuristic, l, fmt::format("{} is a time, not negative", name));
+      c.fetch = h.fetch.value_or(0);
+      c.op_time = h.op_time;
+      out_.heuristic = std::move(c);
+    }
+  });
+}
+
 void Checker::check_graphs(const ast::Program& program) {
   std::map<std::string, Loc> names;
   for (const ast::Module& m : program.modules) {
@@ -176,6 +237,7 @@ std::optional<Program> Checker::run(const ast::Program& program) {
   add_graph_facts();
   index_.emplace(out_.shapes, out_.symbols);
   check_priorities(program);
+  check_heuristic(program);
 
   std::map<std::string, Loc> rule_names;
   for_each_fas(program, [&](const ast::FasFile& f) {

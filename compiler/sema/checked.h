@@ -128,6 +128,15 @@ struct Fact {
   std::vector<Value> fields;
 };
 
+struct HeuristicChoice {
+  bool assembly = false;  // else zero
+  Pattern held;           // `held (...)`: an assembly at a robot
+  std::uint16_t field = 0;
+  std::int64_t robots = 1;
+  double fetch = 0;
+  std::optional<double> op_time;
+};
+
 struct Program {
   SymbolTable symbols;
   std::vector<Shape> shapes;
@@ -137,6 +146,7 @@ struct Program {
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
   std::vector<Expr> exprs;
+  HeuristicChoice heuristic;
 
   [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }
 };

@@ -19,9 +19,9 @@ constexpr std::uint32_t tag(const char (&s)[5]) {
 }
 
 // The sections, in the order they are written and must be read.
-constexpr std::array<std::uint32_t, 9> kSections = {tag("SYMS"), tag("META"), tag("STAT"), tag("EXPR"),
-                                                    tag("ALPH"), tag("NODE"), tag("RULE"), tag("INIT"),
-                                                    tag("GRPH")};
+constexpr std::array<std::uint32_t, 10> kSections = {tag("SYMS"), tag("META"), tag("STAT"), tag("EXPR"),
+                                                     tag("ALPH"), tag("NODE"), tag("RULE"), tag("INIT"),
+                                                     tag("GRPH"), tag("HEUR")};
 
 void value(Writer& w, const Value& v) {
   w.u8(static_cast<std::uint8_t>(v.kind()));
@@ -247,6 +247,23 @@ std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
   });
   write_section(out, tag("GRPH"), g);
 
+  Writer hw;
+  hw.u8(static_cast<std::uint8_t>(rs.heuristic.kind));
+  hw.u16(rs.heuristic.held.arity);
+  list(hw, rs.heuristic.held.consts, [&](const ConstTest& t) {
+    hw.u16(t.field);
+    value(hw, t.value);
+  });
+  list(hw, rs.heuristic.held.sames, [&](const SameTest& t) {
+    hw.u16(t.a);
+    hw.u16(t.b);
+  });
+  hw.u16(rs.heuristic.field);
+  hw.i64(rs.heuristic.robots);
+  hw.f64(rs.heuristic.fetch);
+  opt(hw, rs.heuristic.op_time);
+  write_section(out, tag("HEUR"), hw);
+
   std::uint64_t sum = fnv1a(out.data());
   out.u64(sum);
   return std::move(out.data());
@@ -414,6 +431,24 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
         });
         return g;
       });
+    } else if (want == tag("HEUR")) {
+      Heuristic& h = rs.heuristic;
+      std::uint8_t kind = r.u8();
+      if (kind > 1) r.fail("a heuristic kind does not exist");
+      h.kind = static_cast<Heuristic::Kind>(kind);
+      h.held.arity = r.u16();
+      h.held.consts = list<ConstTest>(r, 11, [&] {
+        std::uint16_t field = r.u16();
+        return ConstTest{field, value(r, syms)};
+      });
+      h.held.sames = list<SameTest>(r, 4, [&] {
+        std::uint16_t x = r.u16();
+        return SameTest{x, r.u16()};
+      });
+      h.field = r.u16();
+      h.robots = r.i64();
+      h.fetch = r.f64();
+      h.op_time = opt(r);
     }
     if (!r.done()) r.fail("it has bytes after its end");
   }

@@ -28,6 +28,16 @@ class Validator {
     for (const auto& f : rs_.init)
       if (f.empty()) fail("an initial fact has no field");
     graphs();
+    const Heuristic& h = rs_.heuristic;
+    if (h.kind == Heuristic::Kind::Assembly) {
+      if (h.held.arity == 0 || h.field >= h.held.arity || h.robots < 1 || !(h.fetch >= 0) ||
+          (h.op_time && !(*h.op_time >= 0)))
+        fail("the heuristic's settings are out of range");
+      for (const ConstTest& t : h.held.consts)
+        if (t.field >= h.held.arity) fail("the heuristic's pattern reads a field past the fact's end");
+      for (const SameTest& t : h.held.sames)
+        if (t.a >= h.held.arity || t.b >= h.held.arity) fail("the heuristic's pattern reads a field past the fact's end");
+    }
   }
 
  private:

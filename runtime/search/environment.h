@@ -29,6 +29,19 @@ class Environment {
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
+  // The facts on the delayed list, in no particular order.
+  struct PendingFacts {
+    const std::map<std::pair<double, std::uint64_t>, std::vector<Value>>& m;
+    struct It {
+      std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::const_iterator i;
+      const std::vector<Value>& operator*() const { return i->second; }
+      It& operator++() { ++i; return *this; }
+      bool operator!=(const It& o) const { return i != o.i; }
+    };
+    [[nodiscard]] It begin() const { return {m.begin()}; }
+    [[nodiscard]] It end() const { return {m.end()}; }
+  };
+  [[nodiscard]] PendingFacts pending_facts() const { return {delayed_}; }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
   // A 64-bit hash of the environment: facts, delayed list and time (kept incrementally).

@@ -5,6 +5,7 @@
 
 #include "fas/search.h"
 #include "search/environment.h"
+#include "search/estimator.h"
 
 namespace fas {
 
@@ -44,7 +45,7 @@ class IdaStar {
  public:
   IdaStar(const RuleSet& rs, const SearchOptions& o)
       : rs_(rs), o_(o), env_(rs, o.naive ? search::MatchKind::Naive : search::MatchKind::Incremental),
-        tt_(o.trans ? o.tt_mb : 0), start_(std::chrono::steady_clock::now()) {}
+        estimator_(rs), tt_(o.trans ? o.tt_mb : 0), start_(std::chrono::steady_clock::now()) {}
 
   SearchResult run() {
     SearchResult r;
@@ -72,7 +73,7 @@ class IdaStar {
   }
 
  private:
-  double h() const { return 0; }  // the zero estimate; the graph heuristic comes with issue 4
+  double h() const { return estimator_.estimate(env_.facts(), env_.pending_facts()); }
 
   bool over_budget() {
     if (o_.max_nodes && stats_.expanded >= o_.max_nodes) stopped_by_ = "max-nodes";
@@ -132,6 +133,21 @@ class IdaStar {
       }
     std::vector<Activation> acts;
     env_.activations(acts);
+    if (o_.sort && !estimator_.zero() && acts.size() > 1) {
+      // Sort: the children by f, the least first (ties keep the agenda's order).
+      std::vector<std::pair<double, std::size_t>> f_of;
+      EvaluatedFiring e;
+      for (std::size_t i = 0; i < acts.size(); ++i) {
+        search::Environment::Mark m = env_.mark();
+        env_.fire(acts[i], e);
+        f_of.emplace_back(env_.time() + h(), i);
+        env_.undo(m);
+      }
+      std::stable_sort(f_of.begin(), f_of.end(), [](auto& a, auto& b) { return a.first < b.first; });
+      std::vector<Activation> sorted;
+      for (auto& [f_child, i] : f_of) sorted.push_back(acts[i]);
+      acts = std::move(sorted);
+    }
     double least = kInf;
     for (const Activation& a : acts) {
       ScheduleStep step;
@@ -186,6 +202,7 @@ class IdaStar {
   const RuleSet& rs_;
   SearchOptions o_;
   search::Environment env_;
+  search::Estimator estimator_;
   TranspositionTable tt_;
   std::chrono::steady_clock::time_point start_;
   SearchStats stats_;

@@ -157,6 +157,16 @@ struct State {
   std::vector<StateSlot> slots;
 };
 
+// The search's estimate of the time still needed (seed 000, section 4.3; docs/language.md).
+struct Heuristic {
+  enum class Kind : std::uint8_t { Zero, Assembly } kind = Kind::Zero;
+  AlphaNode held;              // the facts that say an assembly is at a robot...
+  std::uint16_t field = 0;     // ...and which field names it
+  std::int64_t robots = 1;     // how many operations can run at once
+  double fetch = 0;            // the least time to bring a part to a robot
+  std::optional<double> op_time;  // every op's time; else the graph's (the mean)
+};
+
 struct RuleSet {
   SymbolTable symbols;
   std::vector<State> states;
@@ -168,6 +178,7 @@ struct RuleSet {
   std::vector<std::vector<Value>> init;
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
+  Heuristic heuristic;
 
   [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }
   [[nodiscard]] const BetaNode& node(NodeId id) const { return nodes[id.index()]; }

@@ -1,0 +1,51 @@
+// The assembly heuristic (seed 000, section 4.3, made admissible for several robots): from the
+// AND/OR graphs and the assemblies at robots now (facts matching `held`, on the state list or
+// on the delayed list), the least time still needed to finish every graph's product. For each
+// graph, bottom-up over the nodes: an assembly at a robot costs nothing more; a part not at a
+// robot costs one fetch; any other node the cheapest op making it, its time plus
+//   work: the sum of its children's costs (all the work left, done one at a time), or
+//   path: the largest of its children's costs (the critical path, any number working at once).
+// h = max(the largest path, the total work / robots). Each is a lower bound on the time left:
+// every op of the remaining tree and every fetch must be done, by at most `robots` at a time,
+// and no op can start before its children exist. (The tree the bound takes may fetch parts that
+// are inside assemblies already made; that only lowers the bound.)
+#pragma once
+
+#include <vector>
+
+#include "fas/rule_set.h"
+#include "fas/working_memory.h"
+
+namespace fas::search {
+
+class Estimator {
+ public:
+  explicit Estimator(const RuleSet& rs);
+
+  [[nodiscard]] bool zero() const { return rs_.heuristic.kind == Heuristic::Kind::Zero; }
+  // `pending` are the delayed list's facts: what is on its way to a robot counts as there.
+  template <class Pending>
+  double estimate(const WorkingMemory& wm, const Pending& pending) const {
+    if (zero()) return 0;
+    clear();
+    for (std::size_t id = 0; id < wm.id_bound(); ++id)
+      if (wm.alive(FactId::from_index(id))) mark(wm.fields(FactId::from_index(id)));
+    for (const auto& fields : pending) mark(fields);
+    return combine();
+  }
+
+ private:
+  struct GraphInfo {
+    std::vector<std::size_t> order;  // bottom-up
+    std::vector<SymbolId> names;     // per node
+  };
+  void clear() const;
+  void mark(std::span<const Value> fields) const;
+  double combine() const;
+
+  const RuleSet& rs_;
+  std::vector<GraphInfo> graphs_;
+  mutable std::vector<std::vector<char>> present_;  // per graph, per node
+};
+
+}  // namespace fas::search

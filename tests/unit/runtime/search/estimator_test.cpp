@@ -1,0 +1,87 @@
+// The assembly heuristic never overestimates: on every reachable decision state of the
+// workstation (each arrival order of the flashlight), it is at most the optimal remaining time
+// that an exhaustive search (IDA* with the zero estimate) finds from that state.
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "compile_rule_set.h"
+#include "fas/search.h"
+#include "search/environment.h"
+#include "search/estimator.h"
+#include "test_support.h"
+
+using namespace fas;
+
+namespace {
+
+RuleSet workstation(const std::string& order) {
+  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/workstation/";
+  std::vector<std::string> inputs{dir + "workstation.fas", dir + "orders/" + order + ".fas"};
+  SourceManager sources;
+  Diagnostics diags;
+  FrontEnd fe = run_front_end(inputs, LoadOptions{}, sources, diags);
+  REQUIRE(fe.checked);
+  return compile_rule_set(*fe.checked);
+}
+
+using FactSet = std::vector<std::vector<Value>>;
+
+// Every state reachable where nothing is on its way (the decision points), as its facts.
+void decision_states(search::Environment& env, std::set<std::uint64_t>& seen, std::vector<FactSet>& out, int depth) {
+  if (depth > 40 || !seen.insert(env.hash()).second) return;
+  if (!env.pending()) {
+    FactSet facts;
+    for (FactId f : env.facts().by_tag()) facts.emplace_back(env.facts().fields(f).begin(), env.facts().fields(f).end());
+    out.push_back(std::move(facts));
+  }
+  if (env.goal_holds()) return;
+  std::vector<Activation> acts;
+  env.activations(acts);
+  for (const Activation& a : acts) {
+    auto m = env.mark();
+    EvaluatedFiring e;
+    env.fire(a, e);
+    decision_states(env, seen, out, depth + 1);
+    env.undo(m);
+  }
+  if (acts.empty()) {
+    auto m = env.mark();
+    if (env.advance()) decision_states(env, seen, out, depth + 1);
+    env.undo(m);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the assembly estimate is admissible on every decision state of the workstation") {
+  std::size_t states = 0, informative = 0;
+  for (const char* order : {"CSRH", "SHRC", "HRSC", "RCHS", "HSCR", "SCRH"}) {
+    RuleSet rs = workstation(order);
+    REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
+    search::Environment env(rs, search::MatchKind::Incremental);
+    std::set<std::uint64_t> seen;
+    std::vector<FactSet> found;
+    decision_states(env, seen, found, 0);
+    search::Estimator estimator(rs);
+    for (const FactSet& facts : found) {
+      // The same rules from this state, searched exhaustively with the zero estimate.
+      RuleSet from = rs;
+      from.init = facts;
+      from.heuristic = Heuristic{};
+      SearchOptions o;
+      o.tt_mb = 1;
+      SearchResult truth = plan_schedule(from, o);
+      WorkingMemory wm;
+      for (const auto& f : facts) wm.insert(f);
+      double h = estimator.estimate(wm, std::vector<std::vector<Value>>{});
+      CAPTURE(order);
+      if (!truth.found) continue;  // a dead end: any estimate is admissible
+      CHECK(h <= truth.makespan);
+      informative += h > 0 && h == truth.makespan;
+      ++states;
+    }
+  }
+  CHECK(states > 200);
+  CHECK(informative > 20);  // the estimate is often exact, not trivially low
+}
