@@ -121,87 +121,91 @@ void for_each_fas(const ast::Program& program, F&& f) {
   for (const ast::Module& m : program.modules)
     if (const auto* fas = std::get_if<ast::FasFile>(&m.content)) f(*fas);
 }
-}  // namespace
 
-void Checker::check_priorities(const ast::Program& program) {
-  const ast::Priorities* first = nullptr;
+// A declaration a rule set makes once (`priorities`, `heuristic`, `goal`): `check` gets the
+// first, each later one is a duplicate-declaration pointing back at it.
+template <class Decl, class Member, class Check>
+void once_per_rule_set(const ast::Program& program, Member member, Diagnostics& diags,
+                       std::string_view what, std::string_view first_note, Check&& check) {
+  const Decl* first = nullptr;
   for_each_fas(program, [&](const ast::FasFile& f) {
-    for (const ast::Priorities& p : f.priorities) {
+    for (const Decl& d : f.*member) {
       if (first) {
-        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, p.loc,
-                                      "the number of priority levels is declared twice");
-        d.notes.push_back({first->loc, "it is first declared here"});
+        Diagnostic& diag = diags.report(DiagKind::DuplicateDeclaration, d.loc, std::string(what));
+        diag.notes.push_back({first->loc, std::string(first_note)});
         continue;
       }
-      first = &p;
-      if (p.levels < 1)
-        diags_.report(DiagKind::PriorityOutOfRange, p.loc,
-                      fmt::format("a rule set has 1 or more priority levels, not {}", p.levels));
-      else
-        out_.priority_levels = p.levels;
+      first = &d;
+      check(f, d);
     }
   });
 }
+}  // namespace
+
+void Checker::check_priorities(const ast::Program& program) {
+  once_per_rule_set<ast::Priorities>(
+      program, &ast::FasFile::priorities, diags_, "the number of priority levels is declared twice",
+      "it is first declared here", [&](const ast::FasFile&, const ast::Priorities& p) {
+        if (p.levels < 1)
+          diags_.report(DiagKind::PriorityOutOfRange, p.loc,
+                        fmt::format("a rule set has 1 or more priority levels, not {}", p.levels));
+        else
+          out_.priority_levels = p.levels;
+      });
+}
 
 void Checker::check_heuristic(const ast::Program& program) {
-  const ast::HeuristicDecl* first = nullptr;
-  for_each_fas(program, [&](const ast::FasFile& f) {
-    for (const ast::HeuristicDecl& h : f.heuristics) {
-      if (first) {
-        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, h.loc, "a rule set has one heuristic");
-        d.notes.push_back({first->loc, "the heuristic is first chosen here"});
-        continue;
-      }
-      first = &h;
-      file_ = &f;
-      if (h.name == "zero") continue;
-      if (h.name != "assembly") {
-        diags_.report(DiagKind::InvalidHeuristic, h.loc,
-                      fmt::format("unknown heuristic '{}' (zero, or assembly: from the AND/OR graphs)", h.name));
-        continue;
-      }
-      HeuristicChoice c;
-      c.assembly = true;
-      if (out_.graphs.empty()) {
-        diags_.report(DiagKind::InvalidHeuristic, h.loc, "the assembly heuristic estimates from a graph; import one");
-        continue;
-      }
-      if (!h.held) {
-        diags_.report(DiagKind::InvalidHeuristic, h.loc,
-                      "the assembly heuristic needs `held (pattern)`: the facts saying an assembly is at a robot");
-        continue;
-      }
-      Body body;
-      Scope scope;
-      scope.body = &body;
-      auto p = check_pattern(*h.held, scope, false);
-      if (!p) continue;
-      int vars = 0;
-      for (std::size_t i = 0; i < p->terms.size(); ++i)
-        if (p->terms[i].kind == Term::Kind::Var && (vars == 0 || p->terms[i].var != p->terms[c.field].var)) {
-          ++vars;
-          c.field = static_cast<std::uint16_t>(i);
+  once_per_rule_set<ast::HeuristicDecl>(
+      program, &ast::FasFile::heuristics, diags_, "a rule set has one heuristic", "the heuristic is first chosen here",
+      [&](const ast::FasFile& f, const ast::HeuristicDecl& h) {
+        file_ = &f;
+        if (h.name == "zero") return;
+        if (h.name != "assembly") {
+          diags_.report(DiagKind::InvalidHeuristic, h.loc,
+                        fmt::format("unknown heuristic '{}' (zero, or assembly: from the AND/OR graphs)", h.name));
+          return;
         }
-      if (vars != 1) {
-        diags_.report(DiagKind::InvalidHeuristic, h.held->loc,
-                      "the held pattern names the assembly with one variable (use ?_ for the other fields)");
-        continue;
-      }
-      c.held = std::move(*p);
-      if (h.robots) {
-        if (*h.robots < 1) {
-          diags_.report(DiagKind::InvalidHeuristic, h.robots_loc, "robots: at least one works");
-          continue;
+        HeuristicChoice c;
+        c.assembly = true;
+        if (out_.graphs.empty()) {
+          diags_.report(DiagKind::InvalidHeuristic, h.loc, "the assembly heuristic estimates from a graph; import one");
+          return;
         }
-        c.robots = *h.robots;
-      }
-      for (auto [v, l, name] : {std::tuple{h.fetch, h.fetch_loc, "fetch"}, std::tuple{h.op_time, h.op_time_loc, "op_time"}})
-        if (v && *v < 0) diags_.report(DiagKind::InvalidHeuristic, l, fmt::format("{} is a time, not negative", name));
-      c.fetch = h.fetch.value_or(0);
-      c.op_time = h.op_time;
-      out_.heuristic = std::move(c);
-    }
-  });
+        if (!h.held) {
+          diags_.report(DiagKind::InvalidHeuristic, h.loc,
+                        "the assembly heuristic needs `held (pattern)`: the facts saying an assembly is at a robot");
+          return;
+        }
+        Body body;
+        Scope scope;
+        scope.body = &body;
+        auto p = check_pattern(*h.held, scope, false);
+        if (!p) return;
+        int vars = 0;
+        for (std::size_t i = 0; i < p->terms.size(); ++i)
+          if (p->terms[i].kind == Term::Kind::Var && (vars == 0 || p->terms[i].var != p->terms[c.field].var)) {
+            ++vars;
+            c.field = static_cast<std::uint16_t>(i);
+          }
+        if (vars != 1) {
+          diags_.report(DiagKind::InvalidHeuristic, h.held->loc,
+                        "the held pattern names the assembly with one variable (use ?_ for the other fields)");
+          return;
+        }
+        c.held = std::move(*p);
+        if (h.robots) {
+          if (*h.robots < 1) {
+            diags_.report(DiagKind::InvalidHeuristic, h.robots_loc, "robots: at least one works");
+            return;
+          }
+          c.robots = *h.robots;
+        }
+        for (auto [v, l, name] : {std::tuple{h.fetch, h.fetch_loc, "fetch"}, std::tuple{h.op_time, h.op_time_loc, "op_time"}})
+          if (v && *v < 0) diags_.report(DiagKind::InvalidHeuristic, l, fmt::format("{} is a time, not negative", name));
+        c.fetch = h.fetch.value_or(0);
+        c.op_time = h.op_time;
+        out_.heuristic = std::move(c);
+      });
 }
 
 void Checker::check_graphs(const ast::Program& program) {
@@ -252,19 +256,10 @@ std::optional<Program> Checker::run(const ast::Program& program) {
       check_rule(f, r);
     }
   });
-  const ast::Goal* first_goal = nullptr;
-  for_each_fas(program, [&](const ast::FasFile& f) {
-    for (const ast::Goal& g : f.goals) {
-      if (first_goal) {
-        Diagnostic& d = diags_.report(DiagKind::DuplicateDeclaration, g.loc,
-                                      "a rule set has one goal (write its conditions in one block)");
-        d.notes.push_back({first_goal->loc, "the goal is first given here"});
-        continue;
-      }
-      first_goal = &g;
-      check_goal(f, g);
-    }
-  });
+  once_per_rule_set<ast::Goal>(program, &ast::FasFile::goals, diags_,
+                               "a rule set has one goal (write its conditions in one block)",
+                               "the goal is first given here",
+                               [&](const ast::FasFile& f, const ast::Goal& g) { check_goal(f, g); });
   // With errors, a state may look unused only because the code using it did not check.
   if (diags_.error_count() == errors) warn_unused(*index_);
   if (diags_.error_count() > errors) return std::nullopt;
