@@ -71,15 +71,22 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
   }
 }
 
+void Environment::periodic_activations(std::vector<Activation>& out) const {
+  out.clear();
+  if (naive_) {
+    out = naive_->activations(wm_, true);
+    return;
+  }
+  for (std::size_t r = 0; r < rs_.rules.size(); ++r)
+    if (rs_.rules[r].unconditional)
+      for (Agenda::Handle h : agenda_.periodic(RuleId::from_index(r))) out.push_back(agenda_.get(h));
+}
+
 bool Environment::advance() {
   double next = delayed_.empty() ? INFINITY : delayed_.begin()->first.first;
   // An unconditional rule's tick is a next instant only while it has a match to fire.
-  std::vector<Activation> periodic;
-  if (naive_) periodic = naive_->activations(wm_, true);
-  else
-    for (std::size_t r = 0; r < rs_.rules.size(); ++r)
-      for (Agenda::Handle h : agenda_.periodic(RuleId::from_index(r))) periodic.push_back(agenda_.get(h));
-  for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
+  periodic_activations(periodic_);
+  for (const Activation& a : periodic_) next = std::min(next, ticks_[a.rule.index()]);
   if (!std::isfinite(next)) return false;
   trail_.push_back(TimeWas{now_});
   now_ = next;
@@ -91,7 +98,10 @@ bool Environment::advance() {
     delayed_.erase(it);
     insert(fields, 0, true);
   }
-  // Unconditional rules due now fire, each match that held at the tick, in agenda order.
+  // Then the unconditional rules due now fire, each match that holds now (the facts due at this
+  // instant included, as in a chain run), in agenda order.
+  periodic_activations(periodic_);
+  EvaluatedFiring e;
   for (std::size_t r = 0; r < rs_.rules.size(); ++r) {
     if (!rs_.rules[r].unconditional || ticks_[r] > now_) continue;
     const Rule& rule = rs_.rules[r];
@@ -99,8 +109,7 @@ bool Environment::advance() {
     trail_.push_back(TickWas{r, ticks_[r]});
     while (ticks_[r] < now_) ticks_[r] += period;
     if (ticks_[r] == now_) {
-      EvaluatedFiring e;
-      for (const Activation& a : periodic)
+      for (const Activation& a : periodic_)
         if (a.rule.index() == r) {
           bool alive = true;
           for (FactId f : a.facts) alive = alive && (!f.valid() || wm_.alive(f));

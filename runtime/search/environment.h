@@ -65,6 +65,7 @@ class Environment {
   struct TickWas { std::size_t rule; double time; };
   using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
 
+  void periodic_activations(std::vector<Activation>& out) const;
   void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
   void erase(FactId f, bool record);
   static std::uint64_t fields_hash(std::span<const Value> fields);
@@ -81,6 +82,7 @@ class Environment {
   std::uint64_t seq_ = 0;
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
+  std::vector<Activation> periodic_;  // scratch for advance(), reused
 };
 
 }  // namespace fas::search

@@ -41,7 +41,8 @@ void Estimator::mark(std::span<const Value> fields) const {
 double Estimator::combine() const {
   const Heuristic& h = rs_.heuristic;
   double path = 0, work = 0;
-  std::vector<double> w, p;
+  std::vector<double>& w = work_;
+  std::vector<double>& p = path_;
   for (std::size_t gi = 0; gi < rs_.graphs.size(); ++gi) {
     const andor::Graph& g = rs_.graphs[gi];
     w.assign(g.nodes.size(), 0);

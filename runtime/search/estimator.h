@@ -46,6 +46,7 @@ class Estimator {
   const RuleSet& rs_;
   std::vector<GraphInfo> graphs_;
   mutable std::vector<std::vector<char>> present_;  // per graph, per node
+  mutable std::vector<double> work_, path_;         // scratch for combine(), reused
 };
 
 }  // namespace fas::search

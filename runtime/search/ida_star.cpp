@@ -1,6 +1,7 @@
 // IDA* (Korf 1985) with the enhancements of Reinefeld and Marsland (1994) the seed uses.
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 #include "fas/search.h"
@@ -89,9 +90,33 @@ class IdaStar {
     return false;
   }
 
-  // One child: the environment after `apply`, searched, then undone.
+  // What one depth of the search needs, kept from node to node so that expanding a node
+  // allocates nothing once the buffers have grown: the children, their order, and the firing
+  // that made the child now being searched (its actions go into the schedule if it succeeds).
+  struct Frame {
+    std::vector<Activation> acts;
+    std::vector<std::pair<double, std::size_t>> order;
+    EvaluatedFiring fired;
+    RuleId rule;  // invalid while the child is a time update
+    double time = 0;
+  };
+
+  Frame& frame() {
+    if (depth_ >= frames_.size()) frames_.emplace_back();
+    return frames_[depth_];
+  }
+
+  // The schedule of the path to the current node: the firings of the frames above it.
+  void record_path() {
+    best_.clear();
+    for (std::size_t d = 0; d < depth_; ++d)
+      if (frames_[d].rule.valid())
+        best_.push_back(ScheduleStep{frames_[d].time, frames_[d].rule, frames_[d].fired.actions, frames_[d].fired.delay});
+  }
+
+  // One child: the environment after `apply`, searched one depth down, then undone.
   template <class Apply>
-  double child(double bound, Apply&& apply, ScheduleStep* step) {
+  double child(double bound, Apply&& apply) {
     search::Environment::Mark m = env_.mark();
     if (!apply()) return kInf;
     ++stats_.generated;
@@ -100,11 +125,11 @@ class IdaStar {
     if (o_.cycle && on_path(key)) {
       ++stats_.cycle_prunes;
     } else {
-      if (step) path_.push_back(*step);
       path_states_.push_back(key);
+      ++depth_;
       t = dfs(bound);
+      --depth_;
       path_states_.pop_back();
-      if (step) path_.pop_back();
     }
     env_.undo(m);
     return t;
@@ -118,7 +143,7 @@ class IdaStar {
     if (env_.goal_holds()) {
       found_ = true;
       best_time_ = g;
-      best_ = path_;
+      record_path();
       return f;
     }
     if (over_budget()) {
@@ -131,40 +156,35 @@ class IdaStar {
         ++stats_.tt_hits;
         return *next;
       }
-    std::vector<Activation> acts;
-    env_.activations(acts);
-    if (o_.sort && !estimator_.zero() && acts.size() > 1) {
+    Frame& fr = frame();  // a deque: deeper frames never move this one
+    fr.time = g;
+    env_.activations(fr.acts);
+    fr.order.clear();
+    for (std::size_t i = 0; i < fr.acts.size(); ++i) fr.order.emplace_back(0.0, i);
+    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1) {
       // Sort: the children by f, the least first (ties keep the agenda's order).
-      std::vector<std::pair<double, std::size_t>> f_of;
-      EvaluatedFiring e;
-      for (std::size_t i = 0; i < acts.size(); ++i) {
+      for (auto& [f_child, i] : fr.order) {
         search::Environment::Mark m = env_.mark();
-        env_.fire(acts[i], e);
-        f_of.emplace_back(env_.time() + h(), i);
+        env_.fire(fr.acts[i], fr.fired);
+        f_child = env_.time() + h();
         env_.undo(m);
       }
-      std::stable_sort(f_of.begin(), f_of.end(), [](auto& a, auto& b) { return a.first < b.first; });
-      std::vector<Activation> sorted;
-      for (auto& [f_child, i] : f_of) sorted.push_back(acts[i]);
-      acts = std::move(sorted);
+      std::stable_sort(fr.order.begin(), fr.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
     }
     double least = kInf;
-    for (const Activation& a : acts) {
-      ScheduleStep step;
-      step.time = g;
-      step.rule = a.rule;
-      EvaluatedFiring e;
+    for (const auto& [f_child, i] : fr.order) {
+      const Activation& a = fr.acts[i];
+      fr.rule = a.rule;
       double t = child(bound, [&] {
-        env_.fire(a, e);
-        step.actions = e.actions;
-        step.duration = e.delay;
+        env_.fire(a, fr.fired);
         return true;
-      }, &step);
+      });
       if (found_ || stop_) return t;
       least = std::min(least, t);
     }
-    if (acts.empty() || o_.wait) {
-      double t = child(bound, [&] { return env_.advance(); }, nullptr);
+    if (fr.acts.empty() || o_.wait) {
+      fr.rule = RuleId();
+      double t = child(bound, [&] { return env_.advance(); });
       if (found_ || stop_) return t;
       least = std::min(least, t);
     }
@@ -206,7 +226,9 @@ class IdaStar {
   TranspositionTable tt_;
   std::chrono::steady_clock::time_point start_;
   SearchStats stats_;
-  std::vector<ScheduleStep> path_, best_;
+  std::deque<Frame> frames_;
+  std::size_t depth_ = 0;
+  std::vector<ScheduleStep> best_;
   std::vector<std::uint64_t> path_states_;
   double best_time_ = 0;
   bool found_ = false, stop_ = false;

@@ -47,6 +47,17 @@ std::vector<std::string> kinds_of(const std::string& fas_text) {
   return c.kinds();
 }
 
+RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& options) {
+  std::vector<std::string> paths;
+  for (const std::string& f : files) paths.push_back((fs::path(FASC_SOURCE_DIR) / f).string());
+  SourceManager sources;
+  Diagnostics diags;
+  FrontEnd fe = run_front_end(paths, options, sources, diags);
+  INFO(render_all(diags, sources));
+  REQUIRE(fe.checked);
+  return compile_rule_set(*fe.checked);
+}
+
 std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors) {
   SourceManager sources;
   Diagnostics diags;

@@ -50,6 +50,9 @@ class Compilation {
 // One .fas file's text compiled alone.
 std::vector<std::string> kinds_of(const std::string& fas_text);
 
+// Files of the repository (paths below its root) compiled to a rule set; REQUIREs success.
+RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& options = {});
+
 // One .fas text compiled in memory to a rule set; on errors, nothing and the rendered messages.
 std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors = nullptr);
 

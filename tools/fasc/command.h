@@ -24,7 +24,6 @@ inline constexpr int kExitNoSchedule = 5;
 
 struct GlobalOptions {
   std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones
-  std::string argv0;
   [[nodiscard]] LoadOptions load_options() const;
 };
 

@@ -39,7 +39,6 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
   GlobalOptions global;
-  global.argv0 = argc > 0 ? argv[0] : "fasc";
   app.add_option("--stdlib", global.stdlib_dirs,
                  "a folder of stdlib modules, searched before the built-in one (repeatable)")
       ->type_name("DIR");

@@ -6,10 +6,9 @@ using fas::test::Compilation;
 using fas::test::Files;
 
 TEST_CASE("the flashlight graph of seed 001 checks: 4 parts, 7 subassemblies, 15 operations") {
-  Compilation c(Files{{"flashlight.aog", "x"}}, {(std::string(FASC_SOURCE_DIR) + "/examples/flashlight/flashlight.aog")});
-  REQUIRE(c.kinds().empty());
-  REQUIRE(c.result.checked);
-  const auto& g = c.result.checked->graphs.at(0);
+  fas::RuleSet rs = fas::test::compile_files({"examples/flashlight/flashlight.aog"});
+  REQUIRE(rs.graphs.size() == 1);
+  const auto& g = rs.graphs[0];
   CHECK(g.name == "Flashlight");
   CHECK(g.part_count == 4);
   CHECK(g.nodes.size() == 4 + 7 + 1);

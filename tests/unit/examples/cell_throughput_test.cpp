@@ -11,11 +11,8 @@
 using namespace fas;
 
 TEST_CASE("the robot cell ships every kit and leaves every robot idle") {
-  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/cell-throughput/";
-  test::Compilation c(test::Files{{"unused.fas", ""}}, {dir + "cell.fas", dir + "data/cell_2_3.fas"});
-  INFO(c.rendered());
-  REQUIRE(c.result.checked);
-  auto rs = std::make_shared<const RuleSet>(compile_rule_set(*c.result.checked));
+  auto rs = std::make_shared<const RuleSet>(
+      test::compile_files({"examples/cell-throughput/cell.fas", "examples/cell-throughput/data/cell_2_3.fas"}));
   Session s(rs);
   std::set<std::int64_t> bases;
   for (FactId f : s.facts().by_tag()) {

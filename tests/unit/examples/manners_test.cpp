@@ -19,11 +19,8 @@ struct Guest {
 };
 
 void check_seating(const std::string& data) {
-  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/manners/";
-  test::Compilation c(test::Files{{"unused.fas", ""}}, {dir + "manners.fas", dir + "data/" + data});
-  INFO(c.rendered());
-  REQUIRE(c.result.checked);
-  auto rs = std::make_shared<const RuleSet>(compile_rule_set(*c.result.checked));
+  auto rs = std::make_shared<const RuleSet>(
+      test::compile_files({"examples/manners/manners.fas", "examples/manners/data/" + data}));
   Session s(rs);
   std::map<std::string, Guest> guests;
   std::int64_t seats = 0;

@@ -11,11 +11,8 @@
 using namespace fas;
 
 TEST_CASE("Waltz labels the benchmark's drawing") {
-  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/waltz/";
-  test::Compilation c(test::Files{{"unused.fas", ""}}, {dir + "waltz.fas", dir + "data/waltz_1.fas"});
-  INFO(c.rendered());
-  REQUIRE(c.result.checked);
-  auto rs = std::make_shared<const RuleSet>(compile_rule_set(*c.result.checked));
+  auto rs = std::make_shared<const RuleSet>(
+      test::compile_files({"examples/waltz/waltz.fas", "examples/waltz/data/waltz_1.fas"}));
   Session s(rs);
   while (s.step()) {
   }

@@ -29,15 +29,10 @@ constexpr Row kTable2[] = {
 };
 
 double makespan(const std::string& order, const std::vector<std::string>& only) {
-  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/workstation/";
-  std::vector<std::string> inputs{dir + "workstation.fas", dir + "orders/" + order + ".fas"};
   LoadOptions options;
   options.only_ops = only;
-  SourceManager sources;
-  Diagnostics diags;
-  FrontEnd fe = run_front_end(inputs, options, sources, diags);
-  REQUIRE(fe.checked);
-  RuleSet rs = compile_rule_set(*fe.checked);
+  RuleSet rs = test::compile_files(
+      {"examples/workstation/workstation.fas", "examples/workstation/orders/" + order + ".fas"}, options);
   SearchOptions o;
   o.tt_mb = 4;
   SearchResult r = plan_schedule(rs, o);

@@ -72,8 +72,9 @@ TEST_CASE("a not pattern binds nothing outside itself") {
 }
 
 TEST_CASE("the order of preconditions does not matter for binding") {
-  CHECK(kinds_of(cell("rule r { pre ?s > 0 not (Fault ?r) (Robot ?r Site ?s Base ?p) add (Fault ?r) }")).empty()
-        == false);  // (Robot ?r Ready) and Busy are unused: warnings only
+  // Bound by the pattern written after them: only a warning, for the state nothing uses.
+  CHECK(kinds_of(cell("rule r { pre ?s > 0 not (Fault ?r) (Robot ?r Site ?s Base ?p) add (Fault ?r) }")) ==
+        K{"unused-state"});
   Compilation c(Files{{"m.fas", cell("rule r { pre ?s > 0 not (Fault ?r) (Robot ?r Site ?s Base ?p) add (Robot ?r Ready) (Robot ?r Busy) }")}});
   CHECK(c.kinds().empty());
 }

@@ -107,8 +107,9 @@ std::string random_graph(std::mt19937& rng, int parts, int max_ops) {
 }  // namespace
 
 TEST_CASE("seed 001's flashlight: 8 trees, best cost 11 twice, the rest 13 13 13 13 14 14, 10 sequences") {
-  test::Compilation c(test::Files{{"unused.fas", ""}}, {std::string(FASC_SOURCE_DIR) + "/examples/flashlight/flashlight.aog"});
-  const Graph& g = graph_of(c);
+  RuleSet rs = test::compile_files({"examples/flashlight/flashlight.aog"});
+  REQUIRE(rs.graphs.size() == 1);
+  const Graph& g = rs.graphs[0];
   CHECK(count_solution_trees(g, g.root) == 8);
   auto trees = list_solution_trees(g, g.root, 100);
   std::multiset<std::int64_t> costs;

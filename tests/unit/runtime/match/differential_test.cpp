@@ -196,6 +196,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
       wm.erase(f);
     }
     CHECK(agenda.empty());
+    CHECK(rete.token_count() == 1);
     CHECK(rete.goal_matches() == naive.goal_matches(wm));
   }
   CHECK(checked == 40000);

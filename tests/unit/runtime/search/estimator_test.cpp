@@ -16,13 +16,7 @@ using namespace fas;
 namespace {
 
 RuleSet workstation(const std::string& order) {
-  std::string dir = std::string(FASC_SOURCE_DIR) + "/examples/workstation/";
-  std::vector<std::string> inputs{dir + "workstation.fas", dir + "orders/" + order + ".fas"};
-  SourceManager sources;
-  Diagnostics diags;
-  FrontEnd fe = run_front_end(inputs, LoadOptions{}, sources, diags);
-  REQUIRE(fe.checked);
-  return compile_rule_set(*fe.checked);
+  return test::compile_files({"examples/workstation/workstation.fas", "examples/workstation/orders/" + order + ".fas"});
 }
 
 using FactSet = std::vector<std::vector<Value>>;

@@ -199,3 +199,14 @@ TEST_CASE("a budget that ends the search gives the agenda's schedule, not proven
   CHECK(r.stopped_by == "max-nodes");
   CHECK(r.found);
 }
+
+TEST_CASE("an unconditional tick fires on the facts that arrive at its instant, as a chain run does") {
+  auto rs = test::compile_text(R"(states { (A) (B) (C) } init { (A) }
+    rule start { pre (A) delete (A) add (B) delay 5 }
+    rule tick { pre (B) delete (B) add (C) unconditional every 5 }
+    goal (C))");
+  REQUIRE(rs);
+  SearchResult r = plan_schedule(*rs, SearchOptions{});
+  REQUIRE(r.found);
+  CHECK(r.makespan == 5);  // B arrives at 5 and the tick at 5 sees it
+}
