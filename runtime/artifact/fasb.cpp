@@ -102,6 +102,32 @@ std::vector<T> list(Reader& r, std::size_t min_size, F&& each) {
 void templ(Writer& w, const Template& t) { list(w, t.fields, [&](ExprId e) { id(w, e); }); }
 Template templ(Reader& r) { return Template{list<ExprId>(r, 4, [&] { return id<ExprId>(r); })}; }
 
+// An alpha node's tests: its arity, constant tests and same-field tests (the network's alpha
+// memories and the heuristic's `held` pattern both are one).
+void alpha_tests(Writer& w, const AlphaNode& a) {
+  w.u16(a.arity);
+  list(w, a.consts, [&](const ConstTest& t) {
+    w.u16(t.field);
+    value(w, t.value);
+  });
+  list(w, a.sames, [&](const SameTest& t) {
+    w.u16(t.a);
+    w.u16(t.b);
+  });
+}
+
+void alpha_tests(Reader& r, std::size_t symbols, AlphaNode& a) {
+  a.arity = r.u16();
+  a.consts = list<ConstTest>(r, 11, [&] {
+    std::uint16_t field = r.u16();
+    return ConstTest{field, value(r, symbols)};
+  });
+  a.sames = list<SameTest>(r, 4, [&] {
+    std::uint16_t x = r.u16();
+    return SameTest{x, r.u16()};
+  });
+}
+
 void write_section(Writer& out, std::uint32_t t, Writer& body) {
   out.u32(t);
   out.u64(body.data().size());
@@ -162,15 +188,7 @@ std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
 
   Writer a;
   list(a, rs.alphas, [&](const AlphaNode& x) {
-    a.u16(x.arity);
-    list(a, x.consts, [&](const ConstTest& t) {
-      a.u16(t.field);
-      value(a, t.value);
-    });
-    list(a, x.sames, [&](const SameTest& t) {
-      a.u16(t.a);
-      a.u16(t.b);
-    });
+    alpha_tests(a, x);
     list(a, x.successors, [&](NodeId n) { id(a, n); });
   });
   write_section(out, tag("ALPH"), a);
@@ -249,15 +267,7 @@ std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
 
   Writer hw;
   hw.u8(static_cast<std::uint8_t>(rs.heuristic.kind));
-  hw.u16(rs.heuristic.held.arity);
-  list(hw, rs.heuristic.held.consts, [&](const ConstTest& t) {
-    hw.u16(t.field);
-    value(hw, t.value);
-  });
-  list(hw, rs.heuristic.held.sames, [&](const SameTest& t) {
-    hw.u16(t.a);
-    hw.u16(t.b);
-  });
+  alpha_tests(hw, rs.heuristic.held);
   hw.u16(rs.heuristic.field);
   hw.i64(rs.heuristic.robots);
   hw.f64(rs.heuristic.fetch);
@@ -335,15 +345,7 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
     } else if (want == tag("ALPH")) {
       rs.alphas = list<AlphaNode>(r, 14, [&] {
         AlphaNode a;
-        a.arity = r.u16();
-        a.consts = list<ConstTest>(r, 11, [&] {
-          std::uint16_t field = r.u16();
-          return ConstTest{field, value(r, syms)};
-        });
-        a.sames = list<SameTest>(r, 4, [&] {
-          std::uint16_t x = r.u16();
-          return SameTest{x, r.u16()};
-        });
+        alpha_tests(r, syms, a);
         a.successors = list<NodeId>(r, 4, [&] { return id<NodeId>(r); });
         return a;
       });
@@ -436,15 +438,7 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
       std::uint8_t kind = r.u8();
       if (kind > 1) r.fail("a heuristic kind does not exist");
       h.kind = static_cast<Heuristic::Kind>(kind);
-      h.held.arity = r.u16();
-      h.held.consts = list<ConstTest>(r, 11, [&] {
-        std::uint16_t field = r.u16();
-        return ConstTest{field, value(r, syms)};
-      });
-      h.held.sames = list<SameTest>(r, 4, [&] {
-        std::uint16_t x = r.u16();
-        return SameTest{x, r.u16()};
-      });
+      alpha_tests(r, syms, h.held);
       h.field = r.u16();
       h.robots = r.i64();
       h.fetch = r.f64();
