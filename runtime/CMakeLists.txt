@@ -16,6 +16,7 @@ add_library(fas_runtime STATIC
   match/rete_matcher.cpp
   match/working_memory.cpp
   network/network_dump.cpp
+  search/commute.cpp
   search/environment.cpp
   search/estimator.cpp
   search/ida_star.cpp)

@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build --target fasc >/dev/null
-./build/fasc run examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas --mode plan
+./build/fasc run examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas

@@ -1,10 +1,12 @@
 // IDA* (Korf 1985) with the enhancements of Reinefeld and Marsland (1994) the seed uses.
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <limits>
 
 #include "fas/search.h"
+#include "search/commute.h"
 #include "search/environment.h"
 #include "search/estimator.h"
 
@@ -13,6 +15,7 @@ namespace fas {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
 
 // A direct-mapped table: each entry remembers that a state was searched to a slack (bound - g)
 // without reaching the goal, and the least f beyond the bound met below it. Replacement: always
@@ -54,6 +57,7 @@ class IdaStar {
     double bound = h();
     while (!stop_) {
       ++stats_.iterations;
+      bound_ = bound;
       double t = dfs(bound);
       if (found_) break;
       if (!std::isfinite(t)) break;  // nothing beyond the bound: no schedule at all
@@ -68,6 +72,7 @@ class IdaStar {
       greedy(r);
     }
     r.stopped_by = stopped_by_;
+    if (o_.on_progress_end) o_.on_progress_end();
     stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     r.stats = stats_;
     return r;
@@ -78,9 +83,14 @@ class IdaStar {
 
   bool over_budget() {
     if (o_.max_nodes && stats_.expanded >= o_.max_nodes) stopped_by_ = "max-nodes";
-    else if (o_.time_limit > 0 && (stats_.expanded & 1023) == 0 &&
-             std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > o_.time_limit)
-      stopped_by_ = "time-limit";
+    if ((stats_.expanded & 4095) == 0 && (o_.time_limit > 0 || o_.on_progress)) {
+      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      if (o_.time_limit > 0 && s > o_.time_limit) stopped_by_ = "time-limit";
+      if (o_.on_progress && s >= next_progress_) {
+        o_.on_progress(SearchProgress{stats_.iterations, bound_, stats_.expanded, s});
+        next_progress_ = s + 1;
+      }
+    }
     return !stopped_by_.empty();
   }
 
@@ -91,19 +101,33 @@ class IdaStar {
   }
 
   // What one depth of the search needs, kept from node to node so that expanding a node
-  // allocates nothing once the buffers have grown: the children, their order, and the firing
-  // that made the child now being searched (its actions go into the schedule if it succeeds).
+  // allocates nothing once the buffers have grown: the children, their order, the firing that
+  // made the child now being searched (its actions go into the schedule if it succeeds), and
+  // the commuting reduction's sleep set (set by the parent) and searched siblings.
   struct Frame {
     std::vector<Activation> acts;
-    std::vector<std::pair<double, std::size_t>> order;
+    std::vector<std::pair<double, std::size_t>> order;  // f of the child (NaN: not computed), index
+    std::vector<char> skip;
+    std::vector<search::Footprint> sleep, done;
+    search::Footprint fp;
     EvaluatedFiring fired;
     RuleId rule;  // invalid while the child is a time update
     double time = 0;
+    double entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
   };
 
-  Frame& frame() {
-    if (depth_ >= frames_.size()) frames_.emplace_back();
-    return frames_[depth_];
+  Frame& frame_at(std::size_t d) {
+    while (d >= frames_.size()) frames_.emplace_back();
+    return frames_[d];
+  }
+  Frame& frame() { return frame_at(depth_); }
+
+  double child_f(const Activation& a, EvaluatedFiring& scratch) {
+    search::Environment::Mark m = env_.mark();
+    env_.fire(a, scratch);
+    double f = env_.time() + h();
+    env_.undo(m);
+    return f;
   }
 
   // The schedule of the path to the current node: the firings of the frames above it.
@@ -122,6 +146,7 @@ class IdaStar {
     ++stats_.generated;
     double t = kInf;
     std::uint64_t key = env_.hash();
+    frame_at(depth_ + 1).entry_f = kInf;
     if (o_.cycle && on_path(key)) {
       ++stats_.cycle_prunes;
     } else {
@@ -139,6 +164,7 @@ class IdaStar {
     ++stats_.expanded;
     double g = env_.time();
     double f = g + h();
+    frame().entry_f = f;
     if (f > bound) return f;
     if (env_.goal_holds()) {
       found_ = true;
@@ -160,36 +186,70 @@ class IdaStar {
     fr.time = g;
     env_.activations(fr.acts);
     fr.order.clear();
-    for (std::size_t i = 0; i < fr.acts.size(); ++i) fr.order.emplace_back(0.0, i);
-    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1) {
+    for (std::size_t i = 0; i < fr.acts.size(); ++i) fr.order.emplace_back(kNotComputed, i);
+    fr.skip.assign(fr.acts.size(), 0);
+    fr.done.clear();
+    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1)
+      for (auto& [f_child, i] : fr.order) f_child = child_f(fr.acts[i], fr.fired);
+    if (o_.commute) wake_or_skip(fr, bound);
+    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1)
       // Sort: the children by f, the least first (ties keep the agenda's order).
-      for (auto& [f_child, i] : fr.order) {
-        search::Environment::Mark m = env_.mark();
-        env_.fire(fr.acts[i], fr.fired);
-        f_child = env_.time() + h();
-        env_.undo(m);
-      }
       std::stable_sort(fr.order.begin(), fr.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    }
     double least = kInf;
     for (const auto& [f_child, i] : fr.order) {
+      if (fr.skip[i]) continue;
       const Activation& a = fr.acts[i];
       fr.rule = a.rule;
+      if (o_.commute) fr.fp.assign(rs_, env_.facts(), a);
       double t = child(bound, [&] {
         env_.fire(a, fr.fired);
+        if (o_.commute) {
+          fr.fp.set_adds(fr.fired);
+          Frame& next = frame_at(depth_ + 1);
+          next.sleep.clear();
+          for (const search::Footprint& z : fr.sleep)
+            if (search::commute(z, fr.fp)) next.sleep.push_back(z);
+          for (const search::Footprint& z : fr.done)
+            if (search::commute(z, fr.fp)) next.sleep.push_back(z);
+        }
         return true;
       });
       if (found_ || stop_) return t;
       least = std::min(least, t);
+      // A sibling searched from within the bound puts to sleep, in the later siblings' subtrees,
+      // the orders that would reach its states again.
+      if (o_.commute && frame_at(depth_ + 1).entry_f <= bound) fr.done.push_back(fr.fp);
     }
     if (fr.acts.empty() || o_.wait) {
       fr.rule = RuleId();
-      double t = child(bound, [&] { return env_.advance(); });
+      double t = child(bound, [&] {
+        frame_at(depth_ + 1).sleep.clear();  // a new instant: nothing asleep
+        return env_.advance();
+      });
       if (found_ || stop_) return t;
       least = std::min(least, t);
     }
     if (o_.trans) tt_.store(key, bound - g, least);
     return least;
+  }
+
+  // The commuting reduction at one node: an activation asleep here is skipped when its child is
+  // within the bound (the same environment is searched along the order put first); when its
+  // child is beyond the bound, it wakes up (searched as any child, and no longer asleep below),
+  // so that a bound cut on the order put first never hides the other order.
+  void wake_or_skip(Frame& fr, double bound) {
+    if (fr.sleep.empty()) return;
+    for (auto& [f_child, i] : fr.order) {
+      auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const search::Footprint& s) { return s.same(fr.acts[i]); });
+      if (z == fr.sleep.end()) continue;
+      if (std::isnan(f_child)) f_child = child_f(fr.acts[i], fr.fired);
+      if (f_child <= bound) {
+        fr.skip[i] = 1;
+        ++stats_.commute_prunes;
+      } else {
+        fr.sleep.erase(z);
+      }
+    }
   }
 
   // When a budget ends the search first: the schedule of following the agenda, if it reaches
@@ -231,6 +291,7 @@ class IdaStar {
   std::vector<ScheduleStep> best_;
   std::vector<std::uint64_t> path_states_;
   double best_time_ = 0;
+  double bound_ = 0, next_progress_ = 1;
   bool found_ = false, stop_ = false;
   std::string stopped_by_;
 };

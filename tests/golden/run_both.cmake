@@ -6,6 +6,8 @@ separate_arguments(files UNIX_COMMAND "${FILE}")  # the rule file and any data f
 function(run_fasc out_var)
   execute_process(COMMAND ${FASC} ${ARGN} WORKING_DIRECTORY ${DIR}
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  # A plan's seconds and node rate differ from run to run.
+  string(REGEX REPLACE "seconds [0-9.]+, [0-9]+ nodes/s" "seconds S, R nodes/s" out "${out}")
   set(${out_var} "[exit ${status}]\n--- stdout\n${out}--- stderr\n${err}" PARENT_SCOPE)
 endfunction()
 

@@ -1,4 +1,8 @@
-// fasc run FILE... --mode chain: runs the rule set as a production system and prints the trace.
+// fasc run FILE...: plans the schedule that reaches the goal earliest (--mode plan, the default),
+// or runs the rule set as a production system and prints the trace (--mode chain).
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -16,7 +20,7 @@ namespace {
 
 struct RunArgs {
   RuleSetInputs in;
-  std::string mode = "chain";
+  std::string mode = "plan";
   long long max_firings = 1000000;
   bool json = false;
   std::string trace = "firings";
@@ -127,8 +131,23 @@ class Printer {
 };
 
 int run_plan(const RuleSet& rs, const RunArgs& args) {
+  if (!rs.goal) {
+    std::cerr << "fasc: error: the rule set has no `goal`, so there is no schedule to plan; "
+                 "--mode chain runs it as a production system\n";
+    return kExitInputError;
+  }
   SearchOptions o = args.search;
   o.naive = args.match == "naive";
+  if (isatty(STDERR_FILENO)) {
+    // On a terminal, a long search shows where it is, on one line rewritten once a second.
+    o.on_progress = [](const SearchProgress& p) {
+      std::fprintf(stderr, "\r\33[Kiteration %llu, bound %g, expanded %llu, %.0f nodes/s, %.0f s",
+                   static_cast<unsigned long long>(p.iteration), p.bound,
+                   static_cast<unsigned long long>(p.expanded), p.seconds > 0 ? p.expanded / p.seconds : 0.0,
+                   p.seconds);
+    };
+    o.on_progress_end = [] { std::fprintf(stderr, "\r\33[K"); };
+  }
   SearchResult r = plan_schedule(rs, o);
   auto actions_text = [&](const ScheduleStep& s) {
     std::string out;
@@ -149,7 +168,8 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
       j["schedule"].push_back({{"time", s.time}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration}});
     }
     j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
-                  {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes}, {"seconds", st.seconds},
+                  {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
+                  {"commute_prunes", st.commute_prunes}, {"seconds", st.seconds},
                   {"nodes_per_second", rate}};
     std::cout << j.dump() << "\n";
   } else {
@@ -164,8 +184,10 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
       std::cout << (r.stopped_by.empty() ? std::string("no schedule reaches the goal\n")
                                          : fmt::format("no schedule found before {} was reached\n", r.stopped_by));
     }
-    std::cout << fmt::format("iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}\n",
-                             st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes);
+    std::cout << fmt::format(
+        "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}\n",
+        st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes, st.commute_prunes);
+    std::cout << fmt::format("seconds {:.3f}, {:.0f} nodes/s\n", st.seconds, rate);
   }
   if (!r.found) return r.stopped_by.empty() ? kExitNoSchedule : kExitBudget;
   return r.optimal ? kExitOk : kExitBudget;
@@ -181,8 +203,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
       ->type_name("FILE");
   args->in.add_options(*sub);
   sub->add_option("--mode", args->mode,
-                  "chain: fire the best activation until nothing is enabled or pending; "
-                  "plan: the schedule that reaches the goal earliest (IDA*)")
+                  "plan (the default): the schedule that reaches the goal earliest (IDA*); "
+                  "chain: fire the best activation until nothing is enabled or pending")
       ->check(CLI::IsMember({"chain", "plan"}))
       ->type_name("MODE");
   sub->add_option("--max-firings", args->max_firings, "stop after this many firings (exit status 3)")
@@ -196,6 +218,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");
   sub->add_flag("!--no-cycle", args->search.cycle, "plan: do not prune states already on the path");
   sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
+  sub->add_flag("!--no-commute", args->search.commute,
+                "plan: search every order of firings at one instant that commute");
   sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB")->type_name("MB");
   sub->add_flag("--wait", args->search.wait, "plan: also wait for the next event when something is enabled");
   sub->add_option("--match", args->match, "plan: incremental (RETE deltas) or naive (rematch every node)")

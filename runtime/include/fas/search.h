@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,22 @@ struct SearchOptions {
   bool sort = true;     // Sort: children by f (here: by priority when h ties)
   bool cycle = true;    // Cycle: prune a state already on the path
   bool trans = true;    // Trans: a transposition table of searched states
+  bool commute = true;  // firings at one instant that commute: one order only
   std::size_t tt_mb = 64;
   bool wait = false;    // also wait for the next event when something is enabled
   bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
   std::uint64_t max_nodes = 0;  // 0: no limit
   double time_limit = 0;        // seconds; 0: no limit
+  // Called about once a second while the search runs (when set), and once when it ends.
+  std::function<void(const struct SearchProgress&)> on_progress;
+  std::function<void()> on_progress_end;
+};
+
+struct SearchProgress {
+  std::uint64_t iteration = 0;
+  double bound = 0;
+  std::uint64_t expanded = 0;
+  double seconds = 0;
 };
 
 struct ScheduleStep {
@@ -29,7 +41,8 @@ struct ScheduleStep {
 };
 
 struct SearchStats {
-  std::uint64_t iterations = 0, expanded = 0, generated = 0, tt_hits = 0, cycle_prunes = 0;
+  std::uint64_t iterations = 0, expanded = 0, generated = 0, tt_hits = 0, cycle_prunes = 0,
+                commute_prunes = 0;
   double seconds = 0;
 };
 

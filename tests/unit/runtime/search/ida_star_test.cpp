@@ -3,13 +3,17 @@
 // naive matchers giving the same schedules and node counts.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <queue>
+#include <sstream>
 #include <random>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "compile_rule_set.h"
 #include "engine/firing.h"
 #include "fas/search.h"
 #include "match/naive_matcher.h"
@@ -55,6 +59,66 @@ goal)";
   return out + "\n";
 }
 
+// A product of n parts in a line (x0 ... x{n-1}): every run of two or more parts is a node, and
+// each way of cutting a run in two is an op, with a random time.
+std::string random_line_graph(std::mt19937& rng, const std::string& name, int n) {
+  auto run = [&](int a, int b) {  // parts a..b-1
+    if (b - a == 1) return fmt::format("{}x{}", name, a);
+    if (a == 0 && b == n) return name;
+    return fmt::format("{}n{}_{}", name, a, b);
+  };
+  std::string out = fmt::format("graph {} {{\n  parts {{", name);
+  for (int i = 0; i < n; ++i) out += " " + run(i, i + 1);
+  out += " }\n";
+  for (int len = 2; len < n; ++len)
+    for (int a = 0; a + len <= n; ++a) {
+      out += fmt::format("  node {} {{", run(a, a + len));
+      for (int i = a; i < a + len; ++i) out += " " + run(i, i + 1);
+      out += " }\n";
+    }
+  int op = 0;
+  for (int len = 2; len <= n; ++len)
+    for (int a = 0; a + len <= n; ++a)
+      for (int cut = a + 1; cut < a + len; ++cut)
+        out += fmt::format("  op {}o{} join {} <- {} {} time {};\n", name, op++, run(a, a + len), run(a, cut),
+                           run(cut, a + len), 1 + rng() % 2);
+  return out + "}\n";
+}
+
+// The two-robot cell's own rules (examples/two-robot-cell/cell.fas) on one or two random
+// products, a random arrival order, and a rule that makes the estimate inconsistent (but still
+// admissible): a robot may put a part back into the buffer.
+test::Files random_assembly_cell(std::mt19937& rng) {
+  std::ifstream in(std::filesystem::path(FASC_SOURCE_DIR) / "examples/two-robot-cell/cell.fas");
+  std::stringstream cell;
+  cell << in.rdbuf();
+  test::Files files{{"cell.fas", cell.str()}};
+  int products = 1 + static_cast<int>(rng() % 2);
+  std::vector<std::string> parts;
+  std::string main = "import \"cell.fas\";\n", goal = "goal";
+  for (int p = 0; p < products; ++p) {
+    std::string name = fmt::format("P{}", p);
+    int n = products == 1 ? 2 + static_cast<int>(rng() % 3) : 2;
+    files[name + ".aog"] = random_line_graph(rng, name, n);
+    main += fmt::format("import \"{}.aog\";\n", name);
+    for (int i = 0; i < n; ++i) parts.push_back(fmt::format("{}x{}", name, i));
+    goal += fmt::format(" (Has Out {})", name);
+  }
+  std::shuffle(parts.begin(), parts.end(), rng);
+  main += "init {";
+  for (std::size_t i = 0; i < parts.size(); ++i) main += fmt::format(" (Arrival {} {})", i + 1, parts[i]);
+  main += R"( }
+rule put_back {
+  pre (Ready ?r) (Has ?r ?p) (Part ?_ ?p) (Sites ?r ?k)
+  delete (Ready ?r) (Has ?r ?p) (Sites ?r ?k)
+  add (Ready ?r) (Buffered ?p) (Sites ?r ?k + 1)
+  delay 1
+}
+)";
+  files["main.fas"] = main + goal + "\n";
+  return files;
+}
+
 bool less_values(const std::vector<Value>& a, const std::vector<Value>& b) {
   return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), [](const Value& x, const Value& y) {
     if (x.kind() != y.kind()) return x.kind() < y.kind();
@@ -90,7 +154,9 @@ struct State {
   }
 };
 
-std::optional<double> uniform_cost(const RuleSet& rs) {
+// The least makespan, or nothing when no schedule reaches the goal; -1 when more than
+// `max_states` states would be needed to tell.
+std::optional<double> uniform_cost(const RuleSet& rs, std::size_t max_states = SIZE_MAX) {
   NaiveMatcher naive(rs);
   auto load = [&](const State& s, WorkingMemory& wm) {
     for (const auto& f : s.facts) wm.insert(f);
@@ -99,15 +165,20 @@ std::optional<double> uniform_cost(const RuleSet& rs) {
   for (const auto& f : rs.init) root.facts.insert(f);
   auto cmp = [](const State& a, const State& b) { return b.time < a.time; };
   std::priority_queue<State, std::vector<State>, decltype(cmp)> open(cmp);
+  // A state's time is part of it, so the first path to a state is as cheap as any: states are
+  // kept once, when first generated.
   std::set<State> seen;
-  open.push(root);
+  auto push = [&](State&& c) {
+    if (seen.insert(c).second) open.push(std::move(c));
+  };
+  push(State(root));
   while (!open.empty()) {
     State s = open.top();
     open.pop();
-    if (!seen.insert(s).second) continue;
     WorkingMemory wm;
     load(s, wm);
     if (naive.goal_matches(wm) > 0) return s.time;
+    if (seen.size() > max_states) return -1;
     auto acts = naive.activations(wm);
     for (const Activation& a : acts) {
       EvaluatedFiring e;
@@ -121,7 +192,7 @@ std::optional<double> uniform_cost(const RuleSet& rs) {
         if (e.delay == 0) c.facts.insert(f);
         else c.delayed.insert({s.time + e.delay, f});
       }
-      open.push(std::move(c));
+      push(std::move(c));
     }
     if (acts.empty() && !s.delayed.empty()) {
       State c = s;
@@ -130,7 +201,7 @@ std::optional<double> uniform_cost(const RuleSet& rs) {
         c.facts.insert(c.delayed.begin()->second);
         c.delayed.erase(c.delayed.begin());
       }
-      open.push(std::move(c));
+      push(std::move(c));
     }
   }
   return std::nullopt;
@@ -148,11 +219,12 @@ TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhan
     INFO("seed " << seed << "\n" << text << errors);
     REQUIRE(rs);
     std::optional<double> want = uniform_cost(*rs);
-    for (int combo = 0; combo < 8; ++combo) {
+    for (int combo = 0; combo < 16; ++combo) {
       SearchOptions o;
       o.sort = combo & 1;
       o.cycle = combo & 2;
       o.trans = combo & 4;
+      o.commute = combo & 8;
       o.tt_mb = 1;
       SearchResult r = plan_schedule(*rs, o);
       CAPTURE(combo);
@@ -164,6 +236,38 @@ TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhan
     solved += want.has_value();
   }
   CHECK(solved > 150);
+}
+
+TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random assembly cells") {
+  // The estimate is not zero here, so Sort reorders and the commuting reduction's bound
+  // checks matter; put_back makes it inconsistent (h rises when a part leaves a robot).
+  int checked = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    std::mt19937 rng(seed);
+    test::Files files = random_assembly_cell(rng);
+    test::Compilation c(files);
+    INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
+    REQUIRE(c.result.checked);
+    RuleSet rs = compile_rule_set(*c.result.checked);
+    std::optional<double> want = uniform_cost(rs, 12000);
+    REQUIRE(want);
+    if (*want < 0) continue;  // too large for the reference search
+    ++checked;
+    for (int combo = 0; combo < 16; ++combo) {
+      SearchOptions o;
+      o.sort = combo & 1;
+      o.cycle = combo & 2;
+      o.trans = combo & 4;
+      o.commute = combo & 8;
+      o.tt_mb = 1;
+      SearchResult r = plan_schedule(rs, o);
+      CAPTURE(combo);
+      REQUIRE(r.found);
+      CHECK(r.optimal);
+      CHECK(r.makespan == *want);
+    }
+  }
+  CHECK(checked >= 45);
 }
 
 TEST_CASE("incremental and naive matching give the same schedule and the same node counts") {

@@ -1,0 +1,42 @@
+// Firings at the same instant that commute, explored in one order only (a sleep set, Godefroid
+// 1996). Two enabled activations commute when each leaves the other enabled and the two orders
+// end in the same environment:
+//   - neither deletes a fact the other matched (or deletes),
+//   - neither adds a fact at once (delay 0) when the other's rule has a `not`, and neither adds
+//     at once a fact equal to one the other deletes.
+// Delayed adds arrive at the same instants in either order, and a firing's adds, actions and
+// delay come from its own match only, so then both orders reach one environment. The search
+// keeps, per node, the activations asleep there: siblings already searched that commute with
+// every firing since; docs/architecture.md ("Commuting firings") says why the bound stays exact.
+#pragma once
+
+#include <cstdint>
+
+#include <boost/container/small_vector.hpp>
+
+#include "engine/firing.h"
+#include "fas/agenda.h"
+#include "fas/rule_set.h"
+#include "fas/working_memory.h"
+
+namespace fas::search {
+
+// What a firing reads and writes, taken before it changes anything.
+struct Footprint {
+  RuleId rule;
+  boost::container::small_vector<FactId, 6> matched;      // the activation's facts
+  boost::container::small_vector<FactId, 4> deleted;
+  boost::container::small_vector<std::uint64_t, 4> deleted_hashes;  // their fields' hashes
+  boost::container::small_vector<std::uint64_t, 4> added_now;       // fields' hashes, delay 0
+  bool has_not = false;
+
+  // Before the firing: what it matches and deletes. After it: what it added at once.
+  void assign(const RuleSet& rs, const WorkingMemory& wm, const Activation& a);
+  void set_adds(const EvaluatedFiring& e);
+  // The same activation: rule and facts (facts asleep stay alive, so their ids are not reused).
+  [[nodiscard]] bool same(const Activation& a) const;
+};
+
+[[nodiscard]] bool commute(const Footprint& a, const Footprint& b);
+
+}  // namespace fas::search
