@@ -43,6 +43,7 @@ void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool 
   auto r = wm_.insert(fields, tag);
   if (!r.inserted) return;
   facts_hash_ += fields_hash(fields);
+  if (tracker_) tracker_->count(fields, 1);
   if (rete_) rete_->on_insert(r.id);
   if (record) trail_.push_back(Inserted{r.id});
 }
@@ -52,6 +53,7 @@ void Environment::erase(FactId f, bool record) {
   auto fields = wm_.fields(f);
   if (record) trail_.push_back(Erased{{fields.begin(), fields.end()}, wm_.tag(f)});
   facts_hash_ -= fields_hash(fields);
+  if (tracker_) tracker_->count(fields, -1);
   if (rete_) rete_->on_erase(f);
   wm_.erase(f);
 }
@@ -65,8 +67,7 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
       continue;
     }
     auto key = std::pair(now_ + out.delay, seq_++);
-    delayed_.emplace(key, fields);
-    delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
+    delayed_in(key, fields);
     trail_.push_back(DelayedIn{key});
   }
 }
@@ -92,10 +93,8 @@ bool Environment::advance() {
   now_ = next;
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
-    delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(it->first.first));
     trail_.push_back(DelayedOut{it->first, it->second});
-    std::vector<Value> fields = std::move(it->second);
-    delayed_.erase(it);
+    std::vector<Value> fields = delayed_out(it);
     insert(fields, 0, true);
   }
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
@@ -121,6 +120,27 @@ bool Environment::advance() {
   return true;
 }
 
+void Environment::delayed_in(std::pair<double, std::uint64_t> key, std::vector<Value> fields) {
+  delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
+  if (tracker_) tracker_->count(fields, 1);
+  delayed_.emplace(key, std::move(fields));
+}
+
+std::vector<Value> Environment::delayed_out(std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::iterator it) {
+  delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(it->first.first));
+  if (tracker_) tracker_->count(it->second, -1);
+  std::vector<Value> fields = std::move(it->second);
+  delayed_.erase(it);
+  return fields;
+}
+
+void Environment::track(Estimator& e) {
+  tracker_ = &e;
+  for (std::size_t id = 0; id < wm_.id_bound(); ++id)
+    if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
+  for (const auto& [key, fields] : delayed_) e.count(fields, 1);
+}
+
 void Environment::undo(Mark m) {
   while (trail_.size() > m) {
     Entry e = std::move(trail_.back());
@@ -132,12 +152,9 @@ void Environment::undo(Mark m) {
       } else if constexpr (std::is_same_v<T, Erased>) {
         insert(x.fields, x.tag, false);
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
-        auto it = delayed_.find(x.key);
-        delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(x.key.first));
-        delayed_.erase(it);
+        delayed_out(delayed_.find(x.key));
       } else if constexpr (std::is_same_v<T, DelayedOut>) {
-        delayed_hash_ += hash_combine(fields_hash(x.fields), time_bits(x.key.first));
-        delayed_.emplace(x.key, std::move(x.fields));
+        delayed_in(x.key, std::move(x.fields));
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;
       } else {

@@ -16,6 +16,7 @@
 #include "fas/working_memory.h"
 #include "match/naive_matcher.h"
 #include "match/rete_matcher.h"
+#include "search/estimator.h"
 
 namespace fas::search {
 
@@ -55,6 +56,9 @@ class Environment {
   // then). False, changing nothing, when nothing is pending.
   bool advance();
   void undo(Mark m);
+  // From now on, `e` counts every fact entering and leaving the state and delayed lists (it is
+  // given those there now), so that its estimate follows the environment.
+  void track(Estimator& e);
 
  private:
   struct Inserted { FactId id; };
@@ -67,6 +71,8 @@ class Environment {
 
   void periodic_activations(std::vector<Activation>& out) const;
   void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
+  void delayed_in(std::pair<double, std::uint64_t> key, std::vector<Value> fields);
+  std::vector<Value> delayed_out(std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::iterator it);
   void erase(FactId f, bool record);
   static std::uint64_t fields_hash(std::span<const Value> fields);
 
@@ -83,6 +89,7 @@ class Environment {
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused
+  Estimator* tracker_ = nullptr;
 };
 
 }  // namespace fas::search

@@ -6,25 +6,29 @@
 
 namespace fas::search {
 
-Estimator::Estimator(const RuleSet& rs) : rs_(rs) {
-  for (const andor::Graph& g : rs.graphs) {
+Estimator::Estimator(const RuleSet& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()) {
+  for (std::size_t gi = 0; gi < rs.graphs.size(); ++gi) {
+    const andor::Graph& g = rs.graphs[gi];
     GraphInfo info;
     info.order.resize(g.nodes.size());
     for (std::size_t i = 0; i < g.nodes.size(); ++i) info.order[i] = i;
     std::stable_sort(info.order.begin(), info.order.end(), [&](std::size_t a, std::size_t b) {
       return g.nodes[a].parts.count() < g.nodes[b].parts.count();
     });
-    for (const andor::Node& n : g.nodes) info.names.push_back(rs.symbols.find(n.name));
+    for (std::size_t n = 0; n < g.nodes.size(); ++n)
+      if (SymbolId sym = rs.symbols.find(g.nodes[n].name); sym.valid())
+        nodes_by_name_[sym.index()].emplace_back(static_cast<std::uint32_t>(gi), static_cast<std::uint32_t>(n));
     graphs_.push_back(std::move(info));
-    present_.emplace_back(g.nodes.size(), 0);
+    counts_.emplace_back(g.nodes.size(), 0);
   }
+  scratch_ = counts_;
 }
 
-void Estimator::clear() const {
-  for (auto& p : present_) std::fill(p.begin(), p.end(), 0);
+void Estimator::count(std::span<const Value> fields, int delta) {
+  if (!zero()) add(counts_, fields, delta);
 }
 
-void Estimator::mark(std::span<const Value> fields) const {
+void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) const {
   const AlphaNode& a = rs_.heuristic.held;
   if (fields.size() != a.arity) return;
   for (const ConstTest& t : a.consts)
@@ -33,12 +37,12 @@ void Estimator::mark(std::span<const Value> fields) const {
     if (!(fields[t.a] == fields[t.b])) return;
   const Value& v = fields[rs_.heuristic.field];
   if (v.kind() != ValueKind::Symbol) return;
-  for (std::size_t g = 0; g < graphs_.size(); ++g)
-    for (std::size_t n = 0; n < graphs_[g].names.size(); ++n)
-      if (graphs_[g].names[n] == v.as_symbol()) present_[g][n] = 1;
+  std::size_t sym = v.as_symbol().index();
+  if (sym >= nodes_by_name_.size()) return;
+  for (auto [g, n] : nodes_by_name_[sym]) counts[g][n] += delta;
 }
 
-double Estimator::combine() const {
+double Estimator::combine(const Counts& present) const {
   const Heuristic& h = rs_.heuristic;
   double path = 0, work = 0;
   std::vector<double>& w = work_;
@@ -49,7 +53,7 @@ double Estimator::combine() const {
     p.assign(g.nodes.size(), 0);
     for (std::size_t i : graphs_[gi].order) {
       const andor::Node& n = g.nodes[i];
-      if (present_[gi][i]) continue;  // at a robot (or on its way): nothing more
+      if (present[gi][i] > 0) continue;  // at a robot (or on its way): nothing more
       if (n.is_part) {
         w[i] = p[i] = h.fetch;
         continue;

@@ -11,7 +11,11 @@
 // are inside assemblies already made; that only lowers the bound.)
 #pragma once
 
+#include <cstdint>
+#include <utility>
 #include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
@@ -23,30 +27,39 @@ class Estimator {
   explicit Estimator(const RuleSet& rs);
 
   [[nodiscard]] bool zero() const { return rs_.heuristic.kind == Heuristic::Kind::Zero; }
-  // `pending` are the delayed list's facts: what is on its way to a robot counts as there.
+
+  // Kept incrementally: the search's environment reports each fact entering or leaving the
+  // state list or the delayed list (delta +1 or -1), and `current()` is h of what it holds.
+  void count(std::span<const Value> fields, int delta);
+  [[nodiscard]] double current() const { return zero() ? 0 : combine(counts_); }
+
+  // From scratch (the reference the incremental count is tested against). `pending` are the
+  // delayed list's facts: what is on its way to a robot counts as there.
   template <class Pending>
   double estimate(const WorkingMemory& wm, const Pending& pending) const {
     if (zero()) return 0;
-    clear();
+    for (auto& p : scratch_) std::fill(p.begin(), p.end(), 0);
     for (std::size_t id = 0; id < wm.id_bound(); ++id)
-      if (wm.alive(FactId::from_index(id))) mark(wm.fields(FactId::from_index(id)));
-    for (const auto& fields : pending) mark(fields);
-    return combine();
+      if (wm.alive(FactId::from_index(id))) add(scratch_, wm.fields(FactId::from_index(id)), 1);
+    for (const auto& fields : pending) add(scratch_, fields, 1);
+    return combine(scratch_);
   }
 
  private:
+  using Counts = std::vector<std::vector<int>>;  // per graph, per node: facts saying it is held
   struct GraphInfo {
     std::vector<std::size_t> order;  // bottom-up
-    std::vector<SymbolId> names;     // per node
   };
-  void clear() const;
-  void mark(std::span<const Value> fields) const;
-  double combine() const;
+  void add(Counts& counts, std::span<const Value> fields, int delta) const;
+  double combine(const Counts& present) const;
 
   const RuleSet& rs_;
   std::vector<GraphInfo> graphs_;
-  mutable std::vector<std::vector<char>> present_;  // per graph, per node
-  mutable std::vector<double> work_, path_;         // scratch for combine(), reused
+  // Per symbol: the graph nodes it names (graph, node); a name may be in several graphs.
+  std::vector<boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 2>> nodes_by_name_;
+  Counts counts_;
+  mutable Counts scratch_;
+  mutable std::vector<double> work_, path_;  // scratch for combine(), reused
 };
 
 }  // namespace fas::search

@@ -53,6 +53,7 @@ class IdaStar {
 
   SearchResult run() {
     SearchResult r;
+    env_.track(estimator_);
     path_states_.push_back(env_.hash());
     double bound = h();
     while (!stop_) {
@@ -79,7 +80,8 @@ class IdaStar {
   }
 
  private:
-  double h() const { return estimator_.estimate(env_.facts(), env_.pending_facts()); }
+  // Kept from the environment's deltas (estimator_test checks it against a recount).
+  double h() const { return estimator_.current(); }
 
   bool over_budget() {
     if (o_.max_nodes && stats_.expanded >= o_.max_nodes) stopped_by_ = "max-nodes";

@@ -1,8 +1,10 @@
 // The assembly heuristic never overestimates: on every reachable decision state of the
 // workstation (each arrival order of the flashlight), it is at most the optimal remaining time
-// that an exhaustive search (IDA* with the zero estimate) finds from that state.
+// that an exhaustive search (IDA* with the zero estimate) finds from that state. And the estimate
+// the search keeps from deltas always equals a recount.
 #include <doctest/doctest.h>
 
+#include <random>
 #include <set>
 
 #include "compile_rule_set.h"
@@ -78,4 +80,43 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
   }
   CHECK(states > 200);
   CHECK(informative > 20);  // the estimate is often exact, not trivially low
+}
+
+TEST_CASE("the estimate kept from the environment's deltas equals a recount, through fires, time and undo") {
+  RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
+  search::Environment env(rs, search::MatchKind::Incremental);
+  search::Estimator tracked(rs), fresh(rs);
+  env.track(tracked);
+  std::mt19937 rng(11);
+  std::size_t checks = 0, distinct = 0;
+  double last = -1;
+  // Random walks from the start: down by firing or advancing, back up by undoing a few steps.
+  std::vector<search::Environment::Mark> marks;
+  for (int step = 0; step < 4000; ++step) {
+    double want = fresh.estimate(env.facts(), env.pending_facts());
+    REQUIRE(tracked.current() == want);
+    ++checks;
+    distinct += want != last;
+    last = want;
+    std::vector<Activation> acts;
+    env.activations(acts);
+    bool up = env.goal_holds() || (acts.empty() && !env.pending()) || (!marks.empty() && rng() % 4 == 0);
+    if (up) {
+      if (marks.empty()) break;
+      std::size_t back = 1 + rng() % std::min<std::size_t>(marks.size(), 5);
+      env.undo(marks[marks.size() - back]);
+      marks.resize(marks.size() - back);
+      continue;
+    }
+    marks.push_back(env.mark());
+    if (acts.empty()) {
+      REQUIRE(env.advance());
+    } else {
+      EvaluatedFiring e;
+      env.fire(acts[rng() % acts.size()], e);
+    }
+  }
+  CHECK(checks > 1000);
+  CHECK(distinct > 100);  // the walk went through many different estimates
 }
