@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <unordered_set>
 
 #include "fas/search.h"
 #include "search/commute.h"
@@ -69,12 +70,11 @@ class IdaStar {
       r.optimal = true;
       r.makespan = best_time_;
       r.schedule = best_;
-    } else if (stop_) {
-      greedy(r);
     }
     r.stopped_by = stopped_by_;
     if (o_.on_progress_end) o_.on_progress_end();
     stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!found_ && stop_) fallback(r);  // its time is not in the IDA* statistics
     r.stats = stats_;
     return r;
   }
@@ -254,30 +254,67 @@ class IdaStar {
     }
   }
 
-  // When a budget ends the search first: the schedule of following the agenda, if it reaches
-  // the goal (not proven optimal).
-  void greedy(SearchResult& r) {
+  // When a budget ends the search first: depth-first searches that take the least f first and
+  // backtrack out of dead ends, never entering an environment twice, under a bound on f that
+  // starts a quarter above the last threshold and grows by half each time, for at most
+  // kFallbackNodes expansions in all. Its schedule, if it reaches the goal, is not proven optimal.
+  static constexpr std::uint64_t kFallbackNodes = 1000000;
+
+  void fallback(SearchResult& r) {
     search::Environment env(rs_, search::MatchKind::Incremental);
-    std::vector<ScheduleStep> steps;
-    for (std::size_t n = 0; n < 1000000; ++n) {
+    search::Estimator est(rs_);
+    env.track(est);
+    std::unordered_set<std::uint64_t> seen;
+    std::vector<ScheduleStep> path;
+    std::uint64_t budget = kFallbackNodes;
+    double limit = 0;
+    bool cut = false;
+    auto dive = [&](auto&& self) -> bool {
+      if (env.time() + est.current() > limit) {
+        cut = true;
+        return false;
+      }
       if (env.goal_holds()) {
         r.found = true;
         r.makespan = env.time();
-        r.schedule = std::move(steps);
-        return;
+        r.schedule = path;
+        return true;
       }
+      if (budget == 0 || !seen.insert(env.hash()).second) return false;
+      --budget;
       std::vector<Activation> acts;
       env.activations(acts);
-      if (acts.empty()) {
-        if (!env.advance()) return;
-        continue;
-      }
+      std::vector<std::pair<double, std::size_t>> order;
       EvaluatedFiring e;
-      ScheduleStep s{env.time(), acts[0].rule, {}, 0};
-      env.fire(acts[0], e);
-      s.actions = e.actions;
-      s.duration = e.delay;
-      steps.push_back(std::move(s));
+      for (std::size_t i = 0; i < acts.size(); ++i) {
+        search::Environment::Mark m = env.mark();
+        env.fire(acts[i], e);
+        order.emplace_back(env.time() + est.current(), i);
+        env.undo(m);
+      }
+      std::stable_sort(order.begin(), order.end(), [](auto& a, auto& b) { return a.first < b.first; });
+      for (auto [f, i] : order) {
+        search::Environment::Mark m = env.mark();
+        ScheduleStep step{env.time(), acts[i].rule, {}, 0};
+        env.fire(acts[i], e);
+        step.actions = e.actions;
+        step.duration = e.delay;
+        path.push_back(std::move(step));
+        if (self(self)) return true;
+        path.pop_back();
+        env.undo(m);
+      }
+      if (acts.empty()) {
+        search::Environment::Mark m = env.mark();
+        if (env.advance() && self(self)) return true;
+        env.undo(m);
+      }
+      return false;
+    };
+    for (limit = std::max(bound_, 1.0) * 1.25; budget > 0; limit *= 1.5) {
+      seen.clear();
+      cut = false;
+      if (dive(dive) || !cut) return;  // found, or nothing lies beyond any bound
     }
   }
 

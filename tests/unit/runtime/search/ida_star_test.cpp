@@ -292,7 +292,7 @@ TEST_CASE("incremental and naive matching give the same schedule and the same no
   }
 }
 
-TEST_CASE("a budget that ends the search gives the agenda's schedule, not proven optimal") {
+TEST_CASE("a budget that ends the search gives a schedule found without the bound, not proven optimal") {
   std::mt19937 rng(7);
   auto rs = test::compile_text(random_cell(rng));
   REQUIRE(rs);
@@ -302,6 +302,18 @@ TEST_CASE("a budget that ends the search gives the agenda's schedule, not proven
   CHECK_FALSE(r.optimal);
   CHECK(r.stopped_by == "max-nodes");
   CHECK(r.found);
+  CHECK(r.makespan >= plan_schedule(*rs, SearchOptions{}).makespan);
+  // In the two-robot cell, following the agenda alone can strand a product's parts on two
+  // robots with full sites; the fallback backtracks out of that.
+  RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  o.max_nodes = 10;
+  r = plan_schedule(cell, o);
+  CHECK_FALSE(r.optimal);
+  REQUIRE(r.found);
+  CHECK(r.makespan >= 25);  // the optimum (examples/two-robot-cell/README.md)
+  double end = 0;
+  for (const ScheduleStep& step : r.schedule) end = std::max(end, step.time + step.duration);
+  CHECK(end == r.makespan);
 }
 
 TEST_CASE("an unconditional tick fires on the facts that arrive at its instant, as a chain run does") {
