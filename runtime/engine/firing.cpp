@@ -23,7 +23,18 @@ void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activatio
     return r.value;
   };
   auto tuples = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into, std::string_view what) {
-    into.resize(ts.size());
+    while (into.size() > ts.size()) {
+      out.spare.push_back(std::move(into.back()));
+      into.pop_back();
+    }
+    while (into.size() < ts.size()) {
+      if (out.spare.empty()) {
+        into.emplace_back();
+      } else {
+        into.push_back(std::move(out.spare.back()));
+        out.spare.pop_back();
+      }
+    }
     for (std::size_t i = 0; i < ts.size(); ++i) {
       into[i].clear();
       for (ExprId e : ts[i].fields) into[i].push_back(value(e, what));

@@ -16,6 +16,9 @@ struct EvaluatedFiring {
   std::vector<std::vector<Value>> adds;
   std::vector<std::vector<Value>> actions;
   double delay = 0;
+  // Tuples no longer in use, kept with their capacity: evaluating one firing after another into
+  // the same EvaluatedFiring allocates nothing once it has grown.
+  std::vector<std::vector<Value>> spare;
 };
 
 // Throws RunError (fas/session.h) when a field or the delay cannot be computed.

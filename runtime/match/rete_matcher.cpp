@@ -12,18 +12,6 @@ namespace {
 
 std::uint64_t head_key(std::size_t arity, const Value& v) { return hash_value(arity, v); }
 
-void bucket_erase(std::unordered_map<std::uint64_t, boost::container::small_vector<std::uint32_t, 2>>& index,
-                  std::uint64_t key, std::uint32_t item) {
-  auto it = index.find(key);
-  if (it == index.end()) return;
-  auto& b = it->second;
-  auto pos = std::find(b.begin(), b.end(), item);
-  if (pos != b.end()) {
-    *pos = b.back();
-    b.pop_back();
-  }
-  if (b.empty()) index.erase(it);
-}
 
 }  // namespace
 
@@ -141,8 +129,8 @@ void ReteMatcher::index_own(NodeId node, TokenId t, bool add) {
   const BetaNode& n = rs_.node(node);
   if (n.tests.empty()) return;
   std::uint64_t key = left_key(n, t);
-  if (add) nodes_[node.index()].left[key].push_back(t);
-  else bucket_erase(nodes_[node.index()].left, key, t);
+  if (add) nodes_[node.index()].left.add(key, t);
+  else nodes_[node.index()].left.erase(key, t);
 }
 
 // A join finds its parent's matches by key when a fact comes. A blocked `not` match is no
@@ -152,8 +140,8 @@ void ReteMatcher::index_for_children(NodeId node, TokenId t, bool add) {
     const BetaNode& child = rs_.node(c);
     if (child.kind != NodeKind::Join || child.tests.empty()) continue;
     std::uint64_t key = left_key(child, t);
-    if (add) nodes_[c.index()].left[key].push_back(t);
-    else bucket_erase(nodes_[c.index()].left, key, t);
+    if (add) nodes_[c.index()].left.add(key, t);
+    else nodes_[c.index()].left.erase(key, t);
   }
 }
 
@@ -183,9 +171,9 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent) {
       };
       if (n.tests.empty()) {
         for (std::size_t i = 0; i < items.size(); ++i) try_fact(items[i]);
-      } else if (auto it = nodes_[node.index()].right.find(left_key(n, parent)); it != nodes_[node.index()].right.end()) {
+      } else if (const Bucket* b = nodes_[node.index()].right.find(left_key(n, parent))) {
         // Propagation changes no right index (only facts coming and going do).
-        for (std::uint32_t f : it->second) try_fact(FactId(f));
+        for (std::uint32_t f : *b) try_fact(FactId(f));
       }
       break;
     }
@@ -195,8 +183,8 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent) {
       const auto& items = alphas_[n.alpha.index()].items;
       if (n.tests.empty()) {
         for (FactId f : items) blockers += joins(n, parent, f);
-      } else if (auto it = nodes_[node.index()].right.find(left_key(n, parent)); it != nodes_[node.index()].right.end()) {
-        for (std::uint32_t f : it->second) blockers += joins(n, parent, FactId(f));
+      } else if (const Bucket* b = nodes_[node.index()].right.find(left_key(n, parent))) {
+        for (std::uint32_t f : *b) blockers += joins(n, parent, FactId(f));
       }
       tokens_[t].blockers = blockers;
       index_own(node, t, true);
@@ -223,24 +211,28 @@ void ReteMatcher::right_activate(NodeId node, FactId f) {
   const BetaNode& n = rs_.node(node);
   NodeState& ns = nodes_[node.index()];
   if (n.kind == NodeKind::Join) {
-    const NodeState& parent = nodes_[n.parent.index()];
-    Bucket candidates;
-    if (n.tests.empty()) {
-      candidates.assign(parent.tokens.begin(), parent.tokens.end());
-    } else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) {
-      candidates = it->second;
-    }
-    for (TokenId p : candidates)
+    // The candidates are read in place: what the new matches change is below this node (its
+    // children's indexes and tokens), never the parent's tokens or this node's own index.
+    auto each = [&](TokenId p) {
       if (tokens_[p].blockers == 0 && joins(n, p, f)) emit(node, make_token(node, p, f));
+    };
+    if (n.tests.empty()) {
+      const std::vector<TokenId>& parent = nodes_[n.parent.index()].tokens;
+      for (std::size_t i = 0; i < parent.size(); ++i) each(parent[i]);
+    } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
+      for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
+    }
     return;
   }
-  // A `not`: each of its matches that f also matches is blocked once more.
-  Bucket candidates;
-  if (n.tests.empty()) candidates.assign(ns.tokens.begin(), ns.tokens.end());
-  else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) candidates = it->second;
-  for (TokenId t : candidates) {
-    if (!joins(n, tokens_[t].parent, f)) continue;
-    if (tokens_[t].blockers++ == 0) block(t);
+  // A `not`: each of its matches that f also matches is blocked once more (blocking removes
+  // tokens below this node only, so its own tokens and index stay as they are).
+  auto each = [&](TokenId t) {
+    if (joins(n, tokens_[t].parent, f) && tokens_[t].blockers++ == 0) block(t);
+  };
+  if (n.tests.empty()) {
+    for (std::size_t i = 0; i < ns.tokens.size(); ++i) each(ns.tokens[i]);
+  } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
+    for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
   }
 }
 
@@ -288,7 +280,7 @@ void ReteMatcher::on_insert(FactId f) {
     items.push_back(f);
     for (NodeId s : rs_.alpha(a).successors) {
       const BetaNode& n = rs_.node(s);
-      if (!n.tests.empty()) nodes_[s.index()].right[right_key(n, f)].push_back(f.value);
+      if (!n.tests.empty()) nodes_[s.index()].right.add(right_key(n, f), f.value);
     }
     // Deepest successors first, so a match made by a shallower one is not made twice.
     for (NodeId s : rs_.alpha(a).successors) right_activate(s, f);
@@ -310,7 +302,7 @@ void ReteMatcher::on_erase(FactId f) {
         if (m.first == a) m.second = pos;
     for (NodeId s : rs_.alpha(a).successors) {
       const BetaNode& n = rs_.node(s);
-      if (!n.tests.empty()) bucket_erase(nodes_[s.index()].right, right_key(n, f), f.value);
+      if (!n.tests.empty()) nodes_[s.index()].right.erase(right_key(n, f), f.value);
     }
   }
   fact_alphas_[f.index()].clear();
@@ -320,12 +312,13 @@ void ReteMatcher::on_erase(FactId f) {
       const BetaNode& n = rs_.node(s);
       if (n.kind != NodeKind::Negative) continue;
       NodeState& ns = nodes_[s.index()];
-      Bucket candidates;
-      if (n.tests.empty()) candidates.assign(ns.tokens.begin(), ns.tokens.end());
-      else if (auto it = ns.left.find(right_key(n, f)); it != ns.left.end()) candidates = it->second;
-      for (TokenId t : candidates) {
-        if (!joins(n, tokens_[t].parent, f)) continue;
-        if (--tokens_[t].blockers == 0) unblock(t);
+      auto each = [&](TokenId t) {
+        if (joins(n, tokens_[t].parent, f) && --tokens_[t].blockers == 0) unblock(t);
+      };
+      if (n.tests.empty()) {
+        for (std::size_t i = 0; i < ns.tokens.size(); ++i) each(ns.tokens[i]);
+      } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
+        for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
       }
     }
   }

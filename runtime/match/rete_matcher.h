@@ -12,6 +12,7 @@
 #include "fas/agenda.h"
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
+#include "match/join_index.h"
 
 namespace fas {
 
@@ -31,8 +32,8 @@ class ReteMatcher {
  private:
   using TokenId = std::uint32_t;
   static constexpr TokenId kNone = 0xFFFFFFFFu;
-  using Bucket = boost::container::small_vector<std::uint32_t, 2>;
-  using Index = std::unordered_map<std::uint64_t, Bucket>;
+  using Bucket = JoinIndex::Bucket;
+  using Index = JoinIndex;
 
   struct Token {
     NodeId node;

@@ -24,7 +24,7 @@ namespace fas::search {
 // What a firing reads and writes, taken before it changes anything.
 struct Footprint {
   RuleId rule;
-  boost::container::small_vector<FactId, 6> matched;      // the activation's facts
+  boost::container::small_vector<FactId, 8> matched;      // the activation's facts
   boost::container::small_vector<FactId, 4> deleted;
   boost::container::small_vector<std::uint64_t, 4> deleted_hashes;  // their fields' hashes
   boost::container::small_vector<std::uint64_t, 4> added_now;       // fields' hashes, delay 0

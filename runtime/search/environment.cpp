@@ -34,7 +34,7 @@ void Environment::activations(std::vector<Activation>& out) const {
     out = naive_->activations(wm_);
     return;
   }
-  for (Agenda::Handle h : agenda_.ordered()) out.push_back(agenda_.get(h));
+  agenda_.for_each_ordered([&](Agenda::Handle h) { out.push_back(agenda_.get(h)); });
 }
 
 std::uint64_t Environment::hash() const { return hash_combine(hash_combine(facts_hash_, delayed_hash_), time_bits(now_)); }
@@ -51,7 +51,7 @@ void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool 
 void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
-  if (record) trail_.push_back(Erased{{fields.begin(), fields.end()}, wm_.tag(f)});
+  if (record) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
   facts_hash_ -= fields_hash(fields);
   if (tracker_) tracker_->count(fields, -1);
   if (rete_) rete_->on_erase(f);
@@ -80,7 +80,9 @@ void Environment::periodic_activations(std::vector<Activation>& out) const {
   }
   for (std::size_t r = 0; r < rs_.rules.size(); ++r)
     if (rs_.rules[r].unconditional)
-      for (Agenda::Handle h : agenda_.periodic(RuleId::from_index(r))) out.push_back(agenda_.get(h));
+      agenda_.for_each_periodic([&](Agenda::Handle h) {
+        if (agenda_.get(h).rule.index() == r) out.push_back(agenda_.get(h));
+      });
 }
 
 bool Environment::advance() {
@@ -93,9 +95,12 @@ bool Environment::advance() {
   now_ = next;
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
-    trail_.push_back(DelayedOut{it->first, it->second});
-    std::vector<Value> fields = delayed_out(it);
-    insert(fields, 0, true);
+    Key key = it->first;
+    auto arity = static_cast<std::uint16_t>(it->second.size());
+    delayed_out(it, true);
+    std::uint32_t offset = static_cast<std::uint32_t>(saved_.size() - arity);
+    trail_.push_back(DelayedOut{key, offset, arity});
+    insert(std::span<const Value>(saved_.data() + offset, arity), 0, true);
   }
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
   // instant included, as in a chain run), in agenda order.
@@ -120,25 +125,35 @@ bool Environment::advance() {
   return true;
 }
 
-void Environment::delayed_in(std::pair<double, std::uint64_t> key, std::vector<Value> fields) {
-  delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
-  if (tracker_) tracker_->count(fields, 1);
-  delayed_.emplace(key, std::move(fields));
+std::uint32_t Environment::save(std::span<const Value> fields) {
+  auto offset = static_cast<std::uint32_t>(saved_.size());
+  saved_.insert(saved_.end(), fields.begin(), fields.end());
+  return offset;
 }
 
-std::vector<Value> Environment::delayed_out(std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::iterator it) {
-  delayed_hash_ -= hash_combine(fields_hash(it->second), time_bits(it->first.first));
-  if (tracker_) tracker_->count(it->second, -1);
-  std::vector<Value> fields = std::move(it->second);
+// GCC 12 warns, wrongly, that copying into a small_vector may read past its inline storage.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overread"
+void Environment::delayed_in(Key key, std::span<const Value> fields) {
+  delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
+  if (tracker_) tracker_->count(fields, 1);
+  delayed_.emplace(key, Fields(fields.begin(), fields.end()));
+}
+#pragma GCC diagnostic pop
+
+void Environment::delayed_out(Delayed::iterator it, bool keep) {
+  std::span<const Value> fields(it->second.data(), it->second.size());
+  delayed_hash_ -= hash_combine(fields_hash(fields), time_bits(it->first.first));
+  if (tracker_) tracker_->count(fields, -1);
+  if (keep) save(fields);
   delayed_.erase(it);
-  return fields;
 }
 
 void Environment::track(Estimator& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
     if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
-  for (const auto& [key, fields] : delayed_) e.count(fields, 1);
+  for (const auto& [key, fields] : delayed_) e.count(std::span<const Value>(fields.data(), fields.size()), 1);
 }
 
 void Environment::undo(Mark m) {
@@ -150,11 +165,13 @@ void Environment::undo(Mark m) {
       if constexpr (std::is_same_v<T, Inserted>) {
         erase(x.id, false);
       } else if constexpr (std::is_same_v<T, Erased>) {
-        insert(x.fields, x.tag, false);
+        insert(std::span<const Value>(saved_.data() + x.offset, x.arity), x.tag, false);
+        saved_.erase(saved_.begin() + x.offset, saved_.end());
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
-        delayed_out(delayed_.find(x.key));
+        delayed_out(delayed_.find(x.key), false);
       } else if constexpr (std::is_same_v<T, DelayedOut>) {
-        delayed_in(x.key, std::move(x.fields));
+        delayed_in(x.key, std::span<const Value>(saved_.data() + x.offset, x.arity));
+        saved_.erase(saved_.begin() + x.offset, saved_.end());
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;
       } else {

@@ -7,8 +7,12 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
 #include <variant>
 #include <vector>
+
+#include <boost/container/small_vector.hpp>
+#include <boost/pool/pool_alloc.hpp>
 
 #include "engine/firing.h"
 #include "fas/agenda.h"
@@ -30,12 +34,17 @@ class Environment {
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
+  // The delayed list: by due time, then creation order. Its tree nodes come from a pool and
+  // its facts' fields are kept inline (up to 8), so entries coming and going allocate nothing.
+  using Key = std::pair<double, std::uint64_t>;
+  using Fields = boost::container::small_vector<Value, 8>;
+  using Delayed = std::map<Key, Fields, std::less<Key>, boost::fast_pool_allocator<std::pair<const Key, Fields>>>;
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
-    const std::map<std::pair<double, std::uint64_t>, std::vector<Value>>& m;
+    const Delayed& m;
     struct It {
-      std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::const_iterator i;
-      const std::vector<Value>& operator*() const { return i->second; }
+      Delayed::const_iterator i;
+      std::span<const Value> operator*() const { return {i->second.data(), i->second.size()}; }
       It& operator++() { ++i; return *this; }
       bool operator!=(const It& o) const { return i != o.i; }
     };
@@ -61,18 +70,21 @@ class Environment {
   void track(Estimator& e);
 
  private:
+  // A trail entry that must restore a fact's fields keeps them in saved_ (a stack, popped as
+  // the trail is): offset and arity.
   struct Inserted { FactId id; };
-  struct Erased { std::vector<Value> fields; std::uint64_t tag; };
-  struct DelayedIn { std::pair<double, std::uint64_t> key; };
-  struct DelayedOut { std::pair<double, std::uint64_t> key; std::vector<Value> fields; };
+  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; };
+  struct DelayedIn { Key key; };
+  struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; };
   struct TimeWas { double time; };
   struct TickWas { std::size_t rule; double time; };
   using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
 
   void periodic_activations(std::vector<Activation>& out) const;
   void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
-  void delayed_in(std::pair<double, std::uint64_t> key, std::vector<Value> fields);
-  std::vector<Value> delayed_out(std::map<std::pair<double, std::uint64_t>, std::vector<Value>>::iterator it);
+  void delayed_in(Key key, std::span<const Value> fields);
+  void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
+  std::uint32_t save(std::span<const Value> fields);
   void erase(FactId f, bool record);
   static std::uint64_t fields_hash(std::span<const Value> fields);
 
@@ -83,11 +95,12 @@ class Environment {
   std::unique_ptr<ReteMatcher> rete_;
   std::unique_ptr<NaiveMatcher> naive_;
   double now_ = 0;
-  std::map<std::pair<double, std::uint64_t>, std::vector<Value>> delayed_;
+  Delayed delayed_;
   std::vector<double> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
+  std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused
   Estimator* tracker_ = nullptr;
 };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <boost/container/small_vector.hpp>
+#include <boost/pool/pool_alloc.hpp>
 
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
@@ -21,8 +22,8 @@ namespace fas {
 struct Activation {
   RuleId rule;
   std::int64_t priority = 1;
-  boost::container::small_vector<std::uint64_t, 6> tags;  // newest first
-  boost::container::small_vector<FactId, 6> facts;        // per level; invalid at a `not`
+  boost::container::small_vector<std::uint64_t, 8> tags;  // newest first
+  boost::container::small_vector<FactId, 8> facts;        // per level; invalid at a `not`
 };
 
 // Builds the activation of `rule` for the facts of a match.
@@ -47,6 +48,15 @@ class Agenda {
   [[nodiscard]] std::size_t size() const { return order_.size(); }
   [[nodiscard]] std::optional<Handle> best() const;
   [[nodiscard]] std::vector<Handle> ordered() const;
+  // The same, without building a list: f(handle) for each, in order.
+  template <class F>
+  void for_each_ordered(F&& f) const {
+    for (Handle h : order_) f(h);
+  }
+  template <class F>
+  void for_each_periodic(F&& f) const {
+    for (Handle h : periodic_) f(h);
+  }
   // The activations of unconditional rules, which fire at their periods, not from the agenda.
   [[nodiscard]] std::vector<Handle> periodic(RuleId rule) const;
 
@@ -63,8 +73,11 @@ class Agenda {
   };
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
-  std::set<Handle, Before> order_{Before{this}};
-  std::set<Handle, Before> periodic_{Before{this}};
+  // The orders' tree nodes come from a pool and go back to it, so activations coming and going
+  // at every search node allocate nothing once the pool has grown.
+  using Order = std::set<Handle, Before, boost::fast_pool_allocator<Handle>>;
+  Order order_{Before{this}};
+  Order periodic_{Before{this}};
 };
 
 }  // namespace fas
