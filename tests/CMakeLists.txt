@@ -9,6 +9,7 @@ add_executable(fasc_unit_tests
   unit/examples/cell_throughput_test.cpp
   unit/examples/manners_test.cpp
   unit/examples/waltz_test.cpp
+  unit/examples/two_robot_cell_test.cpp
   unit/examples/workstation_test.cpp
   unit/load/load_test.cpp
   unit/parse/parse_test.cpp
