@@ -123,3 +123,10 @@ fasc_golden_run(workstation-SHRC "examples/workstation/workstation.fas examples/
 fasc_golden_run(two-robot-cell-flashlight examples/two-robot-cell/instances/flashlight.fas "")
 fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--mode chain --final-facts")
 fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--mode chain --final-facts")
+
+# The benchmarks' quick mode: the smallest case of each workload with its result checks (the
+# same makespan and node counts from both matchers, the proven optimum). It asserts no time.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME bench/quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/run --quick --fasc $<TARGET_FILE:fasc>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
