@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "fas/rule_set.h"
+#include "fas/search.h"
 #include "front_end.h"
 
 // Lists of diagnostic kinds print as such when a check fails.
@@ -55,5 +56,17 @@ RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& 
 
 // One .fas text compiled in memory to a rule set; on errors, nothing and the rendered messages.
 std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors = nullptr);
+
+// The search options of one of the 16 combinations of Sort, Cycle, Trans and Commute (bits 0-3
+// of `combo`), with a 1 MiB transposition table.
+inline SearchOptions enhancements(int combo) {
+  SearchOptions o;
+  o.sort = combo & 1;
+  o.cycle = combo & 2;
+  o.trans = combo & 4;
+  o.commute = combo & 8;
+  o.tt_mb = 1;
+  return o;
+}
 
 }  // namespace fas::test

@@ -59,12 +59,7 @@ TEST_CASE("the one-product cell: optimal with every enhancement on and off, and 
   Instance inst{"flashlight", 15, {"Stick", "Handle", "Receptacle", "Cap"}, {"Flashlight"}};
   RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/flashlight.fas"});
   for (int combo = 0; combo < 16; ++combo) {
-    SearchOptions o;
-    o.sort = combo & 1;
-    o.cycle = combo & 2;
-    o.trans = combo & 4;
-    o.commute = combo & 8;
-    SearchResult r = plan_schedule(rs, o);
+    SearchResult r = plan_schedule(rs, test::enhancements(combo));
     CAPTURE(combo);
     CHECK(r.optimal);
     CHECK(r.makespan == inst.makespan);

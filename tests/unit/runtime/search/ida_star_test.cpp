@@ -220,13 +220,7 @@ TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhan
     REQUIRE(rs);
     std::optional<double> want = uniform_cost(*rs);
     for (int combo = 0; combo < 16; ++combo) {
-      SearchOptions o;
-      o.sort = combo & 1;
-      o.cycle = combo & 2;
-      o.trans = combo & 4;
-      o.commute = combo & 8;
-      o.tt_mb = 1;
-      SearchResult r = plan_schedule(*rs, o);
+      SearchResult r = plan_schedule(*rs, test::enhancements(combo));
       CAPTURE(combo);
       REQUIRE(r.found == want.has_value());
       if (!want) continue;
@@ -254,13 +248,7 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
     if (*want < 0) continue;  // too large for the reference search
     ++checked;
     for (int combo = 0; combo < 16; ++combo) {
-      SearchOptions o;
-      o.sort = combo & 1;
-      o.cycle = combo & 2;
-      o.trans = combo & 4;
-      o.commute = combo & 8;
-      o.tt_mb = 1;
-      SearchResult r = plan_schedule(rs, o);
+      SearchResult r = plan_schedule(rs, test::enhancements(combo));
       CAPTURE(combo);
       REQUIRE(r.found);
       CHECK(r.optimal);
