@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Installs what fasc needs to build, test and benchmark (python3 runs bench/run), from Debian
-# 12's packages. Idempotent: a second run installs nothing and takes a second. Run as root (or
-# with sudo available).
+# Installs what fasc needs to build, test and benchmark (bench/run: python3, GNU time, and clips,
+# the peer it is measured against), from Debian 12's packages. Idempotent: a second run installs
+# nothing and takes a second. Run as root (or with sudo available).
 set -euo pipefail
 
 packages=(
   antlr4 libantlr4-runtime-dev libfmt-dev libboost-dev doctest-dev libcli11-dev
-  nlohmann-json3-dev cmake ninja-build g++ ccache python3
+  nlohmann-json3-dev cmake ninja-build g++ ccache python3 clips time
 )
 
 missing=()

@@ -20,6 +20,7 @@ add_executable(fasc_unit_tests
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
+  unit/runtime/match/join_index_test.cpp
   unit/runtime/search/estimator_test.cpp
   unit/runtime/search/ida_star_test.cpp
   unit/runtime/match/working_memory_test.cpp

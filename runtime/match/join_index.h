@@ -36,6 +36,9 @@ class JoinIndex {
     if (empty_ > 1024 && empty_ > 4 * (map_.size() - empty_)) sweep();
   }
 
+  // Keys held, emptied buckets included (memory accounting, tests).
+  [[nodiscard]] std::size_t keys() const { return map_.size(); }
+
   // The items under `key`, or nullptr.
   [[nodiscard]] const Bucket* find(std::uint64_t key) const {
     auto it = map_.find(key);
