@@ -1,7 +1,7 @@
 // IDA* (Korf 1985) with the enhancements of Reinefeld and Marsland (1994) the seed uses.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <deque>
 #include <limits>
 #include <unordered_set>

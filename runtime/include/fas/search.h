@@ -11,6 +11,14 @@
 
 namespace fas {
 
+// Where a running search is, for a progress display.
+struct SearchProgress {
+  std::uint64_t iteration = 0;
+  double bound = 0;
+  std::uint64_t expanded = 0;
+  double seconds = 0;
+};
+
 struct SearchOptions {
   bool sort = true;     // Sort: children by f (here: by priority when h ties)
   bool cycle = true;    // Cycle: prune a state already on the path
@@ -22,15 +30,8 @@ struct SearchOptions {
   std::uint64_t max_nodes = 0;  // 0: no limit
   double time_limit = 0;        // seconds; 0: no limit
   // Called about once a second while the search runs (when set), and once when it ends.
-  std::function<void(const struct SearchProgress&)> on_progress;
+  std::function<void(const SearchProgress&)> on_progress;
   std::function<void()> on_progress_end;
-};
-
-struct SearchProgress {
-  std::uint64_t iteration = 0;
-  double bound = 0;
-  std::uint64_t expanded = 0;
-  double seconds = 0;
 };
 
 struct ScheduleStep {
