@@ -10,6 +10,7 @@ add_library(fas_compiler STATIC
   ir/lower.cpp
   load/load.cpp
   parse/error_listener.cpp
+  parse/fact_scanner.cpp
   parse/parse_aog.cpp
   parse/parse_fas.cpp
   rete/build_network.cpp

@@ -12,6 +12,7 @@ add_executable(fasc_unit_tests
   unit/examples/two_robot_cell_test.cpp
   unit/examples/workstation_test.cpp
   unit/load/load_test.cpp
+  unit/parse/fact_scanner_test.cpp
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/value_test.cpp

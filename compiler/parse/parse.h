@@ -8,6 +8,9 @@
 namespace fas {
 
 ast::FasFile parse_fas(const SourceManager& sources, SourceId file, Diagnostics& diags);
+// The same through the full grammar only, without the fast path for fact files
+// (parse/fact_scanner.h); the tests hold the two to the same trees.
+ast::FasFile parse_fas_with_grammar(const SourceManager& sources, SourceId file, Diagnostics& diags);
 ast::AogFile parse_aog(const SourceManager& sources, SourceId file, Diagnostics& diags);
 
 }  // namespace fas

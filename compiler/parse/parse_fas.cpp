@@ -6,6 +6,7 @@
 #include "FasLexer.h"
 #include "FasParser.h"
 #include "parse/error_listener.h"
+#include "parse/fact_scanner.h"
 #include "parse/run_parser.h"
 #include "parse/parse.h"
 
@@ -338,6 +339,11 @@ class FasBuilder {
 }  // namespace
 
 ast::FasFile parse_fas(const SourceManager& sources, SourceId file, Diagnostics& diags) {
+  if (auto facts = parse::scan_fact_file(sources.get(file), file)) return std::move(*facts);
+  return parse_fas_with_grammar(sources, file, diags);
+}
+
+ast::FasFile parse_fas_with_grammar(const SourceManager& sources, SourceId file, Diagnostics& diags) {
   return parse::run_parser<grammar::FasLexer, grammar::FasParser, ast::FasFile>(
       sources, file, diags, [&](auto* tree) { return FasBuilder(file, diags).build(tree); });
 }

@@ -1,0 +1,206 @@
+// The fast path for fact files (fact_scanner.h). It lexes as grammar/Fas.g4 does (longest
+// match, tokens may touch: `1e5` is the integer 1 and the symbol e5) and builds the tree as
+// FasBuilder does: a tuple's location spans its parentheses when they are on one line, else its
+// '('; a field's spans its token.
+#include "parse/fact_scanner.h"
+
+#include <charconv>
+#include <string_view>
+
+namespace fas::parse {
+
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_ident_start(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+bool is_ident(char c) { return is_ident_start(c) || is_digit(c); }
+
+class Scanner {
+ public:
+  Scanner(std::string_view text, SourceId file) : text_(text), file_(file) { out_.file = file; }
+
+  // The file's tree, or false when any of it is outside the fast path.
+  bool scan() {
+    for (;;) {
+      if (!skip_space()) return false;
+      if (at_end()) return true;
+      if (!is_ident_start(peek())) return false;
+      std::size_t start = pos_;
+      while (!at_end() && is_ident(peek())) advance();
+      if (text_.substr(start, pos_ - start) != "init") return false;
+      if (!skip_space() || at_end() || peek() != '{') return false;
+      advance();
+      if (!init_block()) return false;
+    }
+  }
+
+  ast::FasFile take() { return std::move(out_); }
+  [[nodiscard]] bool ascii() const { return ascii_; }
+
+ private:
+  bool init_block() {
+    for (;;) {
+      if (!skip_space() || at_end()) return false;
+      if (peek() == '}') {
+        advance();
+        return true;
+      }
+      if (peek() != '(') return false;
+      if (!tuple()) return false;
+    }
+  }
+
+  bool tuple() {
+    ast::Tuple t;
+    t.loc = here(1);
+    std::size_t open = pos_;
+    std::uint32_t open_line = line_;
+    advance();
+    for (;;) {
+      if (!skip_space() || at_end()) return false;
+      char c = peek();
+      if (c == ')') {
+        if (line_ == open_line) t.loc.len = static_cast<std::uint32_t>(pos_ - open + 1);
+        advance();
+        out_.init.push_back(std::move(t));
+        return true;
+      }
+      ast::Expr e;
+      e.kind = ast::ExprKind::Literal;
+      e.loc = here(0);
+      std::size_t start = pos_;
+      if (is_ident_start(c)) {
+        while (!at_end() && is_ident(peek())) advance();
+        if (!at_end() && peek() == '(') return false;  // a call
+        e.lit.kind = ast::LitKind::Symbol;
+        e.lit.text.assign(text_.substr(start, pos_ - start));
+      } else if (is_digit(c) || (c == '-' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
+        if (!number(e.lit)) return false;
+      } else if (c == '"') {
+        if (!string(e.lit)) return false;
+      } else {
+        return false;  // a variable, a nested tuple, an operator: the full grammar's
+      }
+      e.loc.len = static_cast<std::uint32_t>(pos_ - start);
+      out_.exprs.push_back(std::move(e));
+      t.fields.push_back(ast::ExprId::from_index(out_.exprs.size() - 1));
+    }
+  }
+
+  bool number(ast::Literal& lit) {
+    std::size_t start = pos_;
+    if (peek() == '-') advance();
+    while (!at_end() && is_digit(peek())) advance();
+    bool decimal = false;
+    if (pos_ + 1 < text_.size() && peek() == '.' && is_digit(text_[pos_ + 1])) {
+      decimal = true;
+      advance();
+      while (!at_end() && is_digit(peek())) advance();
+      if (!at_end() && (peek() == 'e' || peek() == 'E')) {
+        std::size_t e = pos_ + 1;
+        if (e < text_.size() && (text_[e] == '+' || text_[e] == '-')) ++e;
+        if (e < text_.size() && is_digit(text_[e])) {
+          while (pos_ < e) advance();
+          while (!at_end() && is_digit(peek())) advance();
+        }
+      }
+    }
+    const char* first = text_.data() + start;
+    const char* last = text_.data() + pos_;
+    if (decimal) {
+      lit.kind = ast::LitKind::Decimal;
+      auto [p, ec] = std::from_chars(first, last, lit.d);
+      return ec == std::errc() && p == last;  // out of range: the full parse reports it
+    }
+    lit.kind = ast::LitKind::Int;
+    auto [p, ec] = std::from_chars(first, last, lit.i);
+    return ec == std::errc() && p == last;
+  }
+
+  bool string(ast::Literal& lit) {
+    lit.kind = ast::LitKind::String;
+    advance();
+    for (;;) {
+      if (at_end()) return false;
+      char c = peek();
+      if (c == '"') {
+        advance();
+        return true;
+      }
+      if (c == '\r' || c == '\n') return false;
+      if (c == '\\') {
+        if (pos_ + 1 >= text_.size()) return false;
+        char x = text_[pos_ + 1];
+        if (x != '"' && x != '\\' && x != 'n' && x != 't') return false;
+        lit.text += x == 'n' ? '\n' : x == 't' ? '\t' : x;
+        advance();
+        advance();
+        continue;
+      }
+      lit.text += c;
+      advance();
+    }
+  }
+
+  // Skips white space and comments; false on an unterminated block comment.
+  bool skip_space() {
+    while (!at_end()) {
+      char c = peek();
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+        advance();
+      } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
+        while (!at_end() && peek() != '\n' && peek() != '\r') advance();
+      } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '*') {
+        advance();
+        advance();
+        for (;;) {
+          if (pos_ + 1 >= text_.size()) return false;
+          if (peek() == '*' && text_[pos_ + 1] == '/') break;
+          advance();
+        }
+        advance();
+        advance();
+      } else {
+        return true;
+      }
+    }
+    return true;
+  }
+
+  [[nodiscard]] bool at_end() const { return pos_ >= text_.size(); }
+  [[nodiscard]] char peek() const { return text_[pos_]; }
+
+  // One byte on. A non-ASCII byte stops the fast path at the next check: ANTLR counts columns
+  // in code points, this scanner in bytes.
+  void advance() {
+    char c = text_[pos_++];
+    if (c == '\n') {
+      ++line_;
+      line_start_ = pos_;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      ascii_ = false;
+    }
+  }
+
+  [[nodiscard]] Loc here(std::uint32_t len) const {
+    return Loc{file_, line_, static_cast<std::uint32_t>(pos_ - line_start_ + 1), len};
+  }
+
+  std::string_view text_;
+  SourceId file_;
+  std::size_t pos_ = 0;
+  std::size_t line_start_ = 0;
+  std::uint32_t line_ = 1;
+  bool ascii_ = true;
+  ast::FasFile out_;
+};
+
+}  // namespace
+
+std::optional<ast::FasFile> scan_fact_file(const SourceFile& source, SourceId file) {
+  Scanner scanner(source.text, file);
+  if (!scanner.scan() || !scanner.ascii()) return std::nullopt;
+  return scanner.take();
+}
+
+}  // namespace fas::parse
