@@ -124,6 +124,8 @@ fasc_golden_run(base-cylinder.plan examples/base-cylinder/base_cylinder.fas "--m
 fasc_golden_run(workstation-SHRC "examples/workstation/workstation.fas examples/workstation/orders/SHRC.fas" "--mode plan")
 fasc_golden_run(two-robot-cell-flashlight examples/two-robot-cell/instances/flashlight.fas "")
 fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--mode chain --final-facts")
+fasc_golden_run(waltz-1.actions "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--mode chain --trace=actions")
+fasc_golden_run(manners-8.none "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--mode chain --trace=none")
 fasc_golden_run(cell-2-3 "examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" "--mode chain --final-facts")
 
 # The benchmarks' quick mode: the smallest case of each workload with its result checks (the

@@ -17,7 +17,10 @@ bool is_ident(char c) { return is_ident_start(c) || is_digit(c); }
 
 class Scanner {
  public:
-  Scanner(std::string_view text, SourceId file) : text_(text), file_(file) { out_.file = file; }
+  Scanner(std::string_view text, SourceId file) : text_(text), file_(file) {
+    out_.file = file;
+    reserve();
+  }
 
   // The file's tree, or false when any of it is outside the fast path.
   bool scan() {
@@ -38,6 +41,22 @@ class Scanner {
   [[nodiscard]] bool ascii() const { return ascii_; }
 
  private:
+  // Room for every tuple and field at once: a million facts grown by doubling would hold the
+  // old and the new arrays at once (the tree's peak). Counts '(' and the starts of words, so
+  // comments and strings count too: an upper bound.
+  void reserve() {
+    std::size_t tuples = 0, words = 0;
+    bool gap = true;
+    for (char c : text_) {
+      bool space = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+      if (c == '(') ++tuples;
+      else if (gap && !space && c != ')') ++words;
+      gap = space || c == '(';
+    }
+    out_.init.reserve(tuples);
+    out_.exprs.reserve(words);
+  }
+
   bool init_block() {
     for (;;) {
       if (!skip_space() || at_end()) return false;

@@ -108,7 +108,7 @@ void Checker::check_init(const ast::FasFile& f) {
       infos.push_back(FieldInfo{true, *v, type_of(*v), f.expr(id).loc});
     }
     if (!ground) continue;
-    auto admitting = index_->admit(infos, t.loc, tuple_text(t), diags_);
+    auto admitting = index_->admit(infos, t.loc, [&] { return tuple_text(t); }, diags_);
     if (admitting.empty()) continue;
     fact.shape = admitting[0];
     out_.init.push_back(std::move(fact));

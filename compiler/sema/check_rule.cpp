@@ -107,7 +107,7 @@ std::optional<Pattern> Checker::check_pattern(const ast::Tuple& t, Scope& scope,
     infos.push_back(info);
   }
   if (!ok) return std::nullopt;
-  auto admitting = index_->admit(infos, t.loc, tuple_text(t), diags_);
+  auto admitting = index_->admit(infos, t.loc, [&] { return tuple_text(t); }, diags_);
   if (admitting.empty()) return std::nullopt;
   p.shape = admitting[0];
   refine_types(p, admitting, scope);
@@ -251,7 +251,7 @@ std::optional<Tuple> Checker::check_tuple(const ast::Tuple& t, Scope& scope, Use
   }
   if (!ok) return std::nullopt;
   if (use == Use::Add) {
-    auto admitting = index_->admit(infos, t.loc, tuple_text(t), diags_);
+    auto admitting = index_->admit(infos, t.loc, [&] { return tuple_text(t); }, diags_);
     if (admitting.empty()) return std::nullopt;
     out.shape = admitting[0];
   }
@@ -305,7 +305,7 @@ void Checker::check_delay(const ast::DelaySpec& spec, Scope& scope, Rule& rule) 
     std::string text = "(" + spec.lookup_head;
     for (ast::ExprId id : spec.lookup.fields) text += " " + ast::expr_text(*file_, id);
     text += " <duration>)";
-    auto admitting = index_->admit(infos, spec.lookup.loc, text, diags_);
+    auto admitting = index_->admit(infos, spec.lookup.loc, [&] { return text; }, diags_);
     if (admitting.empty()) return;
     p.shape = admitting[0];
     refine_types(p, admitting, scope);

@@ -106,7 +106,8 @@ ShapeIndex::Fit ShapeIndex::fit(const Shape& s, std::span<const FieldInfo> field
 }
 
 std::vector<ShapeId> ShapeIndex::admit(std::span<const FieldInfo> fields, Loc loc,
-                                       const std::string& text, Diagnostics& diags) {
+                                       const std::function<std::string()>& describe,
+                                       Diagnostics& diags) {
   std::vector<ShapeId> admitting;
   std::optional<ShapeId> type_only;
   std::size_t bad_field = 0;
@@ -129,7 +130,7 @@ std::vector<ShapeId> ShapeIndex::admit(std::span<const FieldInfo> fields, Loc lo
     std::string got = f.is_const ? kind_word(f.value) + " " + f.value.to_string(symbols_)
                                  : "a value of type " + std::string(type_name(f.type));
     Diagnostic& d = diags.report(DiagKind::TypeMismatch, f.loc.valid() ? f.loc : loc,
-        fmt::format("field {} of {} is {}, but ?{} is declared {}", bad_field + 1, text, got,
+        fmt::format("field {} of {} is {}, but ?{} is declared {}", bad_field + 1, describe(), got,
                     sl.name, type_name(sl.type)));
     d.notes.push_back({s.loc, fmt::format("the state {} is declared here", this->text(*type_only))});
     used_[type_only->index()] = true;
@@ -151,9 +152,9 @@ std::vector<ShapeId> ShapeIndex::admit(std::span<const FieldInfo> fields, Loc lo
     Diagnostic& d = arity_differs
         ? diags.report(DiagKind::ArityMismatch, loc,
                        fmt::format("{} has {} field{}, but no declared state of {} has that many",
-                                   text, fields.size(), fields.size() == 1 ? "" : "s", head_text))
+                                   describe(), fields.size(), fields.size() == 1 ? "" : "s", head_text))
         : diags.report(DiagKind::NoMatchingState, loc,
-                       fmt::format("no declared state admits {}", text));
+                       fmt::format("no declared state admits {}", describe()));
     for (std::size_t k = 0; k < same_head.size() && k < 4; ++k)
       d.notes.push_back({shapes_[same_head[k].index()].loc,
                          fmt::format("{} is declared here", this->text(same_head[k]))});
@@ -161,7 +162,7 @@ std::vector<ShapeId> ShapeIndex::admit(std::span<const FieldInfo> fields, Loc lo
   }
 
   Diagnostic& d = diags.report(DiagKind::NoMatchingState, loc,
-                               fmt::format("no declared state admits {}", text));
+                               fmt::format("no declared state admits {}", describe()));
   if (want) {
     // A head close to a declared one is most likely a typo.
     std::string_view got = symbols_.text(*want);

@@ -2,6 +2,7 @@
 // (with a "did you mean" for a misspelt head, since this is where typos are caught).
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,9 +34,10 @@ class ShapeIndex {
   ShapeIndex(const std::vector<Shape>& shapes, const SymbolTable& symbols);
 
   // The states that admit `fields`, in declaration order, each marked used. When none does,
-  // one diagnostic explains why (no shape, wrong arity, or wrong type) and the list is empty.
-  std::vector<ShapeId> admit(std::span<const FieldInfo> fields, Loc loc, const std::string& text,
-                             Diagnostics& diags);
+  // one diagnostic explains why (no shape, wrong arity, or wrong type) and the list is empty;
+  // `describe` gives the tuple's text for it (called only then: data files admit millions).
+  std::vector<ShapeId> admit(std::span<const FieldInfo> fields, Loc loc,
+                             const std::function<std::string()>& describe, Diagnostics& diags);
 
   [[nodiscard]] bool used(ShapeId id) const { return used_[id.index()]; }
   [[nodiscard]] std::string text(ShapeId id) const;

@@ -109,6 +109,8 @@ std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, cons
   compile_inputs(in, global, c);
   status = c.status;
   if (!c.fe.checked) return nullptr;
+  // The syntax tree is done with once checked; a data file's tree is the largest thing held.
+  c.fe.ast = {};
   return std::make_shared<const RuleSet>(compile_rule_set(*c.fe.checked));
 }
 

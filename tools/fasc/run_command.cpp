@@ -60,6 +60,7 @@ class Printer {
   Printer(const RuleSet& rs, const RunArgs& args) : rs_(rs), args_(args) {}
 
   void firing(const Firing& f) {
+    if (args_.trace == "none" || (args_.trace == "actions" && f.actions.empty())) return;
     const Rule& rule = rs_.rule(f.rule);
     bool matches = args_.trace == "matches";
     if (args_.json) {
@@ -211,8 +212,9 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::PositiveNumber)
       ->type_name("N");
   sub->add_flag("--json", args->json, "print JSON lines instead of text");
-  sub->add_option("--trace", args->trace, "firings, or matches: also the facts each condition matched")
-      ->check(CLI::IsMember({"firings", "matches"}))
+  sub->add_option("--trace", args->trace, "firings; matches: also the facts each condition matched; "
+                  "actions: only firings with actions; none: only the goal and the end")
+      ->check(CLI::IsMember({"firings", "matches", "actions", "none"}))
       ->type_name("WHAT");
   sub->add_flag("--final-facts", args->facts, "print the facts at the end");
   sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");

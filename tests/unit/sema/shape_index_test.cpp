@@ -29,13 +29,13 @@ TEST_CASE("a shape admits tuples whose constants agree and whose values fit the 
   ShapeIndex idx(f.shapes, f.symbols);
   std::vector<FieldInfo> ready{f.fc(f.sym("Robot")), f.fv(), f.fc(f.sym("Ready"))};
   // (Robot ?r Ready) is admitted, and so is (?x colour ?c): ?r might hold `colour`.
-  CHECK(idx.admit(ready, {}, "t", f.diags).size() == 2);
+  CHECK(idx.admit(ready, {}, [] { return std::string("t"); }, f.diags).size() == 2);
   std::vector<FieldInfo> site{f.fc(f.sym("Robot")), f.fv(), f.fc(f.sym("Site")), f.fc(Value::integer(3)),
                               f.fc(f.sym("Base")), f.fv()};
-  CHECK(idx.admit(site, {}, "t", f.diags).size() == 1);
+  CHECK(idx.admit(site, {}, [] { return std::string("t"); }, f.diags).size() == 1);
   // A shape whose head is a variable admits any head.
   std::vector<FieldInfo> colour{f.fc(f.sym("Cap")), f.fc(f.sym("colour")), f.fc(f.sym("red"))};
-  CHECK(idx.admit(colour, {}, "t", f.diags).size() == 1);
+  CHECK(idx.admit(colour, {}, [] { return std::string("t"); }, f.diags).size() == 1);
   CHECK_FALSE(f.diags.has_errors());
   CHECK(idx.used(ShapeId(0)));
 }
@@ -45,14 +45,14 @@ TEST_CASE("refusals say why: a type, an arity, or no shape at all") {
   ShapeIndex idx(f.shapes, f.symbols);
   std::vector<FieldInfo> bad_type{f.fc(f.sym("Robot")), f.fv(), f.fc(f.sym("Site")), f.fc(f.sym("one")),
                                   f.fc(f.sym("Base")), f.fv()};
-  CHECK(idx.admit(bad_type, {}, "t", f.diags).empty());
+  CHECK(idx.admit(bad_type, {}, [] { return std::string("t"); }, f.diags).empty());
   std::vector<FieldInfo> var_type{f.fc(f.sym("Robot")), f.fv(), f.fc(f.sym("Site")), f.fv(Type::Str),
                                   f.fv(), f.fv()};
-  CHECK(idx.admit(var_type, {}, "t", f.diags).empty());
+  CHECK(idx.admit(var_type, {}, [] { return std::string("t"); }, f.diags).empty());
   std::vector<FieldInfo> short_one{f.fc(f.sym("Robot")), f.fv()};
-  CHECK(idx.admit(short_one, {}, "t", f.diags).empty());
+  CHECK(idx.admit(short_one, {}, [] { return std::string("t"); }, f.diags).empty());
   std::vector<FieldInfo> typo{f.fc(f.sym("Robt")), f.fv(), f.fc(f.sym("Ready")), f.fv()};
-  CHECK(idx.admit(typo, {}, "t", f.diags).empty());
+  CHECK(idx.admit(typo, {}, [] { return std::string("t"); }, f.diags).empty());
   auto d = f.diags.all();
   REQUIRE(d.size() == 4);
   CHECK(d[0].kind == DiagKind::TypeMismatch);
