@@ -26,6 +26,7 @@ add_subdirectory(tools/fasc)
 add_subdirectory(examples/manners)
 add_subdirectory(examples/cell-throughput)
 add_subdirectory(examples/waltz)
+add_subdirectory(bench/churn)
 
 if(FASC_TESTS)
   enable_testing()
