@@ -27,6 +27,7 @@ add_subdirectory(examples/manners)
 add_subdirectory(examples/cell-throughput)
 add_subdirectory(examples/waltz)
 add_subdirectory(bench/churn)
+add_subdirectory(bench/workstation)
 
 if(FASC_TESTS)
   enable_testing()
