@@ -27,8 +27,17 @@ bool fires_before(const Activation& a, const Activation& b) {
   return std::lexicographical_compare(a.facts.begin(), a.facts.end(), b.facts.begin(), b.facts.end());
 }
 
-bool Agenda::Before::operator()(Handle a, Handle b) const {
-  return fires_before(self->slots_[a].activation, self->slots_[b].activation);
+// Priority (clamped to 16 bits) above the newest tag (clamped to 48 bits). Clamping is
+// monotone, so a greater key always fires first; equal keys are left to fires_before.
+std::uint64_t Agenda::sort_key(const Activation& a) {
+  std::int64_t p = std::clamp<std::int64_t>(a.priority, -32768, 32767) + 32768;
+  std::uint64_t tag = a.tags.empty() ? 0 : std::min<std::uint64_t>(a.tags[0], (std::uint64_t{1} << 48) - 1);
+  return (static_cast<std::uint64_t>(p) << 48) | tag;
+}
+
+bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
+  if (a.key != b.key) return a.key > b.key;
+  return fires_before(self->slots_[a.handle].activation, self->slots_[b.handle].activation);
 }
 
 Agenda::Handle Agenda::add(Activation a, bool periodic) {
@@ -40,21 +49,26 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
     h = static_cast<Handle>(slots_.size());
     slots_.emplace_back();
   }
-  slots_[h] = Slot{std::move(a), periodic, true};
+  Slot& slot = slots_[h];
+  slot.activation = std::move(a);
+  slot.periodic = periodic;
+  slot.used = true;
+  slot.retired = false;
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
-  if (!(periodic ? periodic_ : order_).insert(h).second)
-    throw std::logic_error("agenda: the same activation was added twice");
+  auto [at, inserted] = (periodic ? periodic_ : order_).insert(Entry{sort_key(slot.activation), h});
+  if (!inserted) throw std::logic_error("agenda: the same activation was added twice");
+  slot.at = at;
   return h;
 }
 
 void Agenda::retire(Handle h) {
   if (slots_[h].retired) return;
-  (slots_[h].periodic ? periodic_ : order_).erase(h);
+  (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
   slots_[h].retired = true;
 }
 
 void Agenda::remove(Handle h) {
-  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(h);
+  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
   slots_[h].used = false;
   slots_[h].retired = false;
   slots_[h].activation.facts.clear();
@@ -64,15 +78,20 @@ void Agenda::remove(Handle h) {
 
 std::optional<Agenda::Handle> Agenda::best() const {
   if (order_.empty()) return std::nullopt;
-  return *order_.begin();
+  return order_.begin()->handle;
 }
 
-std::vector<Agenda::Handle> Agenda::ordered() const { return {order_.begin(), order_.end()}; }
+std::vector<Agenda::Handle> Agenda::ordered() const {
+  std::vector<Handle> out;
+  out.reserve(order_.size());
+  for (const Entry& e : order_) out.push_back(e.handle);
+  return out;
+}
 
 std::vector<Agenda::Handle> Agenda::periodic(RuleId rule) const {
   std::vector<Handle> out;
-  for (Handle h : periodic_)
-    if (slots_[h].activation.rule == rule) out.push_back(h);
+  for (const Entry& e : periodic_)
+    if (slots_[e.handle].activation.rule == rule) out.push_back(e.handle);
   return out;
 }
 

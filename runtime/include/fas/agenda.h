@@ -51,31 +51,40 @@ class Agenda {
   // The same, without building a list: f(handle) for each, in order.
   template <class F>
   void for_each_ordered(F&& f) const {
-    for (Handle h : order_) f(h);
+    for (const Entry& e : order_) f(e.handle);
   }
   template <class F>
   void for_each_periodic(F&& f) const {
-    for (Handle h : periodic_) f(h);
+    for (const Entry& e : periodic_) f(e.handle);
   }
   // The activations of unconditional rules, which fire at their periods, not from the agenda.
   [[nodiscard]] std::vector<Handle> periodic(RuleId rule) const;
 
  private:
+  // An entry of an order: the activation's handle with its sort key, priority and newest tag
+  // packed in one integer (greater fires first; fires_before breaks its ties). Most
+  // comparisons end at the key, without reading the activations' tag lists.
+  struct Entry {
+    std::uint64_t key;
+    Handle handle;
+  };
   struct Before {
     const Agenda* self;
-    bool operator()(Handle a, Handle b) const;
+    bool operator()(const Entry& a, const Entry& b) const;
   };
+  // The orders' tree nodes come from a pool and go back to it, so activations coming and going
+  // at every search node allocate nothing once the pool has grown.
+  using Order = std::set<Entry, Before, boost::fast_pool_allocator<Entry>>;
   struct Slot {
     Activation activation;
+    Order::iterator at;  // its entry, erased without a search (valid while in an order)
     bool periodic = false;
     bool used = false;
     bool retired = false;
   };
+  static std::uint64_t sort_key(const Activation& a);
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
-  // The orders' tree nodes come from a pool and go back to it, so activations coming and going
-  // at every search node allocate nothing once the pool has grown.
-  using Order = std::set<Handle, Before, boost::fast_pool_allocator<Handle>>;
   Order order_{Before{this}};
   Order periodic_{Before{this}};
 };
