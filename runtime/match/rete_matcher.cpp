@@ -12,6 +12,14 @@ namespace {
 
 std::uint64_t head_key(std::size_t arity, const Value& v) { return hash_value(arity, v); }
 
+// A group is split when it has at least this many alphas, on a field at least half test.
+constexpr std::size_t kSplitAt = 8;
+
+const Value* const_at(const AlphaNode& a, std::uint16_t field) {
+  for (const ConstTest& t : a.consts)
+    if (t.field == field) return &t.value;
+  return nullptr;
+}
 
 }  // namespace
 
@@ -21,12 +29,14 @@ ReteMatcher::ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& age
     const AlphaNode& a = rs.alphas[i];
     auto head = std::find_if(a.consts.begin(), a.consts.end(), [](const ConstTest& t) { return t.field == 0; });
     if (head != a.consts.end()) {
-      alpha_by_head_[head_key(a.arity, head->value)].push_back(AlphaId::from_index(i));
+      alpha_by_head_[head_key(a.arity, head->value)].rest.push_back(AlphaId::from_index(i));
     } else {
       if (a.arity >= alpha_by_arity_.size()) alpha_by_arity_.resize(a.arity + 1);
-      alpha_by_arity_[a.arity].push_back(AlphaId::from_index(i));
+      alpha_by_arity_[a.arity].rest.push_back(AlphaId::from_index(i));
     }
   }
+  for (auto& [key, g] : alpha_by_head_) split(g, rs);
+  for (AlphaGroup& g : alpha_by_arity_) split(g, rs);
   // The root's one empty match starts every chain.
   root_token_ = make_token(NodeId(0), kNone, FactId());
   for (NodeId c : rs_.node(NodeId(0)).children) left_activate(c, root_token_);
@@ -41,14 +51,50 @@ bool ReteMatcher::alpha_accepts(const AlphaNode& a, std::span<const Value> f) co
   return true;
 }
 
+void ReteMatcher::split(AlphaGroup& g, const RuleSet& rs) {
+  if (g.rest.size() < kSplitAt) return;
+  std::uint16_t arity = rs.alpha(g.rest[0]).arity;
+  std::uint16_t best = 0;
+  std::size_t best_count = 0;
+  for (std::uint16_t field = 1; field < arity; ++field) {
+    std::size_t count = 0;
+    for (AlphaId a : g.rest) count += const_at(rs.alpha(a), field) != nullptr;
+    if (count > best_count) {
+      best = field;
+      best_count = count;
+    }
+  }
+  if (2 * best_count < g.rest.size()) return;
+  std::vector<AlphaId> rest;
+  for (AlphaId a : g.rest) {
+    if (const Value* v = const_at(rs.alpha(a), best)) g.by_value[hash_value(0, *v)].push_back(a);
+    else rest.push_back(a);
+  }
+  g.rest = std::move(rest);
+  g.field = best;
+}
+
+std::size_t ReteMatcher::split_groups() const {
+  std::size_t n = 0;
+  for (const auto& [key, g] : alpha_by_head_) n += g.field != 0;
+  for (const AlphaGroup& g : alpha_by_arity_) n += g.field != 0;
+  return n;
+}
+
+void ReteMatcher::for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const {
+  if (g.field != 0)
+    if (auto it = g.by_value.find(hash_value(0, fields[g.field])); it != g.by_value.end())
+      for (AlphaId a : it->second)
+        if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
+  for (AlphaId a : g.rest)
+    if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
+}
+
 void ReteMatcher::for_each_alpha(FactId f, auto&& fn) const {
   std::span<const Value> fields = wm_.fields(f);
   if (auto it = alpha_by_head_.find(head_key(fields.size(), fields[0])); it != alpha_by_head_.end())
-    for (AlphaId a : it->second)
-      if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
-  if (fields.size() < alpha_by_arity_.size())
-    for (AlphaId a : alpha_by_arity_[fields.size()])
-      if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
+    for_each_in(it->second, fields, fn);
+  if (fields.size() < alpha_by_arity_.size()) for_each_in(alpha_by_arity_[fields.size()], fields, fn);
 }
 
 std::uint64_t ReteMatcher::left_key(const BetaNode& n, TokenId t) const {

@@ -28,6 +28,8 @@ class ReteMatcher {
   // The matches of the goal's conditions that hold now.
   [[nodiscard]] std::size_t goal_matches() const { return goal_matches_; }
   [[nodiscard]] std::size_t token_count() const { return live_tokens_; }
+  // Alpha groups split on a second field (tests).
+  [[nodiscard]] std::size_t split_groups() const;
 
  private:
   using TokenId = std::uint32_t;
@@ -90,8 +92,19 @@ class ReteMatcher {
   std::vector<TokenId> free_tokens_;
   std::vector<FactId> token_facts_;
   std::vector<std::vector<std::uint32_t>> free_token_facts_;  // by level
-  std::unordered_map<std::uint64_t, std::vector<AlphaId>> alpha_by_head_;  // (arity, field 0)
-  std::vector<std::vector<AlphaId>> alpha_by_arity_;  // alphas with no test on field 0
+  // The alpha network's discrimination: a fact reaches only the alpha memories whose constant
+  // tests can hold. Alphas are grouped by (arity, field 0's constant); a large group is split
+  // again on the field most of its alphas test with a constant (a rule set of 10,000 rules
+  // over one state would else test every fact against 10,000 alphas).
+  struct AlphaGroup {
+    std::vector<AlphaId> rest;  // all of the group, or those with no constant at `field`
+    std::uint16_t field = 0;    // 0: not split
+    std::unordered_map<std::uint64_t, std::vector<AlphaId>> by_value;  // hash of the constant
+  };
+  static void split(AlphaGroup& g, const RuleSet& rs);
+  void for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const;
+  std::unordered_map<std::uint64_t, AlphaGroup> alpha_by_head_;  // (arity, field 0)
+  std::vector<AlphaGroup> alpha_by_arity_;  // alphas with no test on field 0
   TokenId root_token_ = kNone;
   std::size_t goal_matches_ = 0;
   std::size_t live_tokens_ = 0;

@@ -18,6 +18,8 @@ namespace {
 struct Generator {
   std::mt19937 rng;
   int preds = 3;
+  int max_rules = 5;
+  int const_percent = 30;  // of pattern fields
   std::vector<int> arity;
   std::vector<std::string> values{"a", "b", "0", "1", "2"};
 
@@ -37,9 +39,9 @@ struct Generator {
     std::string out = fmt::format("(P{}", p);
     for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) {
       int r = pick(100);
-      if (r < 30) {
+      if (r < const_percent) {
         out += " " + value();
-      } else if (r < 85) {
+      } else if (r < const_percent + 55) {
         if (!bound.empty() && chance(60)) {
           out += " " + bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
         } else if (negated) {
@@ -108,7 +110,7 @@ struct Generator {
       out += ")";
     }
     out += " }\npriorities 3;\n";
-    int rules = 1 + pick(5);
+    int rules = 1 + pick(max_rules);
     std::vector<std::pair<std::string, std::vector<std::string>>> prefixes;  // first pattern, its bindings
     for (int r = 0; r < rules; ++r) {
       std::vector<std::string> bound;
@@ -153,9 +155,14 @@ std::string describe(const RuleSet& rs, const Activation& a) {
 }  // namespace
 
 TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
-  int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0;
+  int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0, split = 0;
   for (unsigned seed = 1; seed <= 1000; ++seed) {
     Generator gen(seed);
+    if (seed % 5 == 0) {
+      // Many rules with many constants: alpha groups large enough to be split on a field.
+      gen.max_rules = 40;
+      gen.const_percent = 60;
+    }
     std::string text = gen.rule_set();
     not_blocks += text.find("not {") != std::string::npos;
     std::string errors;
@@ -167,6 +174,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     WorkingMemory wm;
     Agenda agenda;
     ReteMatcher rete(rs, wm, agenda);
+    split += static_cast<int>(rete.split_groups());
     NaiveMatcher naive(rs);
     for (int step = 0; step < 40; ++step) {
       bool retract = wm.size() > 0 && (gen.chance(35) || wm.size() > 14);
@@ -204,4 +212,5 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
   CHECK(activations_seen > 10000);
   CHECK(not_blocks > 100);
   CHECK(shared > 200);
+  CHECK(split > 50);
 }
