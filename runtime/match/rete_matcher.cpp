@@ -39,7 +39,7 @@ ReteMatcher::ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& age
   for (AlphaGroup& g : alpha_by_arity_) split(g, rs);
   // The root's one empty match starts every chain.
   root_token_ = make_token(NodeId(0), kNone, FactId());
-  for (NodeId c : rs_.node(NodeId(0)).children) left_activate(c, root_token_);
+  emit(NodeId(0), root_token_);
 }
 
 bool ReteMatcher::alpha_accepts(const AlphaNode& a, std::span<const Value> f) const {
@@ -170,44 +170,48 @@ ReteMatcher::TokenId ReteMatcher::make_token(NodeId node, TokenId parent, FactId
   return t;
 }
 
-// A `not` finds its own matches by key when a blocking fact comes or goes.
+// A `not` finds its own matches by key when a blocking fact comes or goes (the key was kept
+// when the token was made).
 void ReteMatcher::index_own(NodeId node, TokenId t, bool add) {
   const BetaNode& n = rs_.node(node);
   if (n.tests.empty()) return;
-  std::uint64_t key = left_key(n, t);
-  if (add) nodes_[node.index()].left.add(key, t);
-  else nodes_[node.index()].left.erase(key, t);
+  if (add) nodes_[node.index()].left.add(tokens_[t].own_key, t);
+  else nodes_[node.index()].left.erase(tokens_[t].own_key, t);
 }
 
-// A join finds its parent's matches by key when a fact comes. A blocked `not` match is no
-// parent of anything, so it is in no child's index.
-void ReteMatcher::index_for_children(NodeId node, TokenId t, bool add) {
-  for (NodeId c : rs_.node(node).children) {
-    const BetaNode& child = rs_.node(c);
+// Takes t out of its children's parent indexes (a join finds its parent's matches by key when
+// a fact comes). A blocked `not` match is no parent of anything, so it is in no child's index.
+void ReteMatcher::unindex_for_children(NodeId node, TokenId t) {
+  const auto& children = rs_.node(node).children;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    const BetaNode& child = rs_.node(children[i]);
     if (child.kind != NodeKind::Join || child.tests.empty()) continue;
-    std::uint64_t key = left_key(child, t);
-    if (add) nodes_[c.index()].left.add(key, t);
-    else nodes_[c.index()].left.erase(key, t);
+    nodes_[children[i].index()].left.erase(i == 0 ? tokens_[t].child_key : left_key(child, t), t);
   }
 }
 
 void ReteMatcher::block(TokenId t) {
   remove_children(t);
-  index_for_children(tokens_[t].node, t, false);
+  unindex_for_children(tokens_[t].node, t);
 }
 
-void ReteMatcher::unblock(TokenId t) {
-  NodeId node = tokens_[t].node;
-  index_for_children(node, t, true);
-  for (NodeId c : rs_.node(node).children) left_activate(c, t);
-}
+void ReteMatcher::unblock(TokenId t) { emit(tokens_[t].node, t); }
 
+// A new (or unblocked) match goes on: into each child's parent index, and down each child.
+// Both use the child's key of t, hashed once (and kept for the first child, for removal).
 void ReteMatcher::emit(NodeId node, TokenId t) {
-  index_for_children(node, t, true);
-  for (NodeId c : rs_.node(node).children) left_activate(c, t);
+  const auto& children = rs_.node(node).children;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    NodeId c = children[i];
+    const BetaNode& child = rs_.node(c);
+    std::uint64_t key = child.tests.empty() ? 0 : left_key(child, t);
+    if (i == 0) tokens_[t].child_key = key;
+    if (child.kind == NodeKind::Join && !child.tests.empty()) nodes_[c.index()].left.add(key, t);
+    left_activate(c, t, key);
+  }
 }
 
-void ReteMatcher::left_activate(NodeId node, TokenId parent) {
+void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) {
   const BetaNode& n = rs_.node(node);
   switch (n.kind) {
     case NodeKind::Join: {
@@ -217,7 +221,7 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent) {
       };
       if (n.tests.empty()) {
         for (std::size_t i = 0; i < items.size(); ++i) try_fact(items[i]);
-      } else if (const Bucket* b = nodes_[node.index()].right.find(left_key(n, parent))) {
+      } else if (const Bucket* b = nodes_[node.index()].right.find(key)) {
         // Propagation changes no right index (only facts coming and going do).
         for (std::uint32_t f : *b) try_fact(FactId(f));
       }
@@ -225,11 +229,12 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent) {
     }
     case NodeKind::Negative: {
       TokenId t = make_token(node, parent, FactId());
+      tokens_[t].own_key = key;  // its facts are its parent's: the same key
       std::uint32_t blockers = 0;
       const auto& items = alphas_[n.alpha.index()].items;
       if (n.tests.empty()) {
         for (FactId f : items) blockers += joins(n, parent, f);
-      } else if (const Bucket* b = nodes_[node.index()].right.find(left_key(n, parent))) {
+      } else if (const Bucket* b = nodes_[node.index()].right.find(key)) {
         for (std::uint32_t f : *b) blockers += joins(n, parent, FactId(f));
       }
       tokens_[t].blockers = blockers;
@@ -293,7 +298,7 @@ void ReteMatcher::remove_token(TokenId t) {
   if (tok.has_activation) agenda_.remove(tok.activation);
   if (n.kind == NodeKind::Terminal && !n.rule.valid()) --goal_matches_;
   if (n.kind == NodeKind::Negative) index_own(tok.node, t, false);
-  if (n.kind != NodeKind::Terminal && tok.blockers == 0) index_for_children(tok.node, t, false);
+  if (n.kind != NodeKind::Terminal && tok.blockers == 0) unindex_for_children(tok.node, t);
   if (tok.parent != kNone) {
     if (tok.prev_sibling != kNone) tokens_[tok.prev_sibling].next_sibling = tok.next_sibling;
     else tokens_[tok.parent].first_child = tok.next_sibling;

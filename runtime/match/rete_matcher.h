@@ -46,6 +46,10 @@ class ReteMatcher {
     TokenId first_child = kNone, next_sibling = kNone, prev_sibling = kNone;
     TokenId fact_next = kNone, fact_prev = kNone;  // the tokens that joined the same fact
     std::uint32_t blockers = 0;        // `not` tokens: facts matching the negated pattern
+    // Join keys kept, not rehashed from the facts: this token's key in its node's first
+    // child's parent index (and the first child's right-index probe), and a `not` token's key
+    // in its own node's index.
+    std::uint64_t child_key = 0, own_key = 0;
     Agenda::Handle activation = 0;
     bool has_activation = false;
   };
@@ -73,11 +77,11 @@ class ReteMatcher {
   void remove_token(TokenId t);
   void remove_children(TokenId t);
   void index_own(NodeId node, TokenId t, bool add);
-  void index_for_children(NodeId node, TokenId t, bool add);
+  void unindex_for_children(NodeId node, TokenId t);
   void block(TokenId t);
   void unblock(TokenId t);
   // activations
-  void left_activate(NodeId node, TokenId parent);
+  void left_activate(NodeId node, TokenId parent, std::uint64_t key);
   void right_activate(NodeId node, FactId f);
   void emit(NodeId node, TokenId t);
 

@@ -1,8 +1,11 @@
-// The join index keeps an emptied bucket for the next item under its key, and sweeps emptied
-// buckets once they outnumber the live ones, so memory follows the live keys.
+// The join index against a plain model: items come and go under their keys (colliding keys
+// included, so probe runs wrap and shift back), an emptied key is gone at once, and memory
+// follows the live keys.
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <map>
+#include <random>
 #include <vector>
 
 #include "match/join_index.h"
@@ -19,7 +22,7 @@ std::vector<std::uint32_t> items(const JoinIndex& ix, std::uint64_t key) {
 }
 }  // namespace
 
-TEST_CASE("items come and go under their key; an emptied bucket is found as nothing, and kept") {
+TEST_CASE("items come and go under their key; an emptied key is gone") {
   JoinIndex ix;
   ix.add(7, 1);
   ix.add(7, 2);
@@ -33,33 +36,43 @@ TEST_CASE("items come and go under their key; an emptied bucket is found as noth
   ix.erase(7, 1);
   ix.erase(7, 3);
   CHECK(ix.find(7) == nullptr);
-  CHECK(ix.keys() == 2);  // kept for the next item under 7
+  CHECK(ix.keys() == 1);
   ix.add(7, 5);
   CHECK(items(ix, 7) == std::vector<std::uint32_t>{5});
   CHECK(ix.keys() == 2);
   CHECK(items(ix, 9) == std::vector<std::uint32_t>{4});
 }
 
-TEST_CASE("emptied buckets are swept once they outnumber the live ones, the live ones kept") {
+TEST_CASE("random adds and erases agree with a model, and keys that never come back do not pile up") {
+  std::mt19937 rng(6);
   JoinIndex ix;
-  for (std::uint64_t k = 0; k < 100; ++k) ix.add(k, static_cast<std::uint32_t>(k));  // live
-  for (std::uint64_t k = 1000; k < 21000; ++k) {  // 20,000 keys that come once and go
-    ix.add(k, 1);
-    ix.erase(k, 1);
-  }
-  CHECK(ix.keys() < 100 + 1100);  // never more than a thousand and a bit emptied ones
-  for (std::uint64_t k = 0; k < 100; ++k) CHECK(items(ix, k) == std::vector<std::uint32_t>{static_cast<std::uint32_t>(k)});
-  for (std::uint64_t k = 1000; k < 21000; k += 997) CHECK(ix.find(k) == nullptr);
-  // A bucket emptied and used again is not counted as empty twice: the sweep still holds.
-  for (int round = 0; round < 3; ++round)
-    for (std::uint64_t k = 0; k < 100; ++k) {
-      ix.erase(k, static_cast<std::uint32_t>(k));
-      ix.add(k, static_cast<std::uint32_t>(k));
+  std::map<std::uint64_t, std::vector<std::uint32_t>> model;
+  for (int step = 0; step < 60000; ++step) {
+    // Few keys at first (long probe runs in a small array), then ever-new ones.
+    std::uint64_t key = step < 30000 ? rng() % 300 : 1000 + static_cast<std::uint64_t>(step) + rng() % 50;
+    std::uint32_t item = rng() % 4;
+    auto& want = model[key];
+    bool has = std::find(want.begin(), want.end(), item) != want.end();
+    if (has && rng() % 2) {
+      ix.erase(key, item);
+      want.erase(std::find(want.begin(), want.end(), item));
+    } else if (!has) {
+      ix.add(key, item);
+      want.push_back(item);
     }
-  for (std::uint64_t k = 30000; k < 33000; ++k) {
-    ix.add(k, 1);
-    ix.erase(k, 1);
+    if (want.empty()) model.erase(key);
+    if (step % 97 == 0 || step > 59900) {
+      for (auto& [k, v] : model) {
+        std::vector<std::uint32_t> sorted = v;
+        std::sort(sorted.begin(), sorted.end());
+        REQUIRE(items(ix, k) == sorted);
+      }
+      REQUIRE(ix.keys() == model.size());
+    }
   }
-  CHECK(ix.keys() < 100 + 1100);
-  for (std::uint64_t k = 0; k < 100; ++k) CHECK(ix.find(k) != nullptr);
+  // Everything erased: nothing left.
+  for (auto& [k, v] : model)
+    for (std::uint32_t i : v) ix.erase(k, i);
+  CHECK(ix.keys() == 0);
+  for (std::uint64_t k = 0; k < 2000; ++k) CHECK(ix.find(k) == nullptr);
 }
