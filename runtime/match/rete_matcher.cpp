@@ -258,7 +258,7 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
   }
 }
 
-void ReteMatcher::right_activate(NodeId node, FactId f) {
+void ReteMatcher::right_activate(NodeId node, FactId f, std::uint64_t key) {
   const BetaNode& n = rs_.node(node);
   NodeState& ns = nodes_[node.index()];
   if (n.kind == NodeKind::Join) {
@@ -270,7 +270,7 @@ void ReteMatcher::right_activate(NodeId node, FactId f) {
     if (n.tests.empty()) {
       const std::vector<TokenId>& parent = nodes_[n.parent.index()].tokens;
       for (std::size_t i = 0; i < parent.size(); ++i) each(parent[i]);
-    } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
+    } else if (const Bucket* b = ns.left.find(key)) {
       for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
     }
     return;
@@ -282,7 +282,7 @@ void ReteMatcher::right_activate(NodeId node, FactId f) {
   };
   if (n.tests.empty()) {
     for (std::size_t i = 0; i < ns.tokens.size(); ++i) each(ns.tokens[i]);
-  } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
+  } else if (const Bucket* b = ns.left.find(key)) {
     for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
   }
 }
@@ -329,12 +329,17 @@ void ReteMatcher::on_insert(FactId f) {
     auto& items = alphas_[a.index()].items;
     fact_alphas_[f.index()].emplace_back(a, static_cast<std::uint32_t>(items.size()));
     items.push_back(f);
-    for (NodeId s : rs_.alpha(a).successors) {
-      const BetaNode& n = rs_.node(s);
-      if (!n.tests.empty()) nodes_[s.index()].right.add(right_key(n, f), f.value);
+    const auto& successors = rs_.alpha(a).successors;
+    // Each successor's key of f, hashed once for its index and its probe.
+    boost::container::small_vector<std::uint64_t, 8> keys(successors.size(), 0);
+    for (std::size_t i = 0; i < successors.size(); ++i) {
+      const BetaNode& n = rs_.node(successors[i]);
+      if (n.tests.empty()) continue;
+      keys[i] = right_key(n, f);
+      nodes_[successors[i].index()].right.add(keys[i], f.value);
     }
     // Deepest successors first, so a match made by a shallower one is not made twice.
-    for (NodeId s : rs_.alpha(a).successors) right_activate(s, f);
+    for (std::size_t i = 0; i < successors.size(); ++i) right_activate(successors[i], f, keys[i]);
   });
 }
 

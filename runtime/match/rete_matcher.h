@@ -82,7 +82,7 @@ class ReteMatcher {
   void unblock(TokenId t);
   // activations
   void left_activate(NodeId node, TokenId parent, std::uint64_t key);
-  void right_activate(NodeId node, FactId f);
+  void right_activate(NodeId node, FactId f, std::uint64_t key);
   void emit(NodeId node, TokenId t);
 
   const RuleSet& rs_;
