@@ -27,14 +27,17 @@ enum class ExprKind : std::uint8_t { Literal, Var, Wildcard, Neg, Binary, Call }
 enum class BinOp : std::uint8_t { Add, Sub, Mul, Div, Mod };
 enum class CmpOp : std::uint8_t { Eq, Ne, Lt, Le, Gt, Ge };
 
+// Laid out small (112 bytes): a data file's facts are millions of literal expressions.
 struct Expr {
-  ExprKind kind = ExprKind::Literal;
   Loc loc;
-  Literal lit;            // Literal
-  std::string name;       // Var (without '?'), Call (the function)
+  ExprKind kind = ExprKind::Literal;
   BinOp op = BinOp::Add;  // Binary
   ExprId lhs, rhs;        // Neg uses lhs
+  Literal lit;            // Literal; lit.text is also a Var's name (without '?') or a Call's function
   std::vector<ExprId> args;  // Call
+
+  // A Var's name (without '?') or a Call's function.
+  [[nodiscard]] const std::string& name() const { return lit.text; }
 };
 
 struct Tuple {

@@ -172,13 +172,13 @@ std::string expr_text(const FasFile& f, ExprId id) {
   const Expr& e = f.expr(id);
   switch (e.kind) {
     case ExprKind::Literal: return literal_text(e.lit);
-    case ExprKind::Var: return "?" + e.name;
+    case ExprKind::Var: return "?" + e.name();
     case ExprKind::Wildcard: return "?_";
     case ExprKind::Neg: return "-" + expr_text(f, e.lhs);
     case ExprKind::Binary:
       return fmt::format("({} {} {})", expr_text(f, e.lhs), bin_text(e.op), expr_text(f, e.rhs));
     case ExprKind::Call: {
-      std::string out = e.name + "(";
+      std::string out = e.name() + "(";
       for (std::size_t i = 0; i < e.args.size(); ++i) out += (i ? ", " : "") + expr_text(f, e.args[i]);
       return out + ")";
     }

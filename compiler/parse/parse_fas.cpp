@@ -116,8 +116,8 @@ class FasBuilder {
   ast::ExprId var_expr(antlr4::tree::TerminalNode* var) {
     ast::Expr e;
     e.loc = loc(var);
-    e.name = var->getText().substr(1);
-    e.kind = e.name == "_" ? ast::ExprKind::Wildcard : ast::ExprKind::Var;
+    e.lit.text = var->getText().substr(1);
+    e.kind = e.lit.text == "_" ? ast::ExprKind::Wildcard : ast::ExprKind::Var;
     return add(std::move(e));
   }
 
@@ -144,9 +144,9 @@ class FasBuilder {
     } else if (auto* call = dynamic_cast<G::CallExprContext*>(c)) {
       e.kind = ast::ExprKind::Call;
       std::string t = call->CALL()->getText();
-      e.name = t.substr(0, t.size() - 1);
+      e.lit.text = t.substr(0, t.size() - 1);
       e.loc = loc(call->CALL());
-      e.loc.len = static_cast<std::uint32_t>(e.name.size());
+      e.loc.len = static_cast<std::uint32_t>(e.lit.text.size());
       for (auto* arg : call->expr()) e.args.push_back(expr(arg));
     } else if (auto* p = dynamic_cast<G::ParenExprContext*>(c)) {
       return expr(p->expr());

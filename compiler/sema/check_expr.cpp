@@ -82,11 +82,11 @@ std::optional<ExprId> Checker::check_expr(ast::ExprId id, Scope* scope, Use use)
                     fmt::format("?_ matches anything in a pattern; it has no value in {}", use_text(use)));
       return std::nullopt;
     case ast::ExprKind::Var: {
-      std::optional<VarId> v = scope ? scope->find(e.name) : std::nullopt;
+      std::optional<VarId> v = scope ? scope->find(e.name()) : std::nullopt;
       if (!v) {
         if (use == Use::Init)
           diags_.report(DiagKind::NonGroundFact, e.loc,
-                        fmt::format("an initial fact holds constants only, not ?{}", e.name));
+                        fmt::format("an initial fact holds constants only, not ?{}", e.name()));
         else if (use == Use::Param)
           diags_.report(DiagKind::InvalidDistribution, e.loc,
                         "a distribution's parameters and a plan value are constants, without variables");
@@ -95,24 +95,24 @@ std::optional<ExprId> Checker::check_expr(ast::ExprId id, Scope* scope, Use use)
                         "the period of an unconditional rule is a constant or a distribution, without variables");
         else
           diags_.report(DiagKind::UnboundVariable, e.loc,
-                        fmt::format("?{} is not bound by any precondition (a `not` pattern binds nothing)", e.name));
+                        fmt::format("?{} is not bound by any precondition (a `not` pattern binds nothing)", e.name()));
         return std::nullopt;
       }
       const Variable& var = scope->body->vars[v->index()];
       if (var.is_fact) {
         diags_.report(DiagKind::FactVariableMisuse, e.loc,
-                      fmt::format("?{} names a matched fact, not a value; it can only be deleted", e.name));
+                      fmt::format("?{} names a matched fact, not a value; it can only be deleted", e.name()));
         return std::nullopt;
       }
       return add_expr(Expr{ExprOp::Var, var.type, Value::integer(0), *v, {}, {}});
     }
     case ast::ExprKind::Call: {
-      if (const Builtin* b = find_builtin(e.name)) return check_call(e, *b, scope, use);
-      auto sig = find_distribution(e.name);
+      if (const Builtin* b = find_builtin(e.name())) return check_call(e, *b, scope, use);
+      auto sig = find_distribution(e.name());
       if (!sig)
         diags_.report(DiagKind::UnknownFunction, e.loc,
                       fmt::format("unknown function '{}' (abs, min, max, atan2, sqrt, floor, and the "
-                                  "distributions uniform, gauss, triangular and exponential)", e.name));
+                                  "distributions uniform, gauss, triangular and exponential)", e.name()));
       else
         diags_.report(DiagKind::InvalidDistribution, e.loc,
                       fmt::format("a distribution stands alone as a delay or a period, not in {}", use_text(use)));
@@ -236,15 +236,15 @@ std::optional<ExprId> Checker::check_call(const ast::Expr& e, const Builtin& b, 
 }
 
 std::optional<Distribution> Checker::check_distribution(const ast::Expr& call) {
-  auto sig = find_distribution(call.name);
+  auto sig = find_distribution(call.name());
   if (!sig) {
     diags_.report(DiagKind::UnknownFunction, call.loc,
-                  fmt::format("unknown distribution '{}' (uniform, gauss, triangular or exponential)", call.name));
+                  fmt::format("unknown distribution '{}' (uniform, gauss, triangular or exponential)", call.name()));
     return std::nullopt;
   }
   if (static_cast<int>(call.args.size()) != sig->arity) {
     diags_.report(DiagKind::WrongArgumentCount, call.loc,
-                  fmt::format("{} takes {} parameter{}, not {}", call.name, sig->arity,
+                  fmt::format("{} takes {} parameter{}, not {}", call.name(), sig->arity,
                               sig->arity == 1 ? "" : "s", call.args.size()));
     return std::nullopt;
   }
@@ -254,7 +254,7 @@ std::optional<Distribution> Checker::check_distribution(const ast::Expr& call) {
     if (!v) return std::nullopt;
     if (!v->is_number()) {
       diags_.report(DiagKind::InvalidDistribution, file_->expr(call.args[i]).loc,
-                    fmt::format("the parameters of {} are numbers", call.name));
+                    fmt::format("the parameters of {} are numbers", call.name()));
       return std::nullopt;
     }
     p[i] = v->as_number();

@@ -75,16 +75,16 @@ std::optional<Pattern> Checker::check_pattern(const ast::Tuple& t, Scope& scope,
     FieldInfo info;
     info.loc = e.loc;
     if (e.kind == ast::ExprKind::Var) {
-      std::optional<VarId> v = scope.find(e.name);
+      std::optional<VarId> v = scope.find(e.name());
       if (v && scope.body->vars[v->index()].is_fact) {
         diags_.report(DiagKind::FactVariableMisuse, e.loc,
-                      fmt::format("?{} already names a matched fact; use another name for a field", e.name));
+                      fmt::format("?{} already names a matched fact; use another name for a field", e.name()));
         ok = false;
         continue;
       }
       if (!v) {
-        v = new_var(*scope.body, e.name, e.loc, false, negated);
-        (negated ? *scope.local : scope.names)[e.name] = *v;
+        v = new_var(*scope.body, e.name(), e.loc, false, negated);
+        (negated ? *scope.local : scope.names)[e.name()] = *v;
       }
       term = Term::variable(*v);
       info.type = scope.body->vars[v->index()].type;
@@ -196,10 +196,10 @@ std::optional<std::uint32_t> Checker::check_delete(const ast::DeleteItem& d, Sco
     const ast::Expr& e = file_->expr(id);
     Term term;
     if (e.kind == ast::ExprKind::Var) {
-      auto it = scope.names.find(e.name);
+      auto it = scope.names.find(e.name());
       if (it == scope.names.end()) {
         diags_.report(DiagKind::UnboundVariable, e.loc,
-                      fmt::format("?{} is not bound by any precondition (a `not` pattern binds nothing)", e.name));
+                      fmt::format("?{} is not bound by any precondition (a `not` pattern binds nothing)", e.name()));
         ok = false;
         continue;
       }
@@ -278,11 +278,11 @@ void Checker::check_delay(const ast::DelaySpec& spec, Scope& scope, Rule& rule) 
       FieldInfo info;
       info.loc = e.loc;
       if (e.kind == ast::ExprKind::Var) {
-        auto it = scope.names.find(e.name);
+        auto it = scope.names.find(e.name());
         if (it == scope.names.end() || scope.body->vars[it->second.index()].is_fact) {
           diags_.report(DiagKind::UnboundVariable, e.loc,
                         fmt::format("?{} is not bound by any precondition; a delay lookup uses bound "
-                                    "variables only", e.name));
+                                    "variables only", e.name()));
           ok = false;
           continue;
         }

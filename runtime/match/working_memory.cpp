@@ -9,7 +9,11 @@
 namespace fas {
 
 namespace {
+// An index entry: the fact's id + 1 in the low half (0: empty, kTombstone: removed), the high
+// half of its hash above, so a probe passes other facts without reading their records.
 constexpr std::uint32_t kTombstone = 0xFFFFFFFFu;
+std::uint32_t id_of(std::uint64_t e) { return static_cast<std::uint32_t>(e); }
+std::uint64_t entry(std::uint32_t id_plus_1, std::uint64_t hash) { return (hash >> 32 << 32) | id_plus_1; }
 
 bool same(std::span<const Value> a, std::span<const Value> b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
@@ -23,12 +27,13 @@ std::size_t WorkingMemory::probe(std::span<const Value> fields, std::uint64_t h)
   std::size_t mask = index_.size() - 1;
   std::size_t first_free = SIZE_MAX;
   for (std::size_t i = h & mask;; i = (i + 1) & mask) {
-    std::uint32_t e = index_[i];
+    std::uint32_t e = id_of(index_[i]);
     if (e == 0) return first_free != SIZE_MAX ? first_free : i;
     if (e == kTombstone) {
       if (first_free == SIZE_MAX) first_free = i;
       continue;
     }
+    if ((index_[i] >> 32) != (h >> 32)) continue;
     const Record& r = facts_[e - 1];
     if (r.hash == h && same(this->fields(FactId(e - 1)), fields)) return i;
   }
@@ -44,7 +49,7 @@ void WorkingMemory::grow_index() {
     std::size_t mask = size - 1;
     std::size_t i = facts_[id].hash & mask;
     while (index_[i] != 0) i = (i + 1) & mask;
-    index_[i] = static_cast<std::uint32_t>(id + 1);
+    index_[i] = entry(static_cast<std::uint32_t>(id + 1), facts_[id].hash);
     ++index_used_;
   }
 }
@@ -52,7 +57,7 @@ void WorkingMemory::grow_index() {
 FactId WorkingMemory::find(std::span<const Value> fields) const {
   if (index_.empty()) return {};
   std::size_t slot = probe(fields, hash_of(fields));
-  std::uint32_t e = index_[slot];
+  std::uint32_t e = id_of(index_[slot]);
   return e == 0 || e == kTombstone ? FactId() : FactId(e - 1);
 }
 
@@ -61,7 +66,7 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index();
   std::uint64_t h = hash_of(fields);
   std::size_t slot = probe(fields, h);
-  if (index_[slot] != 0 && index_[slot] != kTombstone) return {FactId(index_[slot] - 1), false};
+  if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
 
   std::uint16_t arity = static_cast<std::uint16_t>(fields.size());
   std::uint32_t offset;
@@ -86,7 +91,7 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
   else next_tag_ = std::max(next_tag_, tag + 1);
   facts_[id.index()] = Record{offset, arity, true, tag, h};
   if (index_[slot] == 0) ++index_used_;
-  index_[slot] = id.value + 1;
+  index_[slot] = entry(id.value + 1, h);
   ++live_;
   return {id, true};
 }

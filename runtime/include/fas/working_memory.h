@@ -60,7 +60,7 @@ class WorkingMemory {
   std::vector<Value> values_;
   std::vector<std::vector<std::uint32_t>> free_storage_;  // by arity: offsets to reuse
   std::vector<FactId> free_ids_;
-  std::vector<std::uint32_t> index_;  // open addressing: fact id + 1, 0 empty, kTombstone removed
+  std::vector<std::uint64_t> index_;  // open addressing: hash high half | fact id + 1 (0 empty)
   std::size_t index_used_ = 0;        // live entries and tombstones
   std::size_t live_ = 0;
   std::uint64_t next_tag_ = 1;

@@ -58,7 +58,7 @@ TEST_CASE("a call is a name glued to its parenthesis; a spaced one is two fields
   CHECK(p.file.rules[0].adds[0].fields.size() == 3);
   const ast::Expr& d = p.file.expr(p.file.rules[0].delay.value);
   CHECK(d.kind == ast::ExprKind::Call);
-  CHECK(d.name == "uniform");
+  CHECK(d.name() == "uniform");
   CHECK(d.args.size() == 2);
 }
 
