@@ -28,6 +28,16 @@ void Estimator::count(std::span<const Value> fields, int delta) {
   if (!zero()) add(counts_, fields, delta);
 }
 
+double Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
+  if (zero()) return 0;
+  for (FactId d : firing.deletes) add(counts_, wm.fields(d), -1);
+  for (const auto& fields : firing.adds) add(counts_, fields, 1);
+  double h = combine(counts_);
+  for (const auto& fields : firing.adds) add(counts_, fields, -1);
+  for (FactId d : firing.deletes) add(counts_, wm.fields(d), 1);
+  return h;
+}
+
 void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) const {
   const AlphaNode& a = rs_.heuristic.held;
   if (fields.size() != a.arity) return;

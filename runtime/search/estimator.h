@@ -19,6 +19,7 @@
 
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
+#include "engine/firing.h"
 
 namespace fas::search {
 
@@ -32,6 +33,9 @@ class Estimator {
   // state list or the delayed list (delta +1 or -1), and `current()` is h of what it holds.
   void count(std::span<const Value> fields, int delta);
   [[nodiscard]] double current() const { return zero() ? 0 : combine(counts_); }
+  // h once a firing is done, without doing it: its deletes leave, its adds (at once or on
+  // their way) come. What Sort needs to order children, at the cost of the counts alone.
+  double after(const WorkingMemory& wm, const EvaluatedFiring& firing);
 
   // From scratch (the reference the incremental count is tested against). `pending` are the
   // delayed list's facts: what is on its way to a robot counts as there.

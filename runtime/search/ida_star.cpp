@@ -124,12 +124,11 @@ class IdaStar {
   }
   Frame& frame() { return frame_at(depth_); }
 
+  // f of the child `a` makes: firing it changes no time, only which facts are held (its adds
+  // count at once, arrived or on their way), so the counts give it without firing.
   double child_f(const Activation& a, EvaluatedFiring& scratch) {
-    search::Environment::Mark m = env_.mark();
-    env_.fire(a, scratch);
-    double f = env_.time() + h();
-    env_.undo(m);
-    return f;
+    evaluate_firing(rs_, env_.facts(), a, scratch);
+    return env_.time() + estimator_.after(env_.facts(), scratch);
   }
 
   // The schedule of the path to the current node: the firings of the frames above it.

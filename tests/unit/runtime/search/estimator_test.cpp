@@ -89,7 +89,7 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
   search::Estimator tracked(rs), fresh(rs);
   env.track(tracked);
   std::mt19937 rng(11);
-  std::size_t checks = 0, distinct = 0;
+  std::size_t checks = 0, distinct = 0, after_checks = 0, after_differs = 0;
   double last = -1;
   // Random walks from the start: down by firing or advancing, back up by undoing a few steps.
   std::vector<search::Environment::Mark> marks;
@@ -101,6 +101,20 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
     last = want;
     std::vector<Activation> acts;
     env.activations(acts);
+    // What Sort reads: the estimate after each child's firing, from the counts alone, equals the
+    // estimate once the firing is done (and leaves the counts as they were).
+    for (const Activation& a : acts) {
+      EvaluatedFiring e;
+      evaluate_firing(rs, env.facts(), a, e);
+      double predicted = tracked.after(env.facts(), e);
+      REQUIRE(tracked.current() == want);
+      search::Environment::Mark m = env.mark();
+      env.fire(a, e);
+      REQUIRE(predicted == tracked.current());
+      env.undo(m);
+      ++after_checks;
+      after_differs += predicted != want;
+    }
     bool up = env.goal_holds() || (acts.empty() && !env.pending()) || (!marks.empty() && rng() % 4 == 0);
     if (up) {
       if (marks.empty()) break;
@@ -119,4 +133,6 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
   }
   CHECK(checks > 1000);
   CHECK(distinct > 100);  // the walk went through many different estimates
+  CHECK(after_checks > 1000);
+  CHECK(after_differs > 100);  // firings that change the estimate were among them
 }
