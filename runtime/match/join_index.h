@@ -3,28 +3,90 @@
 // through linked nodes; a new key allocates nothing (a bucket holds two items inline). A key
 // whose bucket empties is removed at once by shifting its probe run back (no tombstones, no
 // sweeps), so memory follows the live keys even when keys never come back (ever-new seat
-// numbers, ids); the array keeps the size its most keys needed (a search's keys rise and fall
-// with its depth: shrinking would rebuild over and over). Pointers to buckets stay valid until
-// the next add or erase of this index.
+// numbers, ids); the array doubles at three quarters full and halves at an eighth. Pointers to
+// buckets stay valid until the next add or erase of this index.
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
-#include <boost/container/small_vector.hpp>
 
 namespace fas {
 
+// The items under one key: two inline, more in an array of their own. 16 bytes (a
+// small_vector of the same inline size is 32), so an index slot is 24.
+class JoinBucket {
+ public:
+  JoinBucket() = default;
+  JoinBucket(const JoinBucket&) = delete;
+  JoinBucket& operator=(const JoinBucket&) = delete;
+  JoinBucket(JoinBucket&& o) noexcept : size_(o.size_), cap_(o.cap_), u_(o.u_) { o.size_ = 0, o.cap_ = kInline; }
+  JoinBucket& operator=(JoinBucket&& o) noexcept {
+    if (this != &o) {
+      release();
+      size_ = o.size_;
+      cap_ = o.cap_;
+      u_ = o.u_;
+      o.size_ = 0;
+      o.cap_ = kInline;
+    }
+    return *this;
+  }
+  ~JoinBucket() { release(); }
+
+  [[nodiscard]] std::uint32_t size() const { return size_; }
+  [[nodiscard]] bool empty() const { return size_ == 0; }
+  [[nodiscard]] const std::uint32_t* begin() const { return data(); }
+  [[nodiscard]] const std::uint32_t* end() const { return data() + size_; }
+  [[nodiscard]] std::uint32_t operator[](std::size_t i) const { return data()[i]; }
+
+  void push_back(std::uint32_t v) {
+    if (size_ == cap_) grow();
+    data()[size_++] = v;
+  }
+  // Removes the item at i, the last one taking its place.
+  void swap_remove(std::uint32_t i) {
+    std::uint32_t* d = data();
+    d[i] = d[size_ - 1];
+    --size_;
+  }
+  void clear() {
+    release();
+    size_ = 0;
+    cap_ = kInline;
+  }
+
+ private:
+  static constexpr std::uint32_t kInline = 2;
+  [[nodiscard]] std::uint32_t* data() { return cap_ == kInline ? u_.items : u_.heap; }
+  [[nodiscard]] const std::uint32_t* data() const { return cap_ == kInline ? u_.items : u_.heap; }
+  void grow() {
+    auto* bigger = new std::uint32_t[2 * cap_];
+    std::copy(data(), data() + size_, bigger);
+    release();
+    u_.heap = bigger;
+    cap_ *= 2;
+  }
+  void release() {
+    if (cap_ != kInline) delete[] u_.heap;
+  }
+  std::uint32_t size_ = 0, cap_ = kInline;
+  union Items {
+    std::uint32_t items[kInline];
+    std::uint32_t* heap;
+  } u_{};
+};
+
 class JoinIndex {
  public:
-  using Bucket = boost::container::small_vector<std::uint32_t, 2>;
+  using Bucket = JoinBucket;
 
   void add(std::uint64_t key, std::uint32_t item) {
-    if (2 * (used_ + 1) > slots_.size()) rebuild(std::max<std::size_t>(16, 2 * slots_.size()));
+    if (4 * (used_ + 1) > 3 * slots_.size()) rebuild(std::max<std::size_t>(16, 2 * slots_.size()));
     Slot& s = slots_[probe(key)];
-    if (!s.used) {
-      s.used = true;
+    if (s.items.empty()) {
       s.key = key;
       ++used_;
     }
@@ -34,16 +96,15 @@ class JoinIndex {
   void erase(std::uint64_t key, std::uint32_t item) {
     if (slots_.empty()) return;
     std::size_t i = probe(key);
-    Slot& s = slots_[i];
-    if (!s.used) return;
-    Bucket& b = s.items;
+    Bucket& b = slots_[i].items;
     // From the back: what goes first is most often what came last (a search undoes its
     // firings in reverse), and a large bucket is then not scanned whole.
-    auto pos = std::find(b.rbegin(), b.rend(), item);
-    if (pos == b.rend()) return;
-    *pos = b.back();
-    b.pop_back();
-    if (b.empty()) remove_slot(i);
+    for (std::uint32_t k = b.size(); k-- > 0;) {
+      if (b[k] != item) continue;
+      b.swap_remove(k);
+      if (b.empty()) remove_slot(i);
+      return;
+    }
   }
 
   // Keys held (memory accounting, tests).
@@ -53,13 +114,12 @@ class JoinIndex {
   [[nodiscard]] const Bucket* find(std::uint64_t key) const {
     if (slots_.empty()) return nullptr;
     const Slot& s = slots_[probe(key)];
-    return s.used ? &s.items : nullptr;
+    return s.items.empty() ? nullptr : &s.items;
   }
 
  private:
-  struct Slot {
+  struct Slot {  // free when its bucket is empty
     std::uint64_t key = 0;
-    bool used = false;
     Bucket items;
   };
 
@@ -71,7 +131,7 @@ class JoinIndex {
   [[nodiscard]] std::size_t probe(std::uint64_t key) const {
     std::size_t mask = slots_.size() - 1;
     std::size_t i = home(key);
-    while (slots_[i].used && slots_[i].key != key) i = (i + 1) & mask;
+    while (!slots_[i].items.empty() && slots_[i].key != key) i = (i + 1) & mask;
     return i;
   }
 
@@ -79,7 +139,7 @@ class JoinIndex {
   // back into the hole, so every key stays reachable from its home without gaps.
   void remove_slot(std::size_t i) {
     std::size_t mask = slots_.size() - 1;
-    for (std::size_t j = (i + 1) & mask; slots_[j].used; j = (j + 1) & mask) {
+    for (std::size_t j = (i + 1) & mask; !slots_[j].items.empty(); j = (j + 1) & mask) {
       std::size_t k = home(slots_[j].key);
       bool stays = i <= j ? (i < k && k <= j) : (i < k || k <= j);
       if (stays) continue;
@@ -87,27 +147,28 @@ class JoinIndex {
       slots_[i].items = std::move(slots_[j].items);
       i = j;
     }
-    slots_[i].used = false;
     slots_[i].items.clear();
     --used_;
+    // Half the array when an eighth is used: a quarter then, so it takes three times the keys
+    // to grow again (no rebuilding back and forth as a search's keys rise and fall).
+    if (slots_.size() > 16 && 8 * used_ < slots_.size()) rebuild(slots_.size() / 2);
   }
 
-  // A new array of `size` slots (a power of two) with every bucket: growing.
+  // A new array of `size` slots (a power of two) with every bucket.
   void rebuild(std::size_t size) {
     std::vector<Slot> old = std::move(slots_);
-    slots_.assign(size, Slot{});
+    slots_ = std::vector<Slot>(size);
     used_ = 0;
     for (Slot& s : old) {
-      if (!s.used) continue;
+      if (s.items.empty()) continue;
       Slot& d = slots_[probe(s.key)];
-      d.used = true;
       d.key = s.key;
       d.items = std::move(s.items);
       ++used_;
     }
   }
 
-  std::vector<Slot> slots_;  // a power of two in size, at most half used
+  std::vector<Slot> slots_;  // a power of two in size, at most three quarters used
   std::size_t used_ = 0;     // slots holding a key (each with a non-empty bucket)
 };
 

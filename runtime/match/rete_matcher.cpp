@@ -170,13 +170,12 @@ ReteMatcher::TokenId ReteMatcher::make_token(NodeId node, TokenId parent, FactId
   return t;
 }
 
-// A `not` finds its own matches by key when a blocking fact comes or goes (the key was kept
-// when the token was made).
-void ReteMatcher::index_own(NodeId node, TokenId t, bool add) {
+// A `not` finds its own matches by key when a blocking fact comes or goes.
+void ReteMatcher::index_own(NodeId node, TokenId t, std::uint64_t key, bool add) {
   const BetaNode& n = rs_.node(node);
   if (n.tests.empty()) return;
-  if (add) nodes_[node.index()].left.add(tokens_[t].own_key, t);
-  else nodes_[node.index()].left.erase(tokens_[t].own_key, t);
+  if (add) nodes_[node.index()].left.add(key, t);
+  else nodes_[node.index()].left.erase(key, t);
 }
 
 // Takes t out of its children's parent indexes (a join finds its parent's matches by key when
@@ -229,7 +228,6 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
     }
     case NodeKind::Negative: {
       TokenId t = make_token(node, parent, FactId());
-      tokens_[t].own_key = key;  // its facts are its parent's: the same key
       std::uint32_t blockers = 0;
       const auto& items = alphas_[n.alpha.index()].items;
       if (n.tests.empty()) {
@@ -238,7 +236,7 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
         for (std::uint32_t f : *b) blockers += joins(n, parent, FactId(f));
       }
       tokens_[t].blockers = blockers;
-      index_own(node, t, true);
+      index_own(node, t, key, true);  // its facts are its parent's: the same key
       if (blockers == 0) unblock(t);
       break;
     }
@@ -251,7 +249,6 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
       const Rule& r = rs_.rule(n.rule);
       std::span<const FactId> facts(token_facts_.data() + tokens_[t].facts, r.levels);
       tokens_[t].activation = agenda_.add(make_activation(rs_, wm_, n.rule, facts), r.unconditional);
-      tokens_[t].has_activation = true;
       break;
     }
     case NodeKind::Root: break;
@@ -295,9 +292,9 @@ void ReteMatcher::remove_token(TokenId t) {
   remove_children(t);
   Token& tok = tokens_[t];
   const BetaNode& n = rs_.node(tok.node);
-  if (tok.has_activation) agenda_.remove(tok.activation);
+  if (tok.activation != kNoActivation) agenda_.remove(tok.activation);
   if (n.kind == NodeKind::Terminal && !n.rule.valid()) --goal_matches_;
-  if (n.kind == NodeKind::Negative) index_own(tok.node, t, false);
+  if (n.kind == NodeKind::Negative) index_own(tok.node, t, n.tests.empty() ? 0 : left_key(n, t), false);
   if (n.kind != NodeKind::Terminal && tok.blockers == 0) unindex_for_children(tok.node, t);
   if (tok.parent != kNone) {
     if (tok.prev_sibling != kNone) tokens_[tok.prev_sibling].next_sibling = tok.next_sibling;
@@ -317,7 +314,7 @@ void ReteMatcher::remove_token(TokenId t) {
   std::uint16_t level = n.kind == NodeKind::Terminal ? rs_.node(n.parent).level : n.level;
   if (level >= free_token_facts_.size()) free_token_facts_.resize(level + 1);
   free_token_facts_[level].push_back(tok.facts);
-  tok.has_activation = false;
+  tok.activation = kNoActivation;
   free_tokens_.push_back(t);
   --live_tokens_;
 }

@@ -34,6 +34,7 @@ class ReteMatcher {
  private:
   using TokenId = std::uint32_t;
   static constexpr TokenId kNone = 0xFFFFFFFFu;
+  static constexpr Agenda::Handle kNoActivation = 0xFFFFFFFFu;
   using Bucket = JoinIndex::Bucket;
   using Index = JoinIndex;
 
@@ -46,12 +47,10 @@ class ReteMatcher {
     TokenId first_child = kNone, next_sibling = kNone, prev_sibling = kNone;
     TokenId fact_next = kNone, fact_prev = kNone;  // the tokens that joined the same fact
     std::uint32_t blockers = 0;        // `not` tokens: facts matching the negated pattern
-    // Join keys kept, not rehashed from the facts: this token's key in its node's first
-    // child's parent index (and the first child's right-index probe), and a `not` token's key
-    // in its own node's index.
-    std::uint64_t child_key = 0, own_key = 0;
-    Agenda::Handle activation = 0;
-    bool has_activation = false;
+    Agenda::Handle activation = kNoActivation;  // a terminal token's, if it has one
+    // The join key kept, not rehashed from the facts: this token's key in its node's first
+    // child's parent index (and the first child's right-index probe). 56 bytes in all.
+    std::uint64_t child_key = 0;
   };
 
   struct NodeState {
@@ -76,7 +75,7 @@ class ReteMatcher {
   TokenId make_token(NodeId node, TokenId parent, FactId fact);
   void remove_token(TokenId t);
   void remove_children(TokenId t);
-  void index_own(NodeId node, TokenId t, bool add);
+  void index_own(NodeId node, TokenId t, std::uint64_t key, bool add);
   void unindex_for_children(NodeId node, TokenId t);
   void block(TokenId t);
   void unblock(TokenId t);
