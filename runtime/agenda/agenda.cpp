@@ -52,7 +52,6 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
   Slot& slot = slots_[h];
   slot.activation = std::move(a);
   slot.periodic = periodic;
-  slot.used = true;
   slot.retired = false;
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
   auto [at, inserted] = (periodic ? periodic_ : order_).insert(Entry{sort_key(slot.activation), h});
@@ -69,7 +68,6 @@ void Agenda::retire(Handle h) {
 
 void Agenda::remove(Handle h) {
   if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
-  slots_[h].used = false;
   slots_[h].retired = false;
   slots_[h].activation.facts.clear();
   slots_[h].activation.tags.clear();
@@ -84,7 +82,7 @@ std::optional<Agenda::Handle> Agenda::best() const {
 std::vector<Agenda::Handle> Agenda::ordered() const {
   std::vector<Handle> out;
   out.reserve(order_.size());
-  for (const Entry& e : order_) out.push_back(e.handle);
+  for_each_ordered([&](Handle h) { out.push_back(h); });
   return out;
 }
 

@@ -21,6 +21,18 @@ const Value* const_at(const AlphaNode& a, std::uint16_t field) {
   return nullptr;
 }
 
+// The candidates of a join or `not` node for one key, read in place: every item of `all` when
+// the node has no equality test, else the items under the key in `index`.
+template <class Items, class F>
+void for_each_candidate(const BetaNode& n, const Items& all, const JoinIndex& index, std::uint64_t key, F&& f) {
+  using Item = typename Items::value_type;
+  if (n.tests.empty()) {
+    for (std::size_t i = 0; i < all.size(); ++i) f(all[i]);
+  } else if (const JoinIndex::Bucket* b = index.find(key)) {
+    for (std::size_t i = 0; i < b->size(); ++i) f(Item((*b)[i]));
+  }
+}
+
 }  // namespace
 
 ReteMatcher::ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& agenda)
@@ -214,27 +226,17 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
   const BetaNode& n = rs_.node(node);
   switch (n.kind) {
     case NodeKind::Join: {
-      const auto& items = alphas_[n.alpha.index()].items;
-      auto try_fact = [&](FactId f) {
+      // Propagation changes no right index (only facts coming and going do).
+      for_each_candidate(n, alphas_[n.alpha.index()].items, nodes_[node.index()].right, key, [&](FactId f) {
         if (joins(n, parent, f)) emit(node, make_token(node, parent, f));
-      };
-      if (n.tests.empty()) {
-        for (std::size_t i = 0; i < items.size(); ++i) try_fact(items[i]);
-      } else if (const Bucket* b = nodes_[node.index()].right.find(key)) {
-        // Propagation changes no right index (only facts coming and going do).
-        for (std::uint32_t f : *b) try_fact(FactId(f));
-      }
+      });
       break;
     }
     case NodeKind::Negative: {
       TokenId t = make_token(node, parent, FactId());
       std::uint32_t blockers = 0;
-      const auto& items = alphas_[n.alpha.index()].items;
-      if (n.tests.empty()) {
-        for (FactId f : items) blockers += joins(n, parent, f);
-      } else if (const Bucket* b = nodes_[node.index()].right.find(key)) {
-        for (std::uint32_t f : *b) blockers += joins(n, parent, FactId(f));
-      }
+      for_each_candidate(n, alphas_[n.alpha.index()].items, nodes_[node.index()].right, key,
+                         [&](FactId f) { blockers += joins(n, parent, f); });
       tokens_[t].blockers = blockers;
       index_own(node, t, key, true);  // its facts are its parent's: the same key
       if (blockers == 0) unblock(t);
@@ -261,27 +263,16 @@ void ReteMatcher::right_activate(NodeId node, FactId f, std::uint64_t key) {
   if (n.kind == NodeKind::Join) {
     // The candidates are read in place: what the new matches change is below this node (its
     // children's indexes and tokens), never the parent's tokens or this node's own index.
-    auto each = [&](TokenId p) {
+    for_each_candidate(n, nodes_[n.parent.index()].tokens, ns.left, key, [&](TokenId p) {
       if (tokens_[p].blockers == 0 && joins(n, p, f)) emit(node, make_token(node, p, f));
-    };
-    if (n.tests.empty()) {
-      const std::vector<TokenId>& parent = nodes_[n.parent.index()].tokens;
-      for (std::size_t i = 0; i < parent.size(); ++i) each(parent[i]);
-    } else if (const Bucket* b = ns.left.find(key)) {
-      for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
-    }
+    });
     return;
   }
   // A `not`: each of its matches that f also matches is blocked once more (blocking removes
   // tokens below this node only, so its own tokens and index stay as they are).
-  auto each = [&](TokenId t) {
+  for_each_candidate(n, ns.tokens, ns.left, key, [&](TokenId t) {
     if (joins(n, tokens_[t].parent, f) && tokens_[t].blockers++ == 0) block(t);
-  };
-  if (n.tests.empty()) {
-    for (std::size_t i = 0; i < ns.tokens.size(); ++i) each(ns.tokens[i]);
-  } else if (const Bucket* b = ns.left.find(key)) {
-    for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
-  }
+  });
 }
 
 void ReteMatcher::remove_children(TokenId t) {
@@ -294,7 +285,7 @@ void ReteMatcher::remove_token(TokenId t) {
   const BetaNode& n = rs_.node(tok.node);
   if (tok.activation != kNoActivation) agenda_.remove(tok.activation);
   if (n.kind == NodeKind::Terminal && !n.rule.valid()) --goal_matches_;
-  if (n.kind == NodeKind::Negative) index_own(tok.node, t, n.tests.empty() ? 0 : left_key(n, t), false);
+  if (n.kind == NodeKind::Negative) index_own(tok.node, t, left_key(n, t), false);
   if (n.kind != NodeKind::Terminal && tok.blockers == 0) unindex_for_children(tok.node, t);
   if (tok.parent != kNone) {
     if (tok.prev_sibling != kNone) tokens_[tok.prev_sibling].next_sibling = tok.next_sibling;
@@ -345,6 +336,7 @@ void ReteMatcher::on_erase(FactId f) {
   if (f.index() < fact_tokens_.size())
     while (fact_tokens_[f.index()] != kNone) remove_token(fact_tokens_[f.index()]);
   auto memberships = fact_alphas_[f.index()];
+  boost::container::small_vector<std::uint64_t, 8> keys;  // each successor's key of f, in order
   for (auto [a, pos] : memberships) {
     auto& items = alphas_[a.index()].items;
     FactId moved = items.back();
@@ -355,24 +347,22 @@ void ReteMatcher::on_erase(FactId f) {
         if (m.first == a) m.second = pos;
     for (NodeId s : rs_.alpha(a).successors) {
       const BetaNode& n = rs_.node(s);
-      if (!n.tests.empty()) nodes_[s.index()].right.erase(right_key(n, f), f.value);
+      keys.push_back(n.tests.empty() ? 0 : right_key(n, f));
+      if (!n.tests.empty()) nodes_[s.index()].right.erase(keys.back(), f.value);
     }
   }
   fact_alphas_[f.index()].clear();
   // Then each `not` that f blocked is blocked once less; at zero its match goes on.
+  std::size_t k = 0;
   for (auto [a, pos] : memberships) {
     for (NodeId s : rs_.alpha(a).successors) {
       const BetaNode& n = rs_.node(s);
+      std::uint64_t key = keys[k++];
       if (n.kind != NodeKind::Negative) continue;
       NodeState& ns = nodes_[s.index()];
-      auto each = [&](TokenId t) {
+      for_each_candidate(n, ns.tokens, ns.left, key, [&](TokenId t) {
         if (joins(n, tokens_[t].parent, f) && --tokens_[t].blockers == 0) unblock(t);
-      };
-      if (n.tests.empty()) {
-        for (std::size_t i = 0; i < ns.tokens.size(); ++i) each(ns.tokens[i]);
-      } else if (const Bucket* b = ns.left.find(right_key(n, f))) {
-        for (std::size_t i = 0; i < b->size(); ++i) each((*b)[i]);
-      }
+      });
     }
   }
 }

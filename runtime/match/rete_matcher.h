@@ -35,7 +35,6 @@ class ReteMatcher {
   using TokenId = std::uint32_t;
   static constexpr TokenId kNone = 0xFFFFFFFFu;
   static constexpr Agenda::Handle kNoActivation = 0xFFFFFFFFu;
-  using Bucket = JoinIndex::Bucket;
   using Index = JoinIndex;
 
   struct Token {

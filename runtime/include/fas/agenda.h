@@ -79,7 +79,6 @@ class Agenda {
     Activation activation;
     Order::iterator at;  // its entry, erased without a search (valid while in an order)
     bool periodic = false;
-    bool used = false;
     bool retired = false;
   };
   static std::uint64_t sort_key(const Activation& a);
