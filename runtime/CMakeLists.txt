@@ -8,6 +8,7 @@ add_library(fas_runtime STATIC
   andor/solution_trees.cpp
   base/distribution.cpp
   base/symbol_table.cpp
+  base/time.cpp
   base/value.cpp
   engine/firing.cpp
   engine/session.cpp
@@ -16,7 +17,9 @@ add_library(fas_runtime STATIC
   match/rete_matcher.cpp
   match/working_memory.cpp
   network/network_dump.cpp
+  search/budget.cpp
   search/commute.cpp
+  search/dive.cpp
   search/environment.cpp
   search/estimator.cpp
   search/ida_star.cpp)

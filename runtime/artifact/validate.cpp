@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "fas/time.h"
+
 namespace fas::artifact {
 
 namespace {
@@ -154,7 +156,12 @@ class Validator {
           for (ExprId e : t.fields) expr(levels, e, r.levels, what);
       if (r.delay.kind == Delay::Kind::Expr) expr(levels, r.delay.expr, r.levels, what);
       for (const VarInfo& v : r.vars) slot(levels, v.slot, r.levels, what);
-      if (r.unconditional && r.period.mean() <= 0) fail(what + ": a period that is not positive");
+      if (r.unconditional) {
+        auto p = Time::from_units(r.period_value());
+        if (!p || *p <= Time()) fail(what + ": a period that is not a positive time");
+      }
+      auto d = Time::from_units(r.delay.plan_value());
+      if (r.delay.kind == Delay::Kind::Fixed && (!d || *d < Time())) fail(what + ": a delay that is not a time");
     }
   }
 

@@ -11,6 +11,26 @@
 
 namespace fas {
 
+Time plan_delay(const Rule& rule) { return Time::from_units(rule.delay.plan_value()).value_or(Time()); }
+
+Time plan_period(const Rule& rule) {
+  return std::max(Time::from_units(rule.period_value()).value_or(Time::infinity()), Time::ticks(1));
+}
+
+Time arrival_time(const Rule& rule, Time now, Time delay) {
+  if (auto t = Time::checked_add(now, delay)) return *t;
+  throw RunError(fmt::format("rule {}: its adds would arrive at {} + {}, past the largest time {}", rule.name, now.text(),
+                             delay.text(), Time::ticks(Time::kMaxTicks).text()));
+}
+
+Time first_tick_from(Time at, Time period, Time now) {
+  if (at >= now || !now.finite()) return at;
+  std::int64_t steps = (now - at).div_ceil(period.ticks()).ticks();
+  std::int64_t add;
+  if (__builtin_mul_overflow(steps, period.ticks(), &add)) return Time::infinity();
+  return at + Time::ticks(add);
+}
+
 void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
   const Rule& rule = rs.rule(a.rule);
   std::span<const FactId> facts(a.facts.data(), a.facts.size());
@@ -44,11 +64,13 @@ void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activatio
   tuples(rule.actions, out.actions, "an action:");
   if (rule.delay.kind == Delay::Kind::Expr) {
     Value d = value(rule.delay.expr, "the delay");
-    if (!d.is_number() || !std::isfinite(d.as_number()) || d.as_number() < 0)
-      throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number", rule.name, d.to_string(rs.symbols)));
-    out.delay = d.as_number();
+    std::optional<Time> t = d.is_number() ? Time::from_units(d.as_number()) : std::nullopt;
+    if (!t || *t < Time())
+      throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number of time units up to {}", rule.name,
+                                 d.to_string(rs.symbols), Time::ticks(Time::kMaxTicks).text()));
+    out.delay = *t;
   } else {
-    out.delay = rule.delay.plan_value();
+    out.delay = plan_delay(rule);
   }
   out.deletes.clear();
   for (std::uint16_t level : rule.deletes) {

@@ -7,6 +7,7 @@
 
 #include "fas/agenda.h"
 #include "fas/rule_set.h"
+#include "fas/time.h"
 #include "fas/working_memory.h"
 
 namespace fas {
@@ -15,11 +16,22 @@ struct EvaluatedFiring {
   std::vector<FactId> deletes;               // distinct, in the rule's order
   std::vector<std::vector<Value>> adds;
   std::vector<std::vector<Value>> actions;
-  double delay = 0;
+  Time delay;
   // Tuples no longer in use, kept with their capacity: evaluating one firing after another into
   // the same EvaluatedFiring allocates nothing once it has grown.
   std::vector<std::vector<Value>> spare;
 };
+
+// A Fixed rule's planned delay and an unconditional rule's period, as exact times. The checker
+// and the .fasb validator refuse values that do not round to a time (a period to one tick at least).
+Time plan_delay(const Rule& rule);
+Time plan_period(const Rule& rule);
+
+// When the adds of a firing at `now` arrive; RunError past the largest time.
+Time arrival_time(const Rule& rule, Time now, Time delay);
+
+// The first of at, at + period, at + 2 period, ... that is not before `now`.
+Time first_tick_from(Time at, Time period, Time now);
 
 // Throws RunError (fas/session.h) when a field or the delay cannot be computed.
 void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out);

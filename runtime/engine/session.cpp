@@ -12,14 +12,14 @@ namespace fas {
 namespace {
 
 struct Delayed {
-  double time;
+  Time time;
   std::uint64_t seq;  // entries due at one time arrive in the order they were made
   std::vector<Value> fields;
   bool operator>(const Delayed& o) const { return time != o.time ? time > o.time : seq > o.seq; }
 };
 
 struct Tick {
-  double time;
+  Time time;
   RuleId rule;
   bool operator>(const Tick& o) const { return time != o.time ? time > o.time : o.rule < rule; }
 };
@@ -31,7 +31,7 @@ struct Session::Impl {
   WorkingMemory wm;
   Agenda agenda;
   ReteMatcher matcher;
-  double now = 0;
+  Time now;
   std::priority_queue<Delayed, std::vector<Delayed>, std::greater<>> delayed;
   std::priority_queue<Tick, std::vector<Tick>, std::greater<>> ticks;
   std::uint64_t seq = 0;
@@ -69,8 +69,8 @@ struct Session::Impl {
     if (!rule.unconditional) agenda.retire(h);  // refraction; an unconditional rule fires every period
     for (FactId d : e.deletes) erase(d);
     for (auto& fields : e.adds) {
-      if (f.delay == 0) insert(fields);
-      else delayed.push(Delayed{now + f.delay, seq++, std::move(fields)});
+      if (f.delay == Time()) insert(fields);
+      else delayed.push(Delayed{arrival_time(rule, now, f.delay), seq++, std::move(fields)});
     }
     return f;
   }
@@ -81,9 +81,9 @@ struct Session::Impl {
     for (std::size_t r = 0; r < rs->rules.size() && !any_periodic; ++r)
       if (rs->rules[r].unconditional && !agenda.periodic(RuleId::from_index(r)).empty()) any_periodic = true;
     if (delayed.empty() && !any_periodic) return false;
-    double next = delayed.empty() ? INFINITY : delayed.top().time;
+    Time next = delayed.empty() ? Time::infinity() : delayed.top().time;
     if (any_periodic && !ticks.empty()) next = std::min(next, ticks.top().time);
-    if (!std::isfinite(next)) return false;
+    if (!next.finite()) return false;
     now = next;
     while (!delayed.empty() && delayed.top().time <= now) {
       Delayed d = delayed.top();
@@ -94,10 +94,9 @@ struct Session::Impl {
       Tick t = ticks.top();
       ticks.pop();
       const Rule& rule = rs->rule(t.rule);
-      double period = rule.period_plan ? *rule.period_plan : rule.period.mean();
+      Time period = plan_period(rule);
       // Ticks passed while nothing could fire keep their phase: T, 2T, 3T, ...
-      double at = t.time;
-      while (at < now) at += period;
+      Time at = first_tick_from(t.time, period, now);
       if (at == now) {
         for (Agenda::Handle h : agenda.periodic(t.rule)) due.push_back(agenda.get(h));
         at += period;
@@ -113,7 +112,7 @@ Session::Session(std::shared_ptr<const RuleSet> rules) : impl_(std::make_unique<
   for (std::size_t r = 0; r < impl_->rs->rules.size(); ++r) {
     const Rule& rule = impl_->rs->rules[r];
     if (rule.unconditional)
-      impl_->ticks.push(Tick{rule.period_plan ? *rule.period_plan : rule.period.mean(), RuleId::from_index(r)});
+      impl_->ticks.push(Tick{plan_period(rule), RuleId::from_index(r)});
   }
 }
 
@@ -122,7 +121,7 @@ Session::~Session() = default;
 const RuleSet& Session::rules() const { return *impl_->rs; }
 const WorkingMemory& Session::facts() const { return impl_->wm; }
 const Agenda& Session::agenda() const { return impl_->agenda; }
-double Session::time() const { return impl_->now; }
+Time Session::time() const { return impl_->now; }
 bool Session::goal_holds() const { return impl_->matcher.goal_matches() > 0; }
 std::size_t Session::pending() const { return impl_->delayed.size(); }
 

@@ -24,7 +24,7 @@ void Footprint::assign(const RuleSet& rs, const WorkingMemory& wm, const Activat
 
 void Footprint::set_adds(const EvaluatedFiring& e) {
   added_now.clear();
-  if (e.delay == 0)
+  if (e.delay == Time())
     for (const auto& fields : e.adds) added_now.push_back(hash_fields(fields));
 }
 

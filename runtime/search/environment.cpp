@@ -2,26 +2,24 @@
 
 #include "fas/hash.h"
 
-#include <bit>
-#include <cmath>
 
 namespace fas::search {
 
 namespace {
-std::uint64_t time_bits(double t) { return std::bit_cast<std::uint64_t>(t + 0.0); }
+std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); }
 }  // namespace
 
 // The environment's hash is a sum of avalanched terms, so equal multisets hash alike in any
 // order; a weaker mix lets differences confined to the top bit cancel in the sum.
 std::uint64_t Environment::fields_hash(std::span<const Value> fields) { return hash_fields(fields); }
 
-Environment::Environment(const RuleSet& rs, MatchKind kind) : rs_(rs), kind_(kind), ticks_(rs.rules.size(), INFINITY) {
+Environment::Environment(const RuleSet& rs, MatchKind kind) : rs_(rs), kind_(kind), ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   else naive_ = std::make_unique<NaiveMatcher>(rs);
   for (const auto& f : rs.init) insert(f, 0, false);
   for (std::size_t r = 0; r < rs.rules.size(); ++r)
     if (rs.rules[r].unconditional)
-      ticks_[r] = rs.rules[r].period_plan ? *rs.rules[r].period_plan : rs.rules[r].period.mean();
+      ticks_[r] = plan_period(rs.rules[r]);
 }
 
 bool Environment::goal_holds() const {
@@ -62,11 +60,11 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
   evaluate_firing(rs_, wm_, a, out);
   for (FactId d : out.deletes) erase(d, true);
   for (const auto& fields : out.adds) {
-    if (out.delay == 0) {
+    if (out.delay == Time()) {
       insert(fields, 0, true);
       continue;
     }
-    auto key = std::pair(now_ + out.delay, seq_++);
+    auto key = std::pair(arrival_time(rs_.rule(a.rule), now_, out.delay), seq_++);
     delayed_in(key, fields);
     trail_.push_back(DelayedIn{key});
   }
@@ -86,11 +84,11 @@ void Environment::periodic_activations(std::vector<Activation>& out) const {
 }
 
 bool Environment::advance() {
-  double next = delayed_.empty() ? INFINITY : delayed_.begin()->first.first;
+  Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
   // An unconditional rule's tick is a next instant only while it has a match to fire.
   periodic_activations(periodic_);
   for (const Activation& a : periodic_) next = std::min(next, ticks_[a.rule.index()]);
-  if (!std::isfinite(next)) return false;
+  if (!next.finite()) return false;
   trail_.push_back(TimeWas{now_});
   now_ = next;
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
@@ -109,9 +107,9 @@ bool Environment::advance() {
   for (std::size_t r = 0; r < rs_.rules.size(); ++r) {
     if (!rs_.rules[r].unconditional || ticks_[r] > now_) continue;
     const Rule& rule = rs_.rules[r];
-    double period = rule.period_plan ? *rule.period_plan : rule.period.mean();
+    Time period = plan_period(rule);
     trail_.push_back(TickWas{r, ticks_[r]});
-    while (ticks_[r] < now_) ticks_[r] += period;
+    ticks_[r] = first_tick_from(ticks_[r], period, now_);
     if (ticks_[r] == now_) {
       for (const Activation& a : periodic_)
         if (a.rule.index() == r) {

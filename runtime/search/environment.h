@@ -30,13 +30,13 @@ class Environment {
  public:
   Environment(const RuleSet& rs, MatchKind kind);
 
-  [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] Time time() const { return now_; }
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
   // The delayed list: by due time, then creation order. Its tree nodes come from a pool and
   // its facts' fields are kept inline (up to 8), so entries coming and going allocate nothing.
-  using Key = std::pair<double, std::uint64_t>;
+  using Key = std::pair<Time, std::uint64_t>;
   using Fields = boost::container::small_vector<Value, 8>;
   using Delayed = std::map<Key, Fields, std::less<Key>, boost::fast_pool_allocator<std::pair<const Key, Fields>>>;
   // The facts on the delayed list, in no particular order.
@@ -76,8 +76,8 @@ class Environment {
   struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; };
   struct DelayedIn { Key key; };
   struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; };
-  struct TimeWas { double time; };
-  struct TickWas { std::size_t rule; double time; };
+  struct TimeWas { Time time; };
+  struct TickWas { std::size_t rule; Time time; };
   using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
 
   void periodic_activations(std::vector<Activation>& out) const;
@@ -94,9 +94,9 @@ class Environment {
   Agenda agenda_;
   std::unique_ptr<ReteMatcher> rete_;
   std::unique_ptr<NaiveMatcher> naive_;
-  double now_ = 0;
+  Time now_;
   Delayed delayed_;
-  std::vector<double> ticks_;  // per rule: the next tick of an unconditional rule
+  std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;

@@ -8,7 +8,8 @@
 // h = max(the largest path, the total work / robots). Each is a lower bound on the time left:
 // every op of the remaining tree and every fetch must be done, by at most `robots` at a time,
 // and no op can start before its children exist. (The tree the bound takes may fetch parts that
-// are inside assemblies already made; that only lowers the bound.)
+// are inside assemblies already made; that only lowers the bound.) Times are exact (fas/time.h),
+// so the work / robots rounds up: a makespan is a whole number of ticks.
 #pragma once
 
 #include <cstdint>
@@ -32,16 +33,16 @@ class Estimator {
   // Kept incrementally: the search's environment reports each fact entering or leaving the
   // state list or the delayed list (delta +1 or -1), and `current()` is h of what it holds.
   void count(std::span<const Value> fields, int delta);
-  [[nodiscard]] double current() const { return zero() ? 0 : combine(counts_); }
+  [[nodiscard]] Time current() const { return zero() ? Time() : combine(counts_); }
   // h once a firing is done, without doing it: its deletes leave, its adds (at once or on
   // their way) come. What Sort needs to order children, at the cost of the counts alone.
-  double after(const WorkingMemory& wm, const EvaluatedFiring& firing);
+  Time after(const WorkingMemory& wm, const EvaluatedFiring& firing);
 
   // From scratch (the reference the incremental count is tested against). `pending` are the
   // delayed list's facts: what is on its way to a robot counts as there.
   template <class Pending>
-  double estimate(const WorkingMemory& wm, const Pending& pending) const {
-    if (zero()) return 0;
+  Time estimate(const WorkingMemory& wm, const Pending& pending) const {
+    if (zero()) return Time();
     for (auto& p : scratch_) std::fill(p.begin(), p.end(), 0);
     for (std::size_t id = 0; id < wm.id_bound(); ++id)
       if (wm.alive(FactId::from_index(id))) add(scratch_, wm.fields(FactId::from_index(id)), 1);
@@ -53,17 +54,19 @@ class Estimator {
   using Counts = std::vector<std::vector<int>>;  // per graph, per node: facts saying it is held
   struct GraphInfo {
     std::vector<std::size_t> order;  // bottom-up
+    std::vector<Time> op_time;       // per op: the time the estimate gives it
   };
   void add(Counts& counts, std::span<const Value> fields, int delta) const;
-  double combine(const Counts& present) const;
+  Time combine(const Counts& present) const;
 
   const RuleSet& rs_;
   std::vector<GraphInfo> graphs_;
   // Per symbol: the graph nodes it names (graph, node); a name may be in several graphs.
   std::vector<boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 2>> nodes_by_name_;
+  Time fetch_;
   Counts counts_;
   mutable Counts scratch_;
-  mutable std::vector<double> work_, path_;  // scratch for combine(), reused
+  mutable std::vector<Time> work_, path_;  // scratch for combine(), reused
 };
 
 }  // namespace fas::search

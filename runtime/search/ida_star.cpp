@@ -1,121 +1,147 @@
-// IDA* (Korf 1985) with the enhancements of Reinefeld and Marsland (1994) the seed uses.
+// IDA* (Korf 1985) with the enhancements of Reinefeld and Marsland (1994) the seed uses. The
+// depth-first search runs on an explicit stack of frames, so a schedule of any length (100,000
+// firings and more) needs no machine stack.
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <deque>
-#include <limits>
-#include <unordered_set>
+#include <unordered_map>
 
 #include "fas/search.h"
+#include "search/budget.h"
 #include "search/commute.h"
+#include "search/dive.h"
 #include "search/environment.h"
 #include "search/estimator.h"
+#include "search/transposition_table.h"
 
 namespace fas {
 
+const char* proof_name(Proof p) {
+  switch (p) {
+    case Proof::Optimal: return "optimal";
+    case Proof::OptimalNondelay: return "optimal-nondelay";
+    case Proof::BestFound: return "best-found";
+  }
+  return "?";
+}
+
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
-
-// A direct-mapped table: each entry remembers that a state was searched to a slack (bound - g)
-// without reaching the goal, and the least f beyond the bound met below it. Replacement: always
-// (the newest search is the one most likely to meet the state again).
-class TranspositionTable {
- public:
-  explicit TranspositionTable(std::size_t mb) {
-    std::size_t n = 1;
-    while ((n * 2) * sizeof(Entry) <= mb * 1024 * 1024) n *= 2;
-    entries_.assign(n, Entry{});
-  }
-  const double* lookup(std::uint64_t key, double slack) const {
-    const Entry& e = entries_[key & (entries_.size() - 1)];
-    return e.key == key && e.used && e.slack >= slack ? &e.next_f : nullptr;
-  }
-  void store(std::uint64_t key, double slack, double next_f) {
-    entries_[key & (entries_.size() - 1)] = Entry{key, slack, next_f, true};
-  }
-
- private:
-  struct Entry {
-    std::uint64_t key = 0;
-    double slack = 0;
-    double next_f = 0;
-    bool used = false;
-  };
-  std::vector<Entry> entries_;
-};
+constexpr Time kInf = Time::infinity();
+constexpr Time kNotComputed = Time::ticks(-1);  // no time is negative
 
 class IdaStar {
  public:
   IdaStar(const RuleSet& rs, const SearchOptions& o)
       : rs_(rs), o_(o), env_(rs, o.naive ? search::MatchKind::Naive : search::MatchKind::Incremental),
-        estimator_(rs), tt_(o.trans ? o.tt_mb : 0), start_(std::chrono::steady_clock::now()) {}
+        estimator_(rs), tt_(o.trans ? o.tt_mb : 0), budget_(o_) {}
 
   SearchResult run() {
     SearchResult r;
     env_.track(estimator_);
-    path_states_.push_back(env_.hash());
-    double bound = h();
-    while (!stop_) {
-      ++stats_.iterations;
+    // Under a budget, a first schedule before the iterations: the answer if the budget ends
+    // them, and the bound at which they can stop. A quarter of each limit at most.
+    search::DiveResult first;
+    if (budget_.any_limit()) {
+      first = search::dive(rs_, o_, budget_, o_.max_nodes / 4, o_.time_limit / 4);
+      stats_.dive_expanded = first.expanded;
+    }
+    push_path(env_.hash());
+    Time bound = h();
+    bound_ = bound;
+    while (!budget_.spent(stats_.expanded + stats_.dive_expanded)) {
       bound_ = bound;
-      double t = dfs(bound);
-      if (found_) break;
-      if (!std::isfinite(t)) break;  // nothing beyond the bound: no schedule at all
+      if (first.found && bound >= first.makespan) break;  // nothing shorter than the dive's
+      ++stats_.iterations;
+      Time t = search(bound);
+      if (found_ || stop_) break;
+      if (!t.finite()) break;  // nothing beyond the bound: no schedule at all
       bound = t;
     }
+    r.stopped_by = budget_.stopped_by();
+    Proof proven = o_.wait ? Proof::Optimal : Proof::OptimalNondelay;
     if (found_) {
       r.found = true;
-      r.optimal = true;
+      r.proof = proven;
       r.makespan = best_time_;
       r.schedule = best_;
+      r.lower_bound = best_time_;
+      r.stopped_by.clear();
+    } else if (first.found) {
+      r.found = true;
+      r.makespan = first.makespan;
+      r.schedule = std::move(first.schedule);
+      r.lower_bound = std::min(bound_, first.makespan);
+      if (bound_ >= first.makespan) {
+        r.proof = proven;
+        r.lower_bound = first.makespan;
+        r.stopped_by.clear();
+      }
+    } else {
+      r.lower_bound = bound_;
     }
-    r.stopped_by = stopped_by_;
     if (o_.on_progress_end) o_.on_progress_end();
-    stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (!found_ && stop_) fallback(r);  // its time is not in the IDA* statistics
+    stats_.seconds = budget_.seconds();
     r.stats = stats_;
     return r;
   }
 
  private:
   // Kept from the environment's deltas (estimator_test checks it against a recount).
-  double h() const { return estimator_.current(); }
+  Time h() const { return estimator_.current(); }
 
   bool over_budget() {
-    if (o_.max_nodes && stats_.expanded >= o_.max_nodes) stopped_by_ = "max-nodes";
-    if ((stats_.expanded & 4095) == 0 && (o_.time_limit > 0 || o_.on_progress)) {
-      double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      if (o_.time_limit > 0 && s > o_.time_limit) stopped_by_ = "time-limit";
-      if (o_.on_progress && s >= next_progress_) {
+    if (budget_.spent(stats_.expanded + stats_.dive_expanded)) return true;
+    if (o_.on_progress && (stats_.expanded & 4095) == 0) {
+      double s = budget_.seconds();
+      if (s >= next_progress_) {
         o_.on_progress(SearchProgress{stats_.iterations, bound_, stats_.expanded, s});
         next_progress_ = s + 1;
       }
     }
-    return !stopped_by_.empty();
-  }
-
-  bool on_path(std::uint64_t key) const {
-    for (std::uint64_t k : path_states_)
-      if (k == key) return true;
     return false;
   }
 
-  // What one depth of the search needs, kept from node to node so that expanding a node
-  // allocates nothing once the buffers have grown: the children, their order, the firing that
-  // made the child now being searched (its actions go into the schedule if it succeeds), and
-  // the commuting reduction's sleep set (set by the parent) and searched siblings.
+  // The states on the path from the root, for Cycle: a scan of the first few (the usual depth),
+  // a hash map past them, so that a deep path costs no more a node than a shallow one.
+  static constexpr std::size_t kScanned = 64;
+  void push_path(std::uint64_t key) {
+    if (path_states_.size() >= kScanned) ++deep_path_[key];
+    path_states_.push_back(key);
+  }
+  void pop_path() {
+    std::uint64_t key = path_states_.back();
+    path_states_.pop_back();
+    if (path_states_.size() >= kScanned) {
+      auto it = deep_path_.find(key);
+      if (--it->second == 0) deep_path_.erase(it);
+    }
+  }
+  bool on_path(std::uint64_t key) const {
+    std::size_t n = std::min(path_states_.size(), kScanned);
+    for (std::size_t i = 0; i < n; ++i)
+      if (path_states_[i] == key) return true;
+    return deep_path_.contains(key);
+  }
+
+  // One depth of the search, kept from node to node so that expanding a node allocates nothing
+  // once the buffers have grown: the children, their order, where the loop over them is, the
+  // firing that made the child now being searched (its actions go into the schedule if it
+  // succeeds), and the commuting reduction's sleep set (set by the parent) and searched siblings.
   struct Frame {
     std::vector<Activation> acts;
-    std::vector<std::pair<double, std::size_t>> order;  // f of the child (NaN: not computed), index
+    std::vector<std::pair<Time, std::size_t>> order;  // f of the child (kNotComputed), index
     std::vector<char> skip;
     std::vector<search::Footprint> sleep, done;
     search::Footprint fp;
     EvaluatedFiring fired;
     RuleId rule;  // invalid while the child is a time update
-    double time = 0;
-    double entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
+    Time time;    // g of this node
+    Time entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
+    std::uint64_t key = 0;
+    std::size_t next = 0;  // the next entry of `order` to search
+    bool waited = false;   // the time update has been searched
+    Time least = kInf;     // the least f beyond the bound below this node so far
+    search::Environment::Mark mark = 0;  // the environment before the child now searched
   };
 
   Frame& frame_at(std::size_t d) {
@@ -126,7 +152,7 @@ class IdaStar {
 
   // f of the child `a` makes: firing it changes no time, only which facts are held (its adds
   // count at once, arrived or on their way), so the counts give it without firing.
-  double child_f(const Activation& a, EvaluatedFiring& scratch) {
+  Time child_f(const Activation& a, EvaluatedFiring& scratch) {
     evaluate_firing(rs_, env_.facts(), a, scratch);
     return env_.time() + estimator_.after(env_.facts(), scratch);
   }
@@ -139,33 +165,18 @@ class IdaStar {
         best_.push_back(ScheduleStep{frames_[d].time, frames_[d].rule, frames_[d].fired.actions, frames_[d].fired.delay});
   }
 
-  // One child: the environment after `apply`, searched one depth down, then undone.
-  template <class Apply>
-  double child(double bound, Apply&& apply) {
-    search::Environment::Mark m = env_.mark();
-    if (!apply()) return kInf;
-    ++stats_.generated;
-    double t = kInf;
-    std::uint64_t key = env_.hash();
-    frame_at(depth_ + 1).entry_f = kInf;
-    if (o_.cycle && on_path(key)) {
-      ++stats_.cycle_prunes;
-    } else {
-      path_states_.push_back(key);
-      ++depth_;
-      t = dfs(bound);
-      --depth_;
-      path_states_.pop_back();
+  // Enters the node now current at depth_: its value when it is a leaf (beyond the bound, the
+  // goal, a transposition, the budget's end), else nothing, its frame ready to search children.
+  std::optional<Time> enter(Time bound) {
+    if (over_budget()) {
+      stop_ = true;
+      return kInf;
     }
-    env_.undo(m);
-    return t;
-  }
-
-  double dfs(double bound) {
     ++stats_.expanded;
-    double g = env_.time();
-    double f = g + h();
-    frame().entry_f = f;
+    Time g = env_.time();
+    Time f = g + h();
+    Frame& fr = frame();  // a deque: deeper frames never move this one
+    fr.entry_f = f;
     if (f > bound) return f;
     if (env_.goal_holds()) {
       found_ = true;
@@ -173,77 +184,127 @@ class IdaStar {
       record_path();
       return f;
     }
-    if (over_budget()) {
-      stop_ = true;
-      return kInf;
-    }
-    std::uint64_t key = env_.hash();
+    fr.key = env_.hash();
     if (o_.trans)
-      if (const double* next = tt_.lookup(key, bound - g)) {
+      if (const Time* next = tt_.lookup(fr.key, bound - g)) {
         ++stats_.tt_hits;
         return *next;
       }
-    Frame& fr = frame();  // a deque: deeper frames never move this one
     fr.time = g;
+    fr.next = 0;
+    fr.waited = false;
+    fr.least = kInf;
     env_.activations(fr.acts);
     fr.order.clear();
     for (std::size_t i = 0; i < fr.acts.size(); ++i) fr.order.emplace_back(kNotComputed, i);
     fr.skip.assign(fr.acts.size(), 0);
     fr.done.clear();
-    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1)
+    bool sort = o_.sort && !estimator_.zero() && fr.acts.size() > 1;
+    if (sort)
       for (auto& [f_child, i] : fr.order) f_child = child_f(fr.acts[i], fr.fired);
     if (o_.commute) wake_or_skip(fr, bound);
-    if (o_.sort && !estimator_.zero() && fr.acts.size() > 1)
+    if (sort)
       // Sort: the children by f, the least first (ties keep the agenda's order).
       std::stable_sort(fr.order.begin(), fr.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    double least = kInf;
-    for (const auto& [f_child, i] : fr.order) {
+    return std::nullopt;
+  }
+
+  // Applies the next child of the current frame to the environment; false when none is left.
+  bool next_child(Frame& fr) {
+    while (fr.next < fr.order.size()) {
+      std::size_t i = fr.order[fr.next++].second;
       if (fr.skip[i]) continue;
       const Activation& a = fr.acts[i];
       fr.rule = a.rule;
+      fr.mark = env_.mark();
       if (o_.commute) fr.fp.assign(rs_, env_.facts(), a);
-      double t = child(bound, [&] {
-        env_.fire(a, fr.fired);
-        if (o_.commute) {
-          fr.fp.set_adds(fr.fired);
-          Frame& next = frame_at(depth_ + 1);
-          next.sleep.clear();
-          for (const search::Footprint& z : fr.sleep)
-            if (search::commute(z, fr.fp)) next.sleep.push_back(z);
-          for (const search::Footprint& z : fr.done)
-            if (search::commute(z, fr.fp)) next.sleep.push_back(z);
-        }
-        return true;
-      });
-      if (found_ || stop_) return t;
-      least = std::min(least, t);
-      // A sibling searched from within the bound puts to sleep, in the later siblings' subtrees,
-      // the orders that would reach its states again.
-      if (o_.commute && frame_at(depth_ + 1).entry_f <= bound) fr.done.push_back(fr.fp);
+      env_.fire(a, fr.fired);
+      if (o_.commute) {
+        fr.fp.set_adds(fr.fired);
+        Frame& next = frame_at(depth_ + 1);
+        next.sleep.clear();
+        for (const search::Footprint& z : fr.sleep)
+          if (search::commute(z, fr.fp)) next.sleep.push_back(z);
+        for (const search::Footprint& z : fr.done)
+          if (search::commute(z, fr.fp)) next.sleep.push_back(z);
+      }
+      return true;
     }
-    if (fr.acts.empty() || o_.wait) {
-      fr.rule = RuleId();
-      double t = child(bound, [&] {
-        frame_at(depth_ + 1).sleep.clear();  // a new instant: nothing asleep
-        return env_.advance();
-      });
-      if (found_ || stop_) return t;
-      least = std::min(least, t);
+    if (fr.waited || !(fr.acts.empty() || o_.wait)) return false;
+    fr.waited = true;
+    fr.rule = RuleId();
+    fr.mark = env_.mark();
+    if (!env_.advance()) return false;
+    frame_at(depth_ + 1).sleep.clear();  // a new instant: nothing asleep
+    return true;
+  }
+
+  // A child of the current frame has been searched to `t`: undo it and fold its value in.
+  void child_done(Frame& fr, Time t, Time bound) {
+    env_.undo(fr.mark);
+    fr.least = std::min(fr.least, t);
+    // A sibling searched from within the bound puts to sleep, in the later siblings' subtrees,
+    // the orders that would reach its states again.
+    if (o_.commute && fr.rule.valid() && frame_at(depth_ + 1).entry_f <= bound) fr.done.push_back(fr.fp);
+  }
+
+  // One IDA* iteration: the least f beyond `bound` (kInf: none), or the goal's f when found.
+  Time search(Time bound) {
+    depth_ = 0;
+    if (std::optional<Time> leaf = enter(bound)) return *leaf;
+    for (;;) {
+      Frame& fr = frame();
+      if (!next_child(fr)) {
+        // Every child searched: this node's value goes to its parent.
+        if (o_.trans) tt_.store(fr.key, bound - fr.time, fr.least);
+        Time t = fr.least;
+        if (depth_ == 0) return t;
+        --depth_;
+        pop_path();
+        child_done(frame(), t, bound);
+        continue;
+      }
+      ++stats_.generated;
+      std::uint64_t key = env_.hash();
+      frame_at(depth_ + 1).entry_f = kInf;
+      if (o_.cycle && on_path(key)) {
+        ++stats_.cycle_prunes;
+        child_done(fr, kInf, bound);
+        continue;
+      }
+      push_path(key);
+      ++depth_;
+      std::optional<Time> leaf = enter(bound);
+      if (!leaf) continue;
+      if (found_ || stop_) {
+        unwind();
+        return *leaf;
+      }
+      --depth_;
+      pop_path();
+      child_done(frame(), *leaf, bound);
     }
-    if (o_.trans) tt_.store(key, bound - g, least);
-    return least;
+  }
+
+  // Back to the root, undoing the path (after the goal or the budget's end).
+  void unwind() {
+    while (depth_ > 0) {
+      --depth_;
+      pop_path();
+      env_.undo(frame().mark);
+    }
   }
 
   // The commuting reduction at one node: an activation asleep here is skipped when its child is
   // within the bound (the same environment is searched along the order put first); when its
   // child is beyond the bound, it wakes up (searched as any child, and no longer asleep below),
   // so that a bound cut on the order put first never hides the other order.
-  void wake_or_skip(Frame& fr, double bound) {
+  void wake_or_skip(Frame& fr, Time bound) {
     if (fr.sleep.empty()) return;
     for (auto& [f_child, i] : fr.order) {
       auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const search::Footprint& s) { return s.same(fr.acts[i]); });
       if (z == fr.sleep.end()) continue;
-      if (std::isnan(f_child)) f_child = child_f(fr.acts[i], fr.fired);
+      if (f_child == kNotComputed) f_child = child_f(fr.acts[i], fr.fired);
       if (f_child <= bound) {
         fr.skip[i] = 1;
         ++stats_.commute_prunes;
@@ -253,85 +314,22 @@ class IdaStar {
     }
   }
 
-  // When a budget ends the search first: depth-first searches that take the least f first and
-  // backtrack out of dead ends, never entering an environment twice, under a bound on f that
-  // starts a quarter above the last threshold and grows by half each time, for at most
-  // kFallbackNodes expansions in all. Its schedule, if it reaches the goal, is not proven optimal.
-  static constexpr std::uint64_t kFallbackNodes = 1000000;
-
-  void fallback(SearchResult& r) {
-    search::Environment env(rs_, search::MatchKind::Incremental);
-    search::Estimator est(rs_);
-    env.track(est);
-    std::unordered_set<std::uint64_t> seen;
-    std::vector<ScheduleStep> path;
-    std::uint64_t budget = kFallbackNodes;
-    double limit = 0;
-    bool cut = false;
-    auto dive = [&](auto&& self) -> bool {
-      if (env.time() + est.current() > limit) {
-        cut = true;
-        return false;
-      }
-      if (env.goal_holds()) {
-        r.found = true;
-        r.makespan = env.time();
-        r.schedule = path;
-        return true;
-      }
-      if (budget == 0 || !seen.insert(env.hash()).second) return false;
-      --budget;
-      std::vector<Activation> acts;
-      env.activations(acts);
-      std::vector<std::pair<double, std::size_t>> order;
-      EvaluatedFiring e;
-      for (std::size_t i = 0; i < acts.size(); ++i) {
-        search::Environment::Mark m = env.mark();
-        env.fire(acts[i], e);
-        order.emplace_back(env.time() + est.current(), i);
-        env.undo(m);
-      }
-      std::stable_sort(order.begin(), order.end(), [](auto& a, auto& b) { return a.first < b.first; });
-      for (auto [f, i] : order) {
-        search::Environment::Mark m = env.mark();
-        ScheduleStep step{env.time(), acts[i].rule, {}, 0};
-        env.fire(acts[i], e);
-        step.actions = e.actions;
-        step.duration = e.delay;
-        path.push_back(std::move(step));
-        if (self(self)) return true;
-        path.pop_back();
-        env.undo(m);
-      }
-      if (acts.empty()) {
-        search::Environment::Mark m = env.mark();
-        if (env.advance() && self(self)) return true;
-        env.undo(m);
-      }
-      return false;
-    };
-    for (limit = std::max(bound_, 1.0) * 1.25; budget > 0; limit *= 1.5) {
-      seen.clear();
-      cut = false;
-      if (dive(dive) || !cut) return;  // found, or nothing lies beyond any bound
-    }
-  }
-
   const RuleSet& rs_;
   SearchOptions o_;
   search::Environment env_;
   search::Estimator estimator_;
-  TranspositionTable tt_;
-  std::chrono::steady_clock::time_point start_;
+  search::TranspositionTable tt_;
+  search::Budget budget_;
   SearchStats stats_;
   std::deque<Frame> frames_;
   std::size_t depth_ = 0;
   std::vector<ScheduleStep> best_;
   std::vector<std::uint64_t> path_states_;
-  double best_time_ = 0;
-  double bound_ = 0, next_progress_ = 1;
+  std::unordered_map<std::uint64_t, std::uint32_t> deep_path_;
+  Time best_time_;
+  Time bound_;
+  double next_progress_ = 1;
   bool found_ = false, stop_ = false;
-  std::string stopped_by_;
 };
 
 }  // namespace

@@ -23,7 +23,16 @@ struct doctest::StringMaker<std::vector<std::string>> {
   }
 };
 
+// Times print as their exact decimal when a check fails.
+template <>
+struct doctest::StringMaker<fas::Time> {
+  static doctest::String convert(fas::Time t) { return t.text().c_str(); }
+};
+
 namespace fas::test {
+
+// A time given in units, for tests that compare with one (`CHECK(r.makespan == units(30))`).
+inline Time units(double u) { return *Time::from_units(u); }
 
 // A compilation of files written to a fresh temporary folder (removed on destruction). The
 // inputs are `inputs`, else main.fas, else the only file.

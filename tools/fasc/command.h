@@ -21,6 +21,10 @@ inline constexpr int kExitUsage = 2;
 inline constexpr int kExitBudget = 3;
 inline constexpr int kExitRunError = 4;
 inline constexpr int kExitNoSchedule = 5;
+inline constexpr int kExitMemory = 6;
+inline constexpr int kExitOutOfMemory = 7;
+inline constexpr int kExitOutput = 8;  // stdout could not be written
+inline constexpr int kExitInterrupted = 130;
 
 struct GlobalOptions {
   std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones

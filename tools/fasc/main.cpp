@@ -1,5 +1,7 @@
 // fasc: the rule compiler and engine for flexible assembly systems.
+#include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <filesystem>
 #include <iostream>
 
@@ -30,6 +32,16 @@ int report(const Diagnostics& diags, const SourceManager& sources) {
   return diags.has_errors() ? kExitInputError : kExitOk;
 }
 
+// A command's output reached stdout whole, or the status says it did not (`> /dev/full`).
+int finish(int status) {
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "fasc: error: cannot write the output to stdout\n";
+    return status == kExitOk ? kExitOutput : status;
+  }
+  return status;
+}
+
 }  // namespace fas::cli
 
 int main(int argc, char** argv) {
@@ -50,7 +62,15 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
-  for (const Command& c : commands)
-    if (c.app->parsed()) return c.run();
+  try {
+    for (const Command& c : commands)
+      if (c.app->parsed()) return finish(c.run());
+  } catch (const std::bad_alloc&) {
+    // Whatever ran out (a transposition table, a network's memories, ulimit -v): nothing half
+    // written stays behind, since every file is written whole or not at all.
+    std::cout.flush();
+    std::cerr << "fasc: out of memory (exit " << kExitOutOfMemory << "); a smaller --tt-mb or input may fit\n";
+    return kExitOutOfMemory;
+  }
   return kExitUsage;
 }

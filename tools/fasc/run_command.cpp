@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "interrupt.h"
+#include "option_checks.h"
 #include "fas/search.h"
 #include "fas/session.h"
 #include "rule_set_input.h"
@@ -29,11 +31,7 @@ struct RunArgs {
   std::string match = "incremental";
 };
 
-std::string time_text(double t) {
-  if (t == static_cast<double>(static_cast<long long>(t)) && t < 1e15 && t > -1e15)
-    return std::to_string(static_cast<long long>(t));
-  return fmt::format("{}", t);
-}
+std::string time_text(Time t) { return t.text(); }
 
 std::string tuple_text(const RuleSet& rs, const std::vector<Value>& t) {
   std::string out = "(";
@@ -64,7 +62,7 @@ class Printer {
     const Rule& rule = rs_.rule(f.rule);
     bool matches = args_.trace == "matches";
     if (args_.json) {
-      nlohmann::json j{{"time", f.time}, {"rule", rule.name}, {"delay", f.delay}};
+      nlohmann::json j{{"time", f.time.units()}, {"rule", rule.name}, {"delay", f.delay.units()}};
       j["actions"] = nlohmann::json::array();
       for (const auto& a : f.actions) j["actions"].push_back(tuple_json(rs_, a));
       if (matches) {
@@ -81,7 +79,7 @@ class Printer {
     for (const auto& a : f.actions) actions += (actions.empty() ? "" : " ") + tuple_text(rs_, a);
     if (actions.empty()) actions = "-";
     std::cout << fmt::format("{:>8}  {:<14} {}{}\n", time_text(f.time), rule.name, actions,
-                             f.delay ? "  delay " + time_text(f.delay) : "");
+                             f.delay != Time() ? "  delay " + time_text(f.delay) : "");
     if (!matches) return;
     for (std::size_t l = 0; l < f.matched.size(); ++l)
       std::cout << fmt::format("{:>10}L{} {}\n", "", l,
@@ -93,14 +91,14 @@ class Printer {
     if (!bindings.empty()) std::cout << fmt::format("{:>10}{}\n", "", bindings.substr(1));
   }
 
-  void goal(double t) {
-    if (args_.json) std::cout << nlohmann::json{{"time", t}, {"goal", true}}.dump() << "\n";
+  void goal(Time t) {
+    if (args_.json) std::cout << nlohmann::json{{"time", t.units()}, {"goal", true}}.dump() << "\n";
     else std::cout << fmt::format("{:>8}  goal holds\n", time_text(t));
   }
 
   void end(const Session& s, const std::string& why, long long firings) {
     if (args_.json) {
-      nlohmann::json j{{"end", why}, {"time", s.time()}, {"firings", firings}, {"goal", s.goal_holds()}};
+      nlohmann::json j{{"end", why}, {"time", s.time().units()}, {"firings", firings}, {"goal", s.goal_holds()}};
       if (args_.facts) j["facts"] = facts_json(s);
       std::cout << j.dump() << "\n";
       return;
@@ -131,6 +129,20 @@ class Printer {
   const RunArgs& args_;
 };
 
+std::string stop_text(const std::string& why) {
+  return why == "interrupted" ? "the search was interrupted" : why + " was reached";
+}
+
+// What the makespan is known to be, in the words of docs/language.md ("What a plan proves").
+std::string proof_text(const SearchResult& r) {
+  switch (r.proof) {
+    case Proof::Optimal: return "optimal";
+    case Proof::OptimalNondelay: return "optimal-nondelay";
+    case Proof::BestFound: break;
+  }
+  return fmt::format("best-found: {}; lower bound {}", stop_text(r.stopped_by), time_text(r.lower_bound));
+}
+
 int run_plan(const RuleSet& rs, const RunArgs& args) {
   if (!rs.goal) {
     std::cerr << "fasc: error: the rule set has no `goal`, so there is no schedule to plan; "
@@ -139,11 +151,13 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
   }
   SearchOptions o = args.search;
   o.naive = args.match == "naive";
+  InterruptScope interrupt;
+  o.interrupt = interrupt.flag();
   if (isatty(STDERR_FILENO)) {
     // On a terminal, a long search shows where it is, on one line rewritten once a second.
     o.on_progress = [](const SearchProgress& p) {
-      std::fprintf(stderr, "\r\33[Kiteration %llu, bound %g, expanded %llu, %.0f nodes/s, %.0f s",
-                   static_cast<unsigned long long>(p.iteration), p.bound,
+      std::fprintf(stderr, "\r\33[Kiteration %llu, bound %s, expanded %llu, %.0f nodes/s, %.0f s",
+                   static_cast<unsigned long long>(p.iteration), p.bound.text().c_str(),
                    static_cast<unsigned long long>(p.expanded), p.seconds > 0 ? p.expanded / p.seconds : 0.0,
                    p.seconds);
     };
@@ -159,18 +173,20 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
   double rate = st.seconds > 0 ? static_cast<double>(st.expanded) / st.seconds : 0;
   if (args.json) {
     nlohmann::json j;
-    j["makespan"] = r.found ? nlohmann::json(r.makespan) : nlohmann::json();
-    j["optimal"] = r.optimal;
+    j["makespan"] = r.found ? nlohmann::json(r.makespan.units()) : nlohmann::json();
+    j["optimal"] = r.found && r.proof == Proof::Optimal;
+    j["proof"] = r.found ? proof_name(r.proof) : "none";
+    j["lower_bound"] = r.lower_bound.units();
     if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
     j["schedule"] = nlohmann::json::array();
     for (const ScheduleStep& s : r.schedule) {
       std::string a;
       for (const auto& t : s.actions) a += (a.empty() ? "" : " ") + tuple_text(rs, t);
-      j["schedule"].push_back({{"time", s.time}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration}});
+      j["schedule"].push_back({{"time", s.time.units()}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration.units()}});
     }
     j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
                   {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
-                  {"commute_prunes", st.commute_prunes}, {"seconds", st.seconds},
+                  {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"seconds", st.seconds},
                   {"nodes_per_second", rate}};
     std::cout << j.dump() << "\n";
   } else {
@@ -179,19 +195,21 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
       for (const ScheduleStep& s : r.schedule)
         std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", time_text(s.time), rs.rule(s.rule).name, actions_text(s),
                                  time_text(s.duration));
-      std::cout << fmt::format("makespan {} ({})\n", time_text(r.makespan),
-                               r.optimal ? "optimal" : "not proven optimal: " + r.stopped_by + " reached");
+      std::cout << fmt::format("makespan {} ({})\n", time_text(r.makespan), proof_text(r));
     } else {
       std::cout << (r.stopped_by.empty() ? std::string("no schedule reaches the goal\n")
-                                         : fmt::format("no schedule found before {} was reached\n", r.stopped_by));
+                                         : fmt::format("no schedule found before {}; lower bound {}\n",
+                                                       stop_text(r.stopped_by), time_text(r.lower_bound)));
     }
     std::cout << fmt::format(
         "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}\n",
         st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes, st.commute_prunes);
     std::cout << fmt::format("seconds {:.3f}, {:.0f} nodes/s\n", st.seconds, rate);
   }
+  if (r.stopped_by == "interrupted") return kExitInterrupted;
+  if (r.stopped_by == "max-memory") return kExitMemory;
   if (!r.found) return r.stopped_by.empty() ? kExitNoSchedule : kExitBudget;
-  return r.optimal ? kExitOk : kExitBudget;
+  return r.proven() ? kExitOk : kExitBudget;
 }
 
 }  // namespace
@@ -208,8 +226,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
                   "chain: fire the best activation until nothing is enabled or pending")
       ->check(CLI::IsMember({"chain", "plan"}))
       ->type_name("MODE");
-  sub->add_option("--max-firings", args->max_firings, "stop after this many firings (exit status 3)")
-      ->check(CLI::PositiveNumber)
+  sub->add_option("--max-firings", args->max_firings, "stop after this many firings (exit status 3; default 1000000)")
+      ->check(integer_in(1, INT64_MAX))
       ->type_name("N");
   sub->add_flag("--json", args->json, "print JSON lines instead of text");
   sub->add_option("--trace", args->trace, "firings; matches: also the facts each condition matched; "
@@ -222,13 +240,22 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
   sub->add_flag("!--no-commute", args->search.commute,
                 "plan: search every order of firings at one instant that commute");
-  sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB")->type_name("MB");
+  sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB (0: none; default 64)")
+      ->check(integer_in(0, kMaxTranspositionMb))
+      ->type_name("MB");
   sub->add_flag("--wait", args->search.wait, "plan: also wait for the next event when something is enabled");
   sub->add_option("--match", args->match, "plan: incremental (RETE deltas) or naive (rematch every node)")
       ->check(CLI::IsMember({"incremental", "naive"}))
       ->type_name("HOW");
-  sub->add_option("--max-nodes", args->search.max_nodes, "plan: stop after expanding this many nodes")->type_name("N");
-  sub->add_option("--time-limit", args->search.time_limit, "plan: stop after this many seconds")->type_name("S");
+  sub->add_option("--max-nodes", args->search.max_nodes, "plan: stop after expanding this many nodes (exit 3)")
+      ->check(integer_in(1, UINT64_MAX))
+      ->type_name("N");
+  sub->add_option("--time-limit", args->search.time_limit, "plan: stop after this many seconds (exit 3)")
+      ->check(positive_seconds())
+      ->type_name("S");
+  sub->add_option("--max-memory", args->search.max_memory_mb, "plan: stop once the process holds this many MiB (exit 6)")
+      ->check(integer_in(1, UINT32_MAX))
+      ->type_name("MB");
   return {sub, [args, &global] {
             int status = kExitOk;
             auto rs = load_rule_set_input(args->in, global, status);
@@ -242,12 +269,17 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
               }
             }
             Printer out(*rs, *args);
+            InterruptScope interrupt;
             try {
               Session session(rs);
               long long firings = 0;
               bool goal = session.goal_holds();
               if (goal) out.goal(session.time());
               while (firings < args->max_firings) {
+                if (interrupt.requested()) {
+                  out.end(session, "interrupted", firings);
+                  return kExitInterrupted;
+                }
                 auto f = session.step();
                 if (!f) {
                   if (!goal && session.goal_holds()) out.goal(session.time());

@@ -143,6 +143,8 @@ struct Rule {
   std::vector<VarInfo> vars;
   std::vector<std::uint16_t> pattern_level;  // source pattern i is at level pattern_level[i]
   std::vector<bool> negated_level;           // per level: a `not` (no fact)
+  // The period the search and chain runs use: the plan value, else the mean.
+  [[nodiscard]] double period_value() const { return period_plan ? *period_plan : period.mean(); }
 };
 
 // A declared state (`states { ... }`): constants and slots, a slot optionally typed.

@@ -2,58 +2,81 @@
 // goal holds (the makespan). Each enhancement can be switched off to measure it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "fas/rule_set.h"
+#include "fas/time.h"
 
 namespace fas {
 
 // Where a running search is, for a progress display.
 struct SearchProgress {
   std::uint64_t iteration = 0;
-  double bound = 0;
+  Time bound;
   std::uint64_t expanded = 0;
   double seconds = 0;
 };
+
+// The largest transposition table a search takes (--tt-mb), in MiB.
+inline constexpr std::size_t kMaxTranspositionMb = std::size_t{1} << 20;
 
 struct SearchOptions {
   bool sort = true;     // Sort: children by f (here: by priority when h ties)
   bool cycle = true;    // Cycle: prune a state already on the path
   bool trans = true;    // Trans: a transposition table of searched states
   bool commute = true;  // firings at one instant that commute: one order only
-  std::size_t tt_mb = 64;
+  std::size_t tt_mb = 64;  // 0: none; at most kMaxTranspositionMb
   bool wait = false;    // also wait for the next event when something is enabled
   bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
-  std::uint64_t max_nodes = 0;  // 0: no limit
-  double time_limit = 0;        // seconds; 0: no limit
+  // Budgets, each for the whole search (the first dive included); 0: no limit. A budget that
+  // ends the search leaves the best schedule found so far, not proven.
+  std::uint64_t max_nodes = 0;
+  double time_limit = 0;         // seconds
+  std::size_t max_memory_mb = 0; // the process's resident memory
+  // Set (by a signal handler, another thread) to stop the search at its next node.
+  const std::atomic<bool>* interrupt = nullptr;
   // Called about once a second while the search runs (when set), and once when it ends.
   std::function<void(const SearchProgress&)> on_progress;
   std::function<void()> on_progress_end;
 };
 
 struct ScheduleStep {
-  double time = 0;
+  Time time;
   RuleId rule;
   std::vector<std::vector<Value>> actions;
-  double duration = 0;
+  Time duration;
 };
 
 struct SearchStats {
   std::uint64_t iterations = 0, expanded = 0, generated = 0, tt_hits = 0, cycle_prunes = 0,
                 commute_prunes = 0;
+  std::uint64_t dive_expanded = 0;  // the first dive's nodes (not in `expanded`)
   double seconds = 0;
 };
 
+// What a plan's makespan is known to be (docs/language.md, "What a plan proves").
+enum class Proof : std::uint8_t {
+  Optimal,          // the least makespan over every schedule, waiting included (--wait)
+  OptimalNondelay,  // the least among schedules that never leave an enabled rule waiting
+  BestFound,        // a budget ended the search: the best schedule it had found
+};
+[[nodiscard]] const char* proof_name(Proof p);
+
 struct SearchResult {
   bool found = false;
-  bool optimal = false;      // proven: IDA* with an admissible estimate finished
-  std::string stopped_by;    // "", "max-nodes" or "time-limit"
-  double makespan = 0;
+  Proof proof = Proof::BestFound;
+  // "", "max-nodes", "time-limit", "max-memory" or "interrupted"
+  std::string stopped_by;
+  Time makespan;
+  // No schedule (of the space searched) ends before it: the last IDA* bound reached.
+  Time lower_bound;
   std::vector<ScheduleStep> schedule;
   SearchStats stats;
+  [[nodiscard]] bool proven() const { return found && proof != Proof::BestFound; }
 };
 
 // Throws RunError when a rule's right-hand side cannot be computed.

@@ -14,6 +14,7 @@
 
 #include "fas/agenda.h"
 #include "fas/rule_set.h"
+#include "fas/time.h"
 #include "fas/working_memory.h"
 
 namespace fas {
@@ -25,12 +26,12 @@ class RunError : public std::runtime_error {
 };
 
 struct Firing {
-  double time = 0;
+  Time time;
   RuleId rule;
   std::vector<FactId> facts;                 // the match, per level (invalid at a `not`)
   std::vector<std::vector<Value>> matched;   // the matched facts' fields, per level
   std::vector<std::vector<Value>> actions;   // the actions it emits, evaluated
-  double delay = 0;                          // when its adds arrive: time + delay
+  Time delay;                                // when its adds arrive: time + delay
 };
 
 class Session {
@@ -43,7 +44,7 @@ class Session {
   [[nodiscard]] const RuleSet& rules() const;
   [[nodiscard]] const WorkingMemory& facts() const;
   [[nodiscard]] const Agenda& agenda() const;
-  [[nodiscard]] double time() const;
+  [[nodiscard]] Time time() const;
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] std::size_t pending() const;  // facts on the delayed list
 

@@ -35,11 +35,11 @@ void check_feasible(const RuleSet& rs, const SearchResult& r, const Instance& in
     const auto& a = s.actions[0];
     auto text = [&](std::size_t i) { return std::string(rs.symbols.text(a.at(i).as_symbol())); };
     std::string verb = text(0);
-    busy[text(1)].emplace_back(s.time, s.time + s.duration);
-    if (verb == "pass") busy[text(2)].emplace_back(s.time, s.time + s.duration);
+    busy[text(1)].emplace_back(s.time.units(), (s.time + s.duration).units());
+    if (verb == "pass") busy[text(2)].emplace_back(s.time.units(), (s.time + s.duration).units());
     if (verb == "load" || verb == "stow") taken.push_back(text(2));
     if (verb == "finish") finished.insert(text(3));
-    end = std::max(end, s.time + s.duration);
+    end = std::max(end, (s.time + s.duration).units());
   }
   for (auto& [robot, spans] : busy) {
     std::sort(spans.begin(), spans.end());
@@ -50,7 +50,7 @@ void check_feasible(const RuleSet& rs, const SearchResult& r, const Instance& in
   }
   CHECK(taken == inst.arrivals);
   CHECK(finished == std::set<std::string>(inst.products.begin(), inst.products.end()));
-  CHECK(end == r.makespan);
+  CHECK(end == r.makespan.units());
 }
 
 }  // namespace
@@ -61,8 +61,8 @@ TEST_CASE("the one-product cell: optimal with every enhancement on and off, and 
   for (int combo = 0; combo < 16; ++combo) {
     SearchResult r = plan_schedule(rs, test::enhancements(combo));
     CAPTURE(combo);
-    CHECK(r.optimal);
-    CHECK(r.makespan == inst.makespan);
+    CHECK(r.proven());
+    CHECK(r.makespan.units() == inst.makespan);
     check_feasible(rs, r, inst);
   }
 }
@@ -77,7 +77,7 @@ TEST_CASE("the pump and the gearbox: 11 parts, optimal makespan 30, feasible") {
   SearchOptions o;
   o.sort = false;  // the faster setting here (examples/two-robot-cell/README.md)
   SearchResult r = plan_schedule(rs, o);
-  CHECK(r.optimal);
-  CHECK(r.makespan == inst.makespan);
+  CHECK(r.proven());
+  CHECK(r.makespan.units() == inst.makespan);
   check_feasible(rs, r, inst);
 }

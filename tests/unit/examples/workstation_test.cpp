@@ -37,8 +37,8 @@ double makespan(const std::string& order, const std::vector<std::string>& only) 
   o.tt_mb = 4;
   SearchResult r = plan_schedule(rs, o);
   REQUIRE(r.found);
-  CHECK(r.optimal);
-  return r.makespan;
+  CHECK(r.proven());
+  return r.makespan.units();
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ std::string trace(const RuleSet& rs) {
   for (int i = 0; i < 10; ++i) {
     auto f = s.step();
     if (!f) break;
-    out += fmt::format("{} {}\n", f->time, s.rules().rule(f->rule).name);
+    out += fmt::format("{} {}\n", f->time.text(), s.rules().rule(f->rule).name);
   }
   return out;
 }

@@ -25,9 +25,9 @@ Run run(const std::string& text, int max = 100) {
   for (int i = 0; i < max; ++i) {
     auto f = s.step();
     if (!f) break;
-    r.lines.push_back(fmt::format("{} {}", f->time, s.rules().rule(f->rule).name));
+    r.lines.push_back(fmt::format("{} {}", f->time.text(), s.rules().rule(f->rule).name));
   }
-  r.end = s.time();
+  r.end = s.time().units();
   return r;
 }
 }  // namespace
@@ -96,5 +96,5 @@ TEST_CASE("the goal is watched by the network") {
   CHECK(s.pending() == 1);
   CHECK_FALSE(s.step());
   CHECK(s.goal_holds());
-  CHECK(s.time() == 3);
+  CHECK(s.time().units() == 3);
 }

@@ -70,11 +70,11 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
       SearchResult truth = plan_schedule(from, o);
       WorkingMemory wm;
       for (const auto& f : facts) wm.insert(f);
-      double h = estimator.estimate(wm, std::vector<std::vector<Value>>{});
+      Time h = estimator.estimate(wm, std::vector<std::vector<Value>>{});
       CAPTURE(order);
       if (!truth.found) continue;  // a dead end: any estimate is admissible
       CHECK(h <= truth.makespan);
-      informative += h > 0 && h == truth.makespan;
+      informative += h > Time() && h == truth.makespan;
       ++states;
     }
   }
@@ -90,11 +90,11 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
   env.track(tracked);
   std::mt19937 rng(11);
   std::size_t checks = 0, distinct = 0, after_checks = 0, after_differs = 0;
-  double last = -1;
+  Time last = Time::ticks(-1);
   // Random walks from the start: down by firing or advancing, back up by undoing a few steps.
   std::vector<search::Environment::Mark> marks;
   for (int step = 0; step < 4000; ++step) {
-    double want = fresh.estimate(env.facts(), env.pending_facts());
+    Time want = fresh.estimate(env.facts(), env.pending_facts());
     REQUIRE(tracked.current() == want);
     ++checks;
     distinct += want != last;
@@ -106,7 +106,7 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
     for (const Activation& a : acts) {
       EvaluatedFiring e;
       evaluate_firing(rs, env.facts(), a, e);
-      double predicted = tracked.after(env.facts(), e);
+      Time predicted = tracked.after(env.facts(), e);
       REQUIRE(tracked.current() == want);
       search::Environment::Mark m = env.mark();
       env.fire(a, e);

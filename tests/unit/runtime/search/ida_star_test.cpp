@@ -3,6 +3,7 @@
 // naive matchers giving the same schedules and node counts.
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,11 +25,12 @@ using namespace fas;
 namespace {
 
 // Robots with their own speed per job kind, jobs with durations and precedences: the optimal
-// schedule is an unrelated-machines problem that a greedy agenda order does not solve.
-std::string random_cell(std::mt19937& rng) {
+// schedule is an unrelated-machines problem that a greedy agenda order does not solve. With
+// `decimals`, job durations have that many decimals (1.4, 2.35), whose sums floating point misses.
+std::string random_cell(std::mt19937& rng, int decimals = 0) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
   int robots = 1 + pick(3), jobs = 2 + pick(3);
-  std::string out = R"(states { (Robot ?r Ready) (Job ?j ?kind ?d:int) (Speed ?r ?kind ?s:int)
+  std::string out = R"(states { (Robot ?r Ready) (Job ?j ?kind ?d:num) (Speed ?r ?kind ?s:int)
   (After ?j ?before) (Done ?j) (Started ?j) }
 init {)";
   for (int r = 0; r < robots; ++r) {
@@ -36,7 +38,8 @@ init {)";
     for (int k = 0; k < 2; ++k) out += fmt::format(" (Speed r{} k{} {})", r, k, 1 + pick(3));
   }
   for (int j = 0; j < jobs; ++j) {
-    out += fmt::format(" (Job j{} k{} {})", j, pick(2), 1 + pick(4));
+    if (decimals == 0) out += fmt::format(" (Job j{} k{} {})", j, pick(2), 1 + pick(4));
+    else out += fmt::format(" (Job j{} k{} {:.{}f})", j, pick(2), (1 + pick(400)) / 100.0, decimals);
     if (j > 0 && pick(3) == 0) out += fmt::format(" (After j{} j{})", j, pick(j));
   }
   out += R"( }
@@ -126,7 +129,7 @@ bool less_values(const std::vector<Value>& a, const std::vector<Value>& b) {
   });
 }
 
-bool less_entries(const std::pair<double, std::vector<Value>>& a, const std::pair<double, std::vector<Value>>& b) {
+bool less_entries(const std::pair<Time, std::vector<Value>>& a, const std::pair<Time, std::vector<Value>>& b) {
   if (a.first != b.first) return a.first < b.first;
   return less_values(a.second, b.second);
 }
@@ -134,8 +137,8 @@ bool less_entries(const std::pair<double, std::vector<Value>>& a, const std::pai
 // Uniform-cost search over environments kept as values: facts, delayed entries and time.
 struct State {
   std::set<std::vector<Value>, bool (*)(const std::vector<Value>&, const std::vector<Value>&)> facts{less_values};
-  std::multiset<std::pair<double, std::vector<Value>>, bool (*)(const std::pair<double, std::vector<Value>>&, const std::pair<double, std::vector<Value>>&)> delayed{less_entries};
-  double time = 0;
+  std::multiset<std::pair<Time, std::vector<Value>>, bool (*)(const std::pair<Time, std::vector<Value>>&, const std::pair<Time, std::vector<Value>>&)> delayed{less_entries};
+  Time time;
   bool operator<(const State& o) const {
     if (time != o.time) return time < o.time;
     if (facts.size() != o.facts.size()) return facts.size() < o.facts.size();
@@ -156,7 +159,7 @@ struct State {
 
 // The least makespan, or nothing when no schedule reaches the goal; -1 when more than
 // `max_states` states would be needed to tell.
-std::optional<double> uniform_cost(const RuleSet& rs, std::size_t max_states = SIZE_MAX) {
+std::optional<Time> uniform_cost(const RuleSet& rs, std::size_t max_states = SIZE_MAX) {
   NaiveMatcher naive(rs);
   auto load = [&](const State& s, WorkingMemory& wm) {
     for (const auto& f : s.facts) wm.insert(f);
@@ -178,7 +181,7 @@ std::optional<double> uniform_cost(const RuleSet& rs, std::size_t max_states = S
     WorkingMemory wm;
     load(s, wm);
     if (naive.goal_matches(wm) > 0) return s.time;
-    if (seen.size() > max_states) return -1;
+    if (seen.size() > max_states) return Time::ticks(-1);
     auto acts = naive.activations(wm);
     for (const Activation& a : acts) {
       EvaluatedFiring e;
@@ -189,7 +192,7 @@ std::optional<double> uniform_cost(const RuleSet& rs, std::size_t max_states = S
         c.facts.erase(std::vector<Value>(fields.begin(), fields.end()));
       }
       for (auto& f : e.adds) {
-        if (e.delay == 0) c.facts.insert(f);
+        if (e.delay == Time()) c.facts.insert(f);
         else c.delayed.insert({s.time + e.delay, f});
       }
       push(std::move(c));
@@ -218,18 +221,48 @@ TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhan
     auto rs = test::compile_text(text, &errors);
     INFO("seed " << seed << "\n" << text << errors);
     REQUIRE(rs);
-    std::optional<double> want = uniform_cost(*rs);
+    std::optional<Time> want = uniform_cost(*rs);
     for (int combo = 0; combo < 16; ++combo) {
       SearchResult r = plan_schedule(*rs, test::enhancements(combo));
       CAPTURE(combo);
       REQUIRE(r.found == want.has_value());
       if (!want) continue;
-      CHECK(r.optimal);
+      CHECK(r.proven());
       CHECK(r.makespan == *want);
     }
     solved += want.has_value();
   }
   CHECK(solved > 150);
+}
+
+TEST_CASE("decimal durations: IDA* proves the uniform-cost optimum, one iteration per hundredth at most") {
+  // Seed 000's search over floating-point sums stalled: a bound of 22.2 met f values an ulp
+  // above it for ever (shared/repro/decimal-stall). Times are exact ticks now.
+  int solved = 0;
+  for (int decimals : {1, 2}) {
+    for (unsigned seed = 1; seed <= 60; ++seed) {
+      std::mt19937 rng(seed * 7919 + static_cast<unsigned>(decimals));
+      std::string text = random_cell(rng, decimals);
+      auto rs = test::compile_text(text);
+      INFO(text);
+      REQUIRE(rs);
+      std::optional<Time> want = uniform_cost(*rs);
+      for (int combo : {0, 15}) {
+        SearchOptions o = test::enhancements(combo);
+        SearchResult r = plan_schedule(*rs, o);
+        CAPTURE(combo);
+        REQUIRE(r.found == want.has_value());
+        if (!want) continue;
+        CHECK(r.proven());
+        CHECK(r.makespan == *want);
+        // Every f is a sum of durations, a whole number of hundredths: each iteration's bound is
+        // a new one of them.
+        CHECK(r.stats.iterations <= static_cast<std::uint64_t>(r.makespan.units() * 100 + 1.5));
+      }
+      solved += want.has_value();
+    }
+  }
+  CHECK(solved > 100);
 }
 
 TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random assembly cells") {
@@ -243,15 +276,15 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
     INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
     REQUIRE(c.result.checked);
     RuleSet rs = compile_rule_set(*c.result.checked);
-    std::optional<double> want = uniform_cost(rs, 12000);
+    std::optional<Time> want = uniform_cost(rs, 12000);
     REQUIRE(want);
-    if (*want < 0) continue;  // too large for the reference search
+    if (*want < Time()) continue;  // too large for the reference search
     ++checked;
     for (int combo = 0; combo < 16; ++combo) {
       SearchResult r = plan_schedule(rs, test::enhancements(combo));
       CAPTURE(combo);
       REQUIRE(r.found);
-      CHECK(r.optimal);
+      CHECK(r.proven());
       CHECK(r.makespan == *want);
     }
   }
@@ -280,28 +313,80 @@ TEST_CASE("incremental and naive matching give the same schedule and the same no
   }
 }
 
-TEST_CASE("a budget that ends the search gives a schedule found without the bound, not proven optimal") {
+TEST_CASE("a budget ends the whole search, the first dive included, and leaves its best schedule and bound") {
+  RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  for (std::uint64_t nodes : {1, 2, 10, 300, 5000}) {
+    SearchOptions o;
+    o.max_nodes = nodes;
+    SearchResult r = plan_schedule(cell, o);
+    CAPTURE(nodes);
+    CHECK_FALSE(r.proven());
+    CHECK(r.stopped_by == "max-nodes");
+    CHECK(r.stats.expanded + r.stats.dive_expanded <= nodes);
+    CHECK(r.lower_bound <= test::units(25));  // the optimum (examples/two-robot-cell/README.md)
+    CHECK(r.lower_bound > Time());
+  }
+  // On random cells the dive finds a schedule within a small budget: the answer, not proven.
+  int found = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    auto rs = test::compile_text(random_cell(rng));
+    REQUIRE(rs);
+    SearchOptions o;
+    o.tt_mb = 1;
+    SearchResult best = plan_schedule(*rs, o);
+    o.max_nodes = 400;
+    SearchResult r = plan_schedule(*rs, o);
+    CAPTURE(seed);
+    CHECK(r.stats.expanded + r.stats.dive_expanded <= 400);
+    if (!best.found || !r.found) continue;
+    ++found;
+    CHECK(r.makespan >= best.makespan);
+    CHECK(r.lower_bound <= best.makespan);
+    CHECK(r.proven() == (r.makespan == best.makespan && r.lower_bound == r.makespan));
+    Time end;
+    for (const ScheduleStep& step : r.schedule) end = std::max(end, step.time + step.duration);
+    CHECK(end <= r.makespan);
+  }
+  CHECK(found >= 20);
+}
+
+TEST_CASE("under a budget the search stops as soon as its bound reaches the dive's makespan: proven") {
   std::mt19937 rng(7);
   auto rs = test::compile_text(random_cell(rng));
   REQUIRE(rs);
+  SearchResult free = plan_schedule(*rs, SearchOptions{});
+  REQUIRE(free.proven());
   SearchOptions o;
-  o.max_nodes = 2;
+  o.max_nodes = 1000000;
   SearchResult r = plan_schedule(*rs, o);
-  CHECK_FALSE(r.optimal);
-  CHECK(r.stopped_by == "max-nodes");
-  CHECK(r.found);
-  CHECK(r.makespan >= plan_schedule(*rs, SearchOptions{}).makespan);
-  // In the two-robot cell, following the agenda alone can strand a product's parts on two
-  // robots with full sites; the fallback backtracks out of that.
+  CHECK(r.proven());
+  CHECK(r.stopped_by.empty());
+  CHECK(r.makespan == free.makespan);
+  CHECK(r.lower_bound == free.makespan);
+}
+
+TEST_CASE("an interrupt stops the search at its next node, with what it has") {
   RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
-  o.max_nodes = 10;
-  r = plan_schedule(cell, o);
-  CHECK_FALSE(r.optimal);
+  std::atomic<bool> stop{true};
+  SearchOptions o;
+  o.interrupt = &stop;
+  SearchResult r = plan_schedule(cell, o);
+  CHECK(r.stopped_by == "interrupted");
+  CHECK_FALSE(r.proven());
+  CHECK(r.stats.expanded <= 1);
+}
+
+TEST_CASE("a plan of 100,000 firings: the search needs no machine stack of that depth") {
+  auto rs = test::compile_text(R"(states { (N ?x:int) } init { (N 0) }
+    rule step { pre (N ?x) ?x < 100000 delete (N ?x) add (N ?x + 1) }
+    goal (N 100000))");
+  REQUIRE(rs);
+  SearchResult r = plan_schedule(*rs, SearchOptions{});
   REQUIRE(r.found);
-  CHECK(r.makespan >= 25);  // the optimum (examples/two-robot-cell/README.md)
-  double end = 0;
-  for (const ScheduleStep& step : r.schedule) end = std::max(end, step.time + step.duration);
-  CHECK(end == r.makespan);
+  CHECK(r.proven());
+  CHECK(r.schedule.size() == 100000);
+  CHECK(r.makespan == Time());
 }
 
 TEST_CASE("an unconditional tick fires on the facts that arrive at its instant, as a chain run does") {
@@ -312,5 +397,5 @@ TEST_CASE("an unconditional tick fires on the facts that arrive at its instant, 
   REQUIRE(rs);
   SearchResult r = plan_schedule(*rs, SearchOptions{});
   REQUIRE(r.found);
-  CHECK(r.makespan == 5);  // B arrives at 5 and the tick at 5 sees it
+  CHECK(r.makespan == test::units(5));  // B arrives at 5 and the tick at 5 sees it
 }

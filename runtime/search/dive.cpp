@@ -1,0 +1,119 @@
+#include "search/dive.h"
+
+#include <algorithm>
+#include <unordered_set>
+
+#include "search/environment.h"
+#include "search/estimator.h"
+
+namespace fas::search {
+
+namespace {
+
+// One environment on the dive's path: its children in the order they are tried.
+struct Level {
+  std::vector<Activation> acts;
+  std::vector<std::pair<Time, std::size_t>> order;  // f of the child, index into acts
+  std::size_t next = 0;
+  bool waited = false;     // the time update has been tried
+  bool by_firing = false;  // entered by a firing (its step is on the path), not by waiting
+  Environment::Mark mark = 0;
+};
+
+}  // namespace
+
+DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
+  DiveResult r;
+  Environment env(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental);
+  Estimator est(rs);
+  env.track(est);
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<Level> stack;
+  std::vector<ScheduleStep> path;
+  EvaluatedFiring e;
+
+  // Enters the environment now current; false when it is a dead end already seen.
+  auto enter = [&](bool by_firing, Environment::Mark mark) {
+    if (!seen.insert(env.hash()).second) return false;
+    ++r.expanded;
+    Level& l = stack.emplace_back();
+    l.by_firing = by_firing;
+    l.mark = mark;
+    env.activations(l.acts);
+    for (std::size_t i = 0; i < l.acts.size(); ++i) {
+      evaluate_firing(rs, env.facts(), l.acts[i], e);
+      l.order.emplace_back(env.time() + est.after(env.facts(), e), i);
+    }
+    std::stable_sort(l.order.begin(), l.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    return true;
+  };
+  auto out_of_budget = [&] {
+    return budget.spent(r.expanded) || (max_nodes && r.expanded >= max_nodes) ||
+           (max_seconds > 0 && budget.seconds() >= max_seconds);
+  };
+
+  if (env.goal_holds()) {
+    r.found = true;
+    return r;
+  }
+  // Depth-first alone can sink its budget into a region of dead ends (parts stranded on robots
+  // with full sites) whose states are all new; a limit on f keeps it near promising paths. It
+  // starts a quarter above h at the root and grows by half each round.
+  Time h0 = est.current();
+  Time limit = std::max(h0 + h0.div_ceil(4), Time::ticks(Time::kTicksPerUnit));
+  for (;; limit = limit + limit.div_ceil(2)) {
+    bool cut = false;
+    seen.clear();
+    if (out_of_budget()) return r;
+    enter(false, env.mark());
+    while (!stack.empty()) {
+      if (out_of_budget()) return r;
+      Level& l = stack.back();
+      Environment::Mark m = env.mark();
+      bool moved = false, by_firing = false;
+      if (l.next < l.order.size()) {
+        auto [f, i] = l.order[l.next++];
+        if (f > limit) {
+          cut = true;
+          continue;
+        }
+        const Activation& a = l.acts[i];
+        ScheduleStep step{env.time(), a.rule, {}, Time()};
+        env.fire(a, e);
+        step.actions = e.actions;
+        step.duration = e.delay;
+        path.push_back(std::move(step));
+        moved = by_firing = true;
+      } else if (!l.waited && (l.acts.empty() || o.wait)) {
+        l.waited = true;
+        moved = env.advance();
+        if (moved && env.time() + est.current() > limit) {
+          cut = true;
+          env.undo(m);
+          continue;
+        }
+      } else {
+        // Every child tried: back to the parent.
+        if (l.by_firing) path.pop_back();
+        env.undo(l.mark);
+        stack.pop_back();
+        continue;
+      }
+      if (!moved) continue;
+      if (env.goal_holds()) {
+        r.found = true;
+        r.makespan = env.time();
+        r.schedule = std::move(path);
+        return r;
+      }
+      if (out_of_budget() || !enter(by_firing, m)) {
+        if (by_firing) path.pop_back();
+        env.undo(m);
+      }
+    }
+    if (!cut || !limit.finite()) return r;  // nothing lies beyond any limit: no schedule
+  }
+  return r;
+}
+
+}  // namespace fas::search
