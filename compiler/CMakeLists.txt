@@ -11,6 +11,7 @@ add_library(fas_compiler STATIC
   load/load.cpp
   parse/error_listener.cpp
   parse/fact_scanner.cpp
+  parse/source_check.cpp
   parse/parse_aog.cpp
   parse/parse_fas.cpp
   rete/build_network.cpp

@@ -3,12 +3,14 @@
 add_library(fas_runtime STATIC
   agenda/agenda.cpp
   artifact/fasb.cpp
+  artifact/fasb_file.cpp
   artifact/validate.cpp
   andor/graph_dump.cpp
   andor/solution_trees.cpp
   base/distribution.cpp
   base/symbol_table.cpp
   base/time.cpp
+  base/utf8.cpp
   base/value.cpp
   engine/firing.cpp
   engine/session.cpp

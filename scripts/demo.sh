@@ -5,6 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFASC_WERROR=ON >/dev/null
 cmake --build build --target fasc >/dev/null
 ./build/fasc run examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas

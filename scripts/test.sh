@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # The whole test suite from nothing: installs the Debian packages, configures, builds, runs
-# every unit and golden test. FASC_SANITIZE=1 does the same in an ASan+UBSan build (build-asan).
+# every unit and golden test. FASC_SANITIZE=1 does the same in an ASan+UBSan build (build-asan);
+# FASC_BUILD_TYPE=Release FASC_WERROR=OFF in the build a user makes (build-release), as .ci/run does.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 
+type=${FASC_BUILD_TYPE:-RelWithDebInfo}
+werror=${FASC_WERROR:-ON}
 build=${FASC_BUILD_DIR:-build}
+[ "$type" = Release ] && build=${FASC_BUILD_DIR:-build-release}
 sanitize=OFF
 if [ "${FASC_SANITIZE:-0}" = 1 ]; then
   build=${FASC_BUILD_DIR:-build-asan}
@@ -13,6 +17,6 @@ if [ "${FASC_SANITIZE:-0}" = 1 ]; then
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFASC_SANITIZE="$sanitize" >/dev/null
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="$type" -DFASC_SANITIZE="$sanitize" -DFASC_WERROR="$werror" >/dev/null
 cmake --build "$build"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"

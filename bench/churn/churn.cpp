@@ -36,16 +36,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: fasc_churn RULES.fasb CYCLES\n");
     return 2;
   }
-  std::ifstream file(argv[1], std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  if (!file) {
-    std::fprintf(stderr, "%s: error: cannot read this file\n", argv[1]);
-    return 1;
-  }
   long long cycles = std::atoll(argv[2]);
   try {
-    auto rules = std::make_shared<const fas::RuleSet>(fas::load_rule_set(bytes.str()));
+    auto rules = std::make_shared<const fas::RuleSet>(fas::load_rule_set_file(argv[1]));
     fas::Session session(rules);
     // The cell's facts (examples/cell-throughput): parts parked at robot 1's sites, which the
     // mounting rules join with the robot's other parts.

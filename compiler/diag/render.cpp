@@ -1,6 +1,10 @@
 #include "diag/render.h"
 
+#include <vector>
+
 #include <fmt/format.h>
+
+#include "fas/utf8.h"
 
 namespace fas {
 
@@ -15,27 +19,58 @@ std::string_view severity_word(Severity s) {
   return "error";
 }
 
-bool is_continuation(unsigned char c) { return (c & 0xC0) == 0x80; }
+// A line's code points, each as printed: a tab as a space, a control byte or a byte that is not
+// UTF-8 as '?', so that nothing raw reaches the terminal and each takes one column.
+std::vector<std::string_view> printable_code_points(std::string_view line) {
+  std::vector<std::string_view> out;
+  for (std::size_t i = 0; i < line.size();) {
+    auto c = static_cast<unsigned char>(line[i]);
+    std::size_t n = utf8_sequence_length(line, i);
+    if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F))) {
+      out.push_back(c == '\t' ? " " : "?");
+      i += 1;
+    } else {
+      out.push_back(line.substr(i, n));
+      i += n;
+    }
+  }
+  return out;
+}
 
-// The source line with tabs as single spaces, and a caret line under [col, col+len).
+// The source line and a caret line under [col, col+len). A line longer than kWidth code points
+// is cut to a window around the caret, marked with "...".
+constexpr std::uint32_t kWidth = 120, kBefore = 40;
 void append_excerpt(std::string& out, const SourceFile& file, const Loc& loc) {
-  std::string_view line = file.line_text(loc.line);
-  std::string shown;
-  std::string marks;
-  std::uint32_t cp = 0;  // code point index, 0-based
+  std::vector<std::string_view> cps = printable_code_points(file.line_text(loc.line));
+  auto n = static_cast<std::uint32_t>(cps.size());
   std::uint32_t first = loc.col - 1;
   std::uint32_t last = first + std::max<std::uint32_t>(loc.len, 1);
-  for (char ch : line) {
-    unsigned char c = static_cast<unsigned char>(ch);
-    shown += ch == '\t' ? ' ' : ch;
-    if (is_continuation(c)) continue;
+  std::uint32_t from = 0, to = n;
+  if (n > kWidth) {
+    from = first > kBefore ? std::min(first - kBefore, n > kWidth ? n - kWidth : 0) : 0;
+    to = std::min(n, from + kWidth);
+  }
+  std::string shown = from > 0 ? "..." : "", marks(shown.size(), ' ');
+  for (std::uint32_t cp = from; cp < to; ++cp) {
+    shown += cps[cp];
     if (cp < first) marks += ' ';
     else if (cp < last) marks += cp == first ? '^' : '~';
-    ++cp;
   }
-  if (cp <= first) marks.append(first - std::min(cp, first), ' ') += '^';  // at end of line
+  if (to < n) shown += "...";
+  if (to <= first) marks.append(first - std::min(to, first), ' ') += '^';  // at end of line
   std::string gutter = fmt::format("{:>5}", loc.line);
   out += fmt::format("{} | {}\n{} | {}\n", gutter, shown, std::string(gutter.size(), ' '), marks);
+}
+
+// A message as printed: control bytes escaped (a NUL in a quoted token would end the line).
+std::string printable(std::string_view message) {
+  std::string out;
+  for (char ch : message) {
+    auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7F) out += fmt::format("\\x{:02x}", c);
+    else out += ch;
+  }
+  return out;
 }
 
 void append_message(std::string& out, const SourceManager& sources, const Loc& loc,
@@ -43,13 +78,13 @@ void append_message(std::string& out, const SourceManager& sources, const Loc& l
                     std::string_view kind) {
   if (loc.valid()) {
     const SourceFile& f = sources.get(loc.file);
-    out += fmt::format("{}:{}:{}: {}: {}", f.path, loc.line, loc.col, severity_word(sev), message);
+    out += fmt::format("{}:{}:{}: {}: {}", f.path, loc.line, loc.col, severity_word(sev), printable(message));
   } else if (!file.empty()) {
-    out += fmt::format("{}: {}: {}", file, severity_word(sev), message);
+    out += fmt::format("{}: {}: {}", file, severity_word(sev), printable(message));
   } else if (sev == Severity::Note) {
-    out += fmt::format("note: {}", message);
+    out += fmt::format("note: {}", printable(message));
   } else {
-    out += fmt::format("fasc: {}: {}", severity_word(sev), message);
+    out += fmt::format("fasc: {}: {}", severity_word(sev), printable(message));
   }
   if (!kind.empty()) out += fmt::format(" [{}]", kind);
   out += '\n';
@@ -65,9 +100,18 @@ std::string render(const Diagnostic& d, const SourceManager& sources) {
   return out;
 }
 
-std::string render_all(const Diagnostics& diags, const SourceManager& sources) {
+std::string render_all(const Diagnostics& diags, const SourceManager& sources, int error_limit) {
   std::string out;
-  for (const Diagnostic& d : diags.sorted()) out += render(d, sources);
+  int shown = 0;
+  for (const Diagnostic& d : diags.sorted()) {
+    if (error_limit > 0 && d.severity == Severity::Error && shown == error_limit) {
+      out += fmt::format("fasc: note: {} more errors not shown (--error-limit {})\n", diags.error_count() - shown,
+                         error_limit);
+      break;
+    }
+    shown += d.severity == Severity::Error;
+    out += render(d, sources);
+  }
   int e = diags.error_count(), w = diags.warning_count();
   if (e || w) {
     std::string count;

@@ -16,9 +16,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::optional<std::string> read_file(const fs::path& path) {
+// Nothing when the file cannot be read; `too_large` when it is larger than `limit` (then it is
+// not read at all).
+std::optional<std::string> read_file(const fs::path& path, std::size_t limit, std::uintmax_t& too_large) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > limit) {
+    too_large = size;
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream ss;
@@ -115,7 +122,15 @@ class Loader {
                            "not a .fas rule file or an .aog graph file");
       return;
     }
-    std::optional<std::string> text = read_file(path);
+    std::uintmax_t too_large = 0;
+    std::optional<std::string> text = read_file(path, options_.max_source_bytes, too_large);
+    if (too_large) {
+      std::string why = fmt::format("'{}' has {} bytes: a source file may have at most {} bytes (--max-input)", shown,
+                                    too_large, options_.max_source_bytes);
+      if (from) diags_.report(DiagKind::InputTooLarge, *from, why);
+      else diags_.report_file(DiagKind::InputTooLarge, shown, why);
+      return;
+    }
     if (!text) {
       if (from)
         diags_.report(DiagKind::ImportNotFound, *from, fmt::format("cannot read '{}'", shown));

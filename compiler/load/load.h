@@ -20,6 +20,8 @@ struct LoadOptions {
   std::string graph_override;
   // `--only OPS`: the graph's ops the rules may use (all when empty).
   std::vector<std::string> only_ops;
+  // `--max-input SIZE`: the largest source file read, in bytes (parse/source_check.h).
+  std::size_t max_source_bytes = std::size_t{256} << 20;
 };
 
 ast::Program load(std::span<const std::string> inputs, const LoadOptions& options,

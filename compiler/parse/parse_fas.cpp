@@ -8,6 +8,8 @@
 #include "parse/error_listener.h"
 #include "parse/fact_scanner.h"
 #include "parse/run_parser.h"
+#include "parse/source_check.h"
+#include "fas/limits.h"
 #include "parse/parse.h"
 
 namespace fas {
@@ -121,10 +123,26 @@ class FasBuilder {
     return add(std::move(e));
   }
 
+  // The parser nests brackets and prefix minus no deeper than kMaxExprDepth (source_check.h),
+  // but a chain of operators (`1 + 1 + ...`) is a loop to it and a tree as deep as it is long
+  // here: past the limit, one diagnostic and an empty expression.
   ast::ExprId expr(G::ExprContext* c) {
     ast::Expr e;
     e.loc = loc(c);
     if (!c) return add(std::move(e));
+    struct Level {
+      int& d;
+      explicit Level(int& x) : d(++x) {}
+      ~Level() { --d; }
+    } level(depth_);
+    if (depth_ > kMaxExprDepth) {
+      if (!deep_reported_)
+        diags_.report(DiagKind::NestingTooDeep, e.loc,
+                      fmt::format("this expression is nested more than {} levels deep", kMaxExprDepth));
+      deep_reported_ = true;
+      return add(ast::Expr{});
+    }
+    if (depth_ == 1) deep_reported_ = false;
     if (auto* n = dynamic_cast<G::NegExprContext*>(c)) {
       e.kind = ast::ExprKind::Neg;
       e.lhs = expr(n->expr());
@@ -334,12 +352,25 @@ class FasBuilder {
   SourceId file_;
   Diagnostics& diags_;
   ast::FasFile out_;
+  int depth_ = 0;
+  bool deep_reported_ = false;  // for the expression being built
 };
 
 }  // namespace
 
 ast::FasFile parse_fas(const SourceManager& sources, SourceId file, Diagnostics& diags) {
+  ast::FasFile empty;
+  empty.file = file;
+  if (!parse::check_source(sources, file, parse::kFasLexicon, diags)) return empty;
   if (auto facts = parse::scan_fact_file(sources.get(file), file)) return std::move(*facts);
+  const SourceFile& f = sources.get(file);
+  if (f.text.size() > parse::kMaxGrammarBytes) {
+    diags.report_file(DiagKind::InputTooLarge, f.path,
+                      fmt::format("{} bytes: a rule file may have at most {} MiB (a data file of ground init facts "
+                                  "alone may be larger)",
+                                  f.text.size(), parse::kMaxGrammarBytes >> 20));
+    return empty;
+  }
   return parse_fas_with_grammar(sources, file, diags);
 }
 

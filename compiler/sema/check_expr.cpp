@@ -172,29 +172,19 @@ std::optional<ExprId> Checker::check_expr(ast::ExprId id, Scope* scope, Use use)
     return std::nullopt;
   }
   if (a.op == ExprOp::Const && b.op == ExprOp::Const) {
-    out_.exprs.resize(out_.exprs.size() - 2);
-    Value v = Value::integer(0);
-    if (t == Type::Int) {
-      std::int64_t x = a.value.as_int(), y = b.value.as_int(), r = 0;
-      bool overflow = false;
-      switch (xop) {
-        case ExprOp::Add: overflow = __builtin_add_overflow(x, y, &r); break;
-        case ExprOp::Sub: overflow = __builtin_sub_overflow(x, y, &r); break;
-        case ExprOp::Mul: overflow = __builtin_mul_overflow(x, y, &r); break;
-        case ExprOp::Mod: overflow = y == -1; r = overflow ? 0 : x % y; break;
-        default: break;
-      }
-      if (overflow) {
-        diags_.report(DiagKind::NumberOutOfRange, e.loc, "this constant computation overflows 64 bits");
-        return std::nullopt;
-      }
-      v = Value::integer(r);
-    } else {
-      double x = a.value.as_number(), y = b.value.as_number();
-      double r = xop == ExprOp::Add ? x + y : xop == ExprOp::Sub ? x - y : xop == ExprOp::Mul ? x * y : x / y;
-      v = Value::decimal(r);
+    // Folded by the runtime's own arithmetic, so compile time and run time cannot disagree.
+    fas::ExprOp run_op = xop == ExprOp::Add   ? fas::ExprOp::Add
+                         : xop == ExprOp::Sub ? fas::ExprOp::Sub
+                         : xop == ExprOp::Mul ? fas::ExprOp::Mul
+                         : xop == ExprOp::Div ? fas::ExprOp::Div
+                                              : fas::ExprOp::Mod;
+    EvalResult r = detail::arith(run_op, a.value, b.value);
+    if (!r.ok()) {
+      diags_.report(DiagKind::NumberOutOfRange, e.loc, fmt::format("this constant computation fails: {}", eval_error_text(r.error)));
+      return std::nullopt;
     }
-    return add_expr(Expr{ExprOp::Const, t, v, {}, {}, {}});
+    out_.exprs.resize(out_.exprs.size() - 2);
+    return add_expr(Expr{ExprOp::Const, type_of(r.value), r.value, {}, {}, {}});
   }
   return add_expr(Expr{xop, t, Value::integer(0), {}, *lhs, *rhs});
 }

@@ -40,39 +40,92 @@ BigCount count_solution_trees(const Graph& g, NodeId node, const OpFilter& filte
   return n[node.index()];
 }
 
-std::vector<SolutionTree> list_solution_trees(const Graph& g, NodeId node, std::size_t limit,
-                                              const OpFilter& filter) {
-  std::map<std::size_t, std::vector<SolutionTree>> memo;
-  std::function<const std::vector<SolutionTree>&(NodeId)> trees = [&](NodeId id) -> const std::vector<SolutionTree>& {
-    if (auto it = memo.find(id.index()); it != memo.end()) return it->second;
-    std::vector<SolutionTree> out;
-    const Node& nd = g.node(id);
-    if (nd.is_part) {
-      out.push_back({});
-    } else {
+namespace {
+
+// Trees are listed by unranking: tree k of a node is op o (ops in file order, each taking as many
+// indexes as it has trees) with children's trees as the digits of a mixed-radix number (the
+// first child's digit the most significant). Counts saturate at `cap`; for every k < cap the
+// digits come out as with exact counts (a saturated factor's true count is at least cap, so
+// the digits before it are 0 either way). Nothing is enumerated that is not listed, and memory
+// is the counts and the output.
+class Unranker {
+ public:
+  Unranker(const Graph& g, const OpFilter& filter, std::uint64_t cap) : g_(g), filter_(filter), cap_(cap), n_(g.nodes.size()) {
+    for (std::size_t i : bottom_up(g)) {
+      const Node& nd = g.nodes[i];
+      if (nd.is_part) {
+        n_[i] = 1;
+        continue;
+      }
+      for (OpId o : nd.made_by)
+        if (filter.allows(o)) n_[i] = sat_add(n_[i], op_count(o));
+    }
+  }
+  [[nodiscard]] std::uint64_t count(NodeId id) const { return n_[id.index()]; }
+
+  // Tree k (< count(id)) of `id`, appended to `t`; iterative, with an explicit stack.
+  void tree(NodeId id, std::uint64_t k, SolutionTree& t) const {
+    std::vector<std::pair<NodeId, std::uint64_t>> todo{{id, k}};
+    while (!todo.empty()) {
+      auto [node, rank] = todo.back();
+      todo.pop_back();
+      const Node& nd = g_.node(node);
+      if (nd.is_part) continue;
       for (OpId o : nd.made_by) {
-        if (!filter.allows(o)) continue;
-        std::vector<SolutionTree> partial{{{o}, g.op(o).weight}};
-        for (NodeId c : g.op(o).children) {
-          const auto& sub = trees(c);
-          std::vector<SolutionTree> next;
-          for (const SolutionTree& p : partial)
-            for (const SolutionTree& s : sub) {
-              if (next.size() >= limit) break;
-              SolutionTree t = p;
-              t.ops.insert(t.ops.end(), s.ops.begin(), s.ops.end());
-              t.cost += s.cost;
-              next.push_back(std::move(t));
-            }
-          partial = std::move(next);
+        if (!filter_.allows(o)) continue;
+        std::uint64_t c = op_count(o);
+        if (rank >= c) {
+          rank -= c;
+          continue;
         }
-        for (auto& t : partial)
-          if (out.size() < limit) out.push_back(std::move(t));
+        t.ops.push_back(o);
+        t.cost += g_.op(o).weight;
+        // Digits, least significant last: pushed in reverse so that the first child is walked first.
+        const auto& ch = g_.op(o).children;
+        std::vector<std::pair<NodeId, std::uint64_t>> digits(ch.size());
+        for (std::size_t j = ch.size(); j-- > 0;) {
+          std::uint64_t base = n_[ch[j].index()];
+          digits[j] = {ch[j], rank % base};
+          rank /= base;
+        }
+        for (std::size_t j = ch.size(); j-- > 0;) todo.push_back(digits[j]);
+        break;
       }
     }
-    return memo.emplace(id.index(), std::move(out)).first->second;
-  };
-  return trees(node);
+  }
+
+ private:
+  std::uint64_t sat_add(std::uint64_t a, std::uint64_t b) const { return a >= cap_ - std::min(cap_, b) ? cap_ : a + b; }
+  std::uint64_t sat_mul(std::uint64_t a, std::uint64_t b) const {
+    if (a == 0 || b == 0) return 0;
+    return a > cap_ / b ? cap_ : std::min(cap_, a * b);
+  }
+  std::uint64_t op_count(OpId o) const {
+    std::uint64_t c = 1;
+    for (NodeId ch : g_.op(o).children) c = sat_mul(c, n_[ch.index()]);
+    return c;
+  }
+
+  const Graph& g_;
+  const OpFilter& filter_;
+  std::uint64_t cap_;
+  std::vector<std::uint64_t> n_;
+};
+
+}  // namespace
+
+std::vector<SolutionTree> list_solution_trees(const Graph& g, NodeId node, std::size_t limit,
+                                              const OpFilter& filter) {
+  std::uint64_t cap = std::min<std::uint64_t>(limit, std::uint64_t{1} << 62);
+  Unranker u(g, filter, cap);
+  std::vector<SolutionTree> out;
+  // A tree's ops in depth-first order: the unranker walks children first to last, as listed.
+  for (std::uint64_t k = 0; k < std::min(cap, u.count(node)); ++k) {
+    SolutionTree t;
+    u.tree(node, k, t);
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 AoStarResult best_solution_trees(const Graph& g, NodeId root, std::size_t limit, const OpFilter& filter) {
@@ -149,9 +202,31 @@ AoStarResult best_solution_trees(const Graph& g, NodeId root, std::size_t limit,
   }
   if (!solved[root.index()] || q[root.index()] >= kInf) return result;
   result.cost = q[root.index()];
-  // The ties: every tree of the proven cost.
-  for (SolutionTree& t : list_solution_trees(g, root, std::numeric_limits<std::size_t>::max() / 2, filter))
-    if (t.cost == *result.cost && result.best.size() < limit) result.best.push_back(std::move(t));
+  // The ties: every tree of the proven cost, listed (up to `limit`) among the trees that use only
+  // tight ops, those whose weight plus their children's least costs is their node's least cost.
+  std::vector<std::int64_t> least_cost(n, kInf);
+  for (std::size_t i : bottom_up(g)) {
+    if (g.nodes[i].is_part) {
+      least_cost[i] = 0;
+      continue;
+    }
+    for (OpId o : g.nodes[i].made_by) {
+      if (!filter.allows(o)) continue;
+      std::int64_t c = g.op(o).weight;
+      for (NodeId ch : g.op(o).children) c = std::min(kInf, c + least_cost[ch.index()]);
+      least_cost[i] = std::min(least_cost[i], c);
+    }
+  }
+  OpFilter tight;
+  tight.allowed.assign(g.ops.size(), false);
+  for (std::size_t o = 0; o < g.ops.size(); ++o) {
+    const Op& op = g.ops[o];
+    if (!filter.allows(OpId::from_index(o))) continue;
+    std::int64_t c = op.weight;
+    for (NodeId ch : op.children) c = std::min(kInf, c + least_cost[ch.index()]);
+    tight.allowed[o] = c < kInf && c == least_cost[op.parent.index()];
+  }
+  result.best = list_solution_trees(g, root, limit, tight);
   return result;
 }
 
@@ -213,11 +288,18 @@ std::string fixed_sequence_problem(const Graph& g, const std::vector<std::string
   if (trees.size() != 1)
     return "its ops make " + std::string(trees.empty() ? "no" : "several") + " solution trees, not one";
   if (trees[0].ops.size() != order.size()) return "some of its ops are not in the solution tree they make";
-  for (const auto& seq : assembly_sequences(g, trees[0], 1000000)) {
-    bool same = true;
-    for (std::size_t i = 0; i < seq.size() && same; ++i) same = g.op(seq[i]).name == order[i];
-    if (same) return {};
-  }
+  // In order when every op comes after the ops of the tree that make its children.
+  std::map<std::size_t, std::size_t> made_at;  // node -> position of the op making it
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (OpId o : trees[0].ops)
+      if (g.op(o).name == order[i]) made_at[g.op(o).parent.index()] = i;
+  bool in_order = true;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (OpId o : trees[0].ops)
+      if (g.op(o).name == order[i])
+        for (NodeId c : g.op(o).children)
+          if (auto it = made_at.find(c.index()); it != made_at.end() && it->second > i) in_order = false;
+  if (in_order) return {};
   return "that order makes an op before the ops that make its parts";
 }
 

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "fas/artifact.h"
+#include "fas/utf8.h"
 
 namespace fas::artifact {
 
@@ -47,7 +48,12 @@ class Reader {
   std::uint64_t u64() { return raw<std::uint64_t>(); }
   std::int64_t i64() { return static_cast<std::int64_t>(raw<std::uint64_t>()); }
   double f64() { return std::bit_cast<double>(raw<std::uint64_t>()); }
-  std::string str() { return std::string(take(u32())); }
+  // Every string of a rule set is UTF-8 (it reaches terminals and JSON).
+  std::string str() {
+    std::string_view s = take(u32());
+    if (!valid_utf8(s)) fail("a string is not UTF-8");
+    return std::string(s);
+  }
   std::string_view take(std::size_t n) {
     if (n > in_.size() - pos_) fail("it ends early");
     std::string_view s = in_.substr(pos_, n);
@@ -56,8 +62,9 @@ class Reader {
   }
   // A count of items of at least `min_size` bytes each: more than the bytes left can hold is
   // corruption, caught before anything is allocated for them.
-  std::uint32_t count(std::size_t min_size) {
-    std::uint32_t n = u32();
+  std::uint32_t count(std::size_t min_size) { return bounded(u32(), min_size); }
+  // The same for a count read already, that sizes something other than its own list.
+  std::uint32_t bounded(std::uint32_t n, std::size_t min_size) {
     if (static_cast<std::uint64_t>(n) * min_size > in_.size() - pos_) fail(fmt::format("a count of {} is too large", n));
     return n;
   }

@@ -407,7 +407,7 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
       rs.graphs = list<andor::Graph>(r, 12, [&] {
         andor::Graph g;
         g.name = r.str();
-        g.part_count = r.u32();
+        g.part_count = r.bounded(r.u32(), 13);  // each part is a node of 13 bytes at least
         g.root = id<andor::NodeId>(r);
         g.nodes = list<andor::Node>(r, 13, [&] {
           andor::Node node;

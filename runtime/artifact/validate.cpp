@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
+#include "fas/limits.h"
 #include "fas/time.h"
 
 namespace fas::artifact {
 
 namespace {
 
-constexpr int kMaxExprDepth = 1000;
+// kMaxExprDepth (fas/limits.h): what the compiler accepts.
 constexpr int kNoFact = -1;  // a `not` level: no fact to read
 
 [[noreturn]] void fail(const std::string& why) { throw ArtifactError("invalid rule set: " + why); }

@@ -12,6 +12,7 @@ std::string_view eval_error_text(EvalError e) {
     case EvalError::Overflow: return "integer overflow";
     case EvalError::DivisionByZero: return "division by zero";
     case EvalError::NotAnInteger: return "'%' of a decimal";
+    case EvalError::NotFinite: return "a decimal result that is not finite (infinity or NaN)";
   }
   return "";
 }
@@ -28,7 +29,7 @@ EvalResult arith(ExprOp op, const Value& a, const Value& b) {
   }
   if (op == ExprOp::Div) {
     if (b.as_number() == 0) return {a, EvalError::DivisionByZero};
-    return {Value::decimal(a.as_number() / b.as_number())};
+    return finite(Value::decimal(a.as_number() / b.as_number()));
   }
   if (a.kind() == ValueKind::Int && b.kind() == ValueKind::Int) {
     std::int64_t r = 0;
@@ -39,7 +40,7 @@ EvalResult arith(ExprOp op, const Value& a, const Value& b) {
     return {Value::integer(r)};
   }
   double x = a.as_number(), y = b.as_number();
-  return {Value::decimal(op == ExprOp::Add ? x + y : op == ExprOp::Sub ? x - y : x * y)};
+  return finite(Value::decimal(op == ExprOp::Add ? x + y : op == ExprOp::Sub ? x - y : x * y));
 }
 
 EvalResult function(ExprOp op, const Value& a, const Value& b) {
@@ -51,17 +52,17 @@ EvalResult function(ExprOp op, const Value& a, const Value& b) {
         if (a.as_int() == INT64_MIN) return {a, EvalError::Overflow};
         return {Value::integer(a.as_int() < 0 ? -a.as_int() : a.as_int())};
       }
-      return {Value::decimal(std::fabs(a.as_decimal()))};
+      return finite(Value::decimal(std::fabs(a.as_decimal())));
     case ExprOp::Min:
       if (ints) return {Value::integer(std::min(a.as_int(), b.as_int()))};
-      return {Value::decimal(std::min(a.as_number(), b.as_number()))};
+      return finite(Value::decimal(std::min(a.as_number(), b.as_number())));
     case ExprOp::Max:
       if (ints) return {Value::integer(std::max(a.as_int(), b.as_int()))};
-      return {Value::decimal(std::max(a.as_number(), b.as_number()))};
-    case ExprOp::Atan2: return {Value::decimal(std::atan2(a.as_number(), b.as_number()))};
+      return finite(Value::decimal(std::max(a.as_number(), b.as_number())));
+    case ExprOp::Atan2: return finite(Value::decimal(std::atan2(a.as_number(), b.as_number())));
     case ExprOp::Sqrt:
       if (a.as_number() < 0) return {a, EvalError::NotANumber};
-      return {Value::decimal(std::sqrt(a.as_number()))};
+      return finite(Value::decimal(std::sqrt(a.as_number())));
     case ExprOp::Floor: {
       if (a.kind() == ValueKind::Int) return {a};
       double f = std::floor(a.as_decimal());

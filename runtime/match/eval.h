@@ -3,6 +3,7 @@
 // decimal, `%` takes integers; `==`/`!=` compare kind and content, the orderings numbers.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -12,7 +13,7 @@
 
 namespace fas {
 
-enum class EvalError : std::uint8_t { None, NotANumber, Overflow, DivisionByZero, NotAnInteger };
+enum class EvalError : std::uint8_t { None, NotANumber, Overflow, DivisionByZero, NotAnInteger, NotFinite };
 std::string_view eval_error_text(EvalError e);
 
 struct EvalResult {
@@ -22,6 +23,11 @@ struct EvalResult {
 };
 
 namespace detail {
+// A decimal result is finite, or the computation fails: infinity and NaN never become facts.
+inline EvalResult finite(Value v) {
+  if (v.kind() == ValueKind::Decimal && !std::isfinite(v.as_decimal())) return {v, EvalError::NotFinite};
+  return {v};
+}
 EvalResult arith(ExprOp op, const Value& a, const Value& b);
 EvalResult function(ExprOp op, const Value& a, const Value& b);
 bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error);
@@ -47,7 +53,7 @@ EvalResult eval(std::span<const Expr> exprs, const WorkingMemory& wm, ExprId id,
         if (x.value.as_int() == INT64_MIN) return {x.value, EvalError::Overflow};
         return {Value::integer(-x.value.as_int())};
       }
-      if (x.value.kind() == ValueKind::Decimal) return {Value::decimal(-x.value.as_decimal())};
+      if (x.value.kind() == ValueKind::Decimal) return detail::finite(Value::decimal(-x.value.as_decimal()));
       return {x.value, EvalError::NotANumber};
     }
     default: break;

@@ -25,7 +25,7 @@ Command add_check(CLI::App& app, const GlobalOptions& global) {
             SourceManager sources;
             Diagnostics diags;
             FrontEnd fe = run_front_end(args->files, global.load_options(), sources, diags);
-            int status = report(diags, sources);
+            int status = report(diags, sources, global);
             if (fe.checked) {
               const sema::Program& p = *fe.checked;
               std::cout << fmt::format("ok: {} file{}, {} states, {} initial facts, {} rules, {} graph{}{}\n",

@@ -28,6 +28,8 @@ inline constexpr int kExitInterrupted = 130;
 
 struct GlobalOptions {
   std::vector<std::string> stdlib_dirs;  // --stdlib, then FASC_STDLIB, then the built-in ones
+  int error_limit = 50;                   // --error-limit: errors printed (0: all)
+  std::size_t max_input = std::size_t{256} << 20;  // --max-input: the largest source file
   [[nodiscard]] LoadOptions load_options() const;
 };
 
@@ -42,6 +44,6 @@ Command add_run(CLI::App& app, const GlobalOptions& global);
 Command add_graph(CLI::App& app, const GlobalOptions& global);
 
 // Prints every diagnostic (and the count) to stderr; returns kExitInputError if any is an error.
-int report(const Diagnostics& diags, const SourceManager& sources);
+int report(const Diagnostics& diags, const SourceManager& sources, const GlobalOptions& global);
 
 }  // namespace fas::cli

@@ -4,6 +4,7 @@
 
 #include "ast/ast_dump.h"
 #include "command.h"
+#include "option_checks.h"
 #include "compile_rule_set.h"
 #include "fas/network_dump.h"
 #include "front_end.h"
@@ -35,8 +36,12 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                   "ir (rules as chains of conditions) or rete (the network)")
       ->check(CLI::IsMember({"ast", "checked", "ir", "rete"}))
       ->type_name("FORM");
-  sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")->type_name("FILE");
-  sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")->type_name("FILE");
+  sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")
+      ->check(non_empty_path())
+      ->type_name("FILE");
+  sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")
+      ->check(non_empty_path())
+      ->type_name("FILE");
   return {sub, [args, &global] {
             CompiledInputs c;
             compile_inputs(args->in, global, c);
@@ -55,9 +60,9 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                 if (!err.empty()) std::cerr << "fasc: error: " << err << "\n";
                 return err.empty();
               };
-              if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitInputError;
+              if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitOutput;
               if (!args->output.empty() && !write(args->output, save_rule_set(rs, artifact_info(sources))))
-                return kExitInputError;
+                return kExitOutput;
             }
             return status;
           }};

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "option_checks.h"
 #include "fas/solution_trees.h"
 #include "front_end.h"
 #include "output_file.h"
@@ -83,7 +84,7 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
   SourceManager sources;
   Diagnostics diags;
   FrontEnd fe = run_front_end(args.files, global.load_options(), sources, diags);
-  int status = report(diags, sources);
+  int status = report(diags, sources, global);
   if (status != kExitOk) return status;
   const auto& graphs = fe.checked->graphs;
   const Graph* g = nullptr;
@@ -178,14 +179,14 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
       std::string err = write_file_atomically(args.dot, dot);
       if (!err.empty()) {
         std::cerr << "fasc: error: " << err << "\n";
-        return kExitInputError;
+        return kExitOutput;
       }
     }
     if (!args.svg.empty()) {
       std::string dot_tool = find_dot();
       if (dot_tool.empty()) {
         std::cerr << "fasc: error: --svg needs Graphviz's dot, which is not installed (apt-get install graphviz); --dot FILE writes its input\n";
-        return kExitInputError;
+        return kExitUsage;
       }
       std::string tmp = args.svg + ".dot.tmp";
       std::string err = write_file_atomically(tmp, dot);
@@ -196,12 +197,12 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
       if (rc != 0) {
         std::filesystem::remove(part, ec);
         std::cerr << "fasc: error: dot could not render " << args.svg << "\n";
-        return kExitInputError;
+        return kExitOutput;
       }
       std::filesystem::rename(part, args.svg, ec);
       if (ec) {
         std::cerr << "fasc: error: cannot write '" << args.svg << "': " << ec.message() << "\n";
-        return kExitInputError;
+        return kExitOutput;
       }
     }
   }
@@ -224,10 +225,14 @@ Command add_graph(CLI::App& app, const GlobalOptions& global) {
       ->type_name("OPS")
       ->excludes(only);
   sub->add_option("--max-trees", args->limit, "list at most this many trees and sequences (counts stay exact)")
-      ->check(CLI::PositiveNumber)
+      ->check(integer_in(1, std::uint64_t{1} << 62))
       ->type_name("N");
-  sub->add_option("--dot", args->dot, "write the graph for Graphviz, the best trees highlighted")->type_name("FILE");
-  sub->add_option("--svg", args->svg, "render it to an SVG file (needs Graphviz's dot)")->type_name("FILE");
+  sub->add_option("--dot", args->dot, "write the graph for Graphviz, the best trees highlighted")
+      ->check(non_empty_path())
+      ->type_name("FILE");
+  sub->add_option("--svg", args->svg, "render it to an SVG file (needs Graphviz's dot)")
+      ->check(non_empty_path())
+      ->type_name("FILE");
   return {sub, [args, &global] { return run_graph(*args, global); }};
 }
 

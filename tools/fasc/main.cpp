@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "option_checks.h"
 #include "diag/render.h"
 #include "fas/version.h"
 
@@ -18,6 +19,7 @@ namespace fas::cli {
 LoadOptions GlobalOptions::load_options() const {
   LoadOptions o;
   o.stdlib_dirs = stdlib_dirs;
+  o.max_source_bytes = max_input;
   if (const char* env = std::getenv("FASC_STDLIB"); env && *env) o.stdlib_dirs.emplace_back(env);
   // Installed next to the binary (prefix/share/fasc/stdlib), else the source tree it was built from.
   std::error_code ec;
@@ -27,8 +29,8 @@ LoadOptions GlobalOptions::load_options() const {
   return o;
 }
 
-int report(const Diagnostics& diags, const SourceManager& sources) {
-  std::cerr << render_all(diags, sources);
+int report(const Diagnostics& diags, const SourceManager& sources, const GlobalOptions& global) {
+  std::cerr << render_all(diags, sources, global.error_limit);
   return diags.has_errors() ? kExitInputError : kExitOk;
 }
 
@@ -53,7 +55,15 @@ int main(int argc, char** argv) {
   GlobalOptions global;
   app.add_option("--stdlib", global.stdlib_dirs,
                  "a folder of stdlib modules, searched before the built-in one (repeatable)")
-      ->type_name("DIR");
+      ->type_name("DIR")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--max-input", global.max_input, "the largest source file read (bytes, or 64k, 16M, 1G; default 256M)")
+      ->transform(CLI::AsSizeValue(false))
+      ->type_name("SIZE");
+  app.add_option("--error-limit", global.error_limit, "print at most this many errors (0: all; default 50)")
+      ->check(integer_in(0, INT32_MAX))
+      ->type_name("N");
 
   std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global), add_graph(app, global)};
   try {

@@ -21,6 +21,10 @@ CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi) {
       fmt::format("INT in [{} - {}]", lo, hi));
 }
 
+CLI::Validator non_empty_path() {
+  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "an empty path" : ""; }, "PATH");
+}
+
 CLI::Validator positive_seconds() {
   return CLI::Validator(
       [](std::string& s) -> std::string {

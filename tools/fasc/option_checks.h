@@ -11,6 +11,8 @@ namespace fas::cli {
 
 // A decimal integer in [lo, hi], digits only.
 CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi);
+// A path that is not empty (`-o ""` would write nothing and say nothing).
+CLI::Validator non_empty_path();
 // A finite number of seconds greater than 0.
 CLI::Validator positive_seconds();
 

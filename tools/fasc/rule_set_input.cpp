@@ -41,7 +41,10 @@ std::vector<std::string> split_list(const std::string& s) {
 
 void RuleSetInputs::add_options(CLI::App& sub) {
   sub.add_option("--facts", facts, "a .fas of init facts joined to the rule file's (repeatable)")->type_name("FILE");
-  sub.add_option("--graph", graph, "this .aog in place of the graph the rule file imports")->type_name("FILE");
+  sub.add_option("--graph", graph, "this .aog in place of the graph the rule file imports")
+      ->check(CLI::Validator([](std::string& s) { return s.ends_with(".aog") ? std::string() : "'" + s + "' is not an .aog graph file"; },
+                             "FILE.aog"))
+      ->type_name("FILE");
   auto* o = sub.add_option("--only", only, "the graph's ops the rules may use, e.g. a precedence diagram's")
                 ->type_name("OPS");
   sub.add_option("--sequence", sequence, "a fixed sequence: ops that make one solution tree, in order")
@@ -58,7 +61,7 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   Diagnostics diags;
   out.fe = run_front_end(files, options, out.sources, diags);
   FrontEnd& fe = out.fe;
-  out.status = report(diags, out.sources);
+  out.status = report(diags, out.sources, global);
   if (out.status != kExitOk) return;
   if (!in.sequence.empty()) {
     std::vector<std::string> order = split_list(in.sequence);
@@ -83,16 +86,8 @@ std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, cons
       status = kExitUsage;
       return nullptr;
     }
-    std::ifstream file(files[0], std::ios::binary);
-    std::ostringstream bytes;
-    if (file) bytes << file.rdbuf();
-    if (!file) {
-      std::cerr << fmt::format("{}: error: cannot read this file\n", files[0]);
-      status = kExitInputError;
-      return nullptr;
-    }
     try {
-      return std::make_shared<const RuleSet>(load_rule_set(bytes.str()));
+      return std::make_shared<const RuleSet>(load_rule_set_file(files[0]));
     } catch (const ArtifactError& e) {
       std::cerr << fmt::format("{}: error: {}\n", files[0], e.what());
       status = kExitInputError;

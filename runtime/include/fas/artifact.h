@@ -29,6 +29,10 @@ class ArtifactError : public std::runtime_error {
 std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info);
 // Throws ArtifactError saying what is wrong with `bytes`.
 RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info = nullptr);
+// The same from a file: a regular file of at most kMaxFasbBytes (a FIFO, a device or
+// /dev/zero behind a symlink is refused before anything is read).
+inline constexpr std::size_t kMaxFasbBytes = std::size_t{1} << 30;
+RuleSet load_rule_set_file(const std::string& path, ArtifactInfo* info = nullptr);
 // Whether `bytes` begin as a .fasb file does.
 bool looks_like_fasb(std::string_view bytes);
 
