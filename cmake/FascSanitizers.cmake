@@ -8,3 +8,14 @@ if(FASC_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
+
+# FASC_FUZZ=ON (clang only; tests/fuzz/run sets it): everything is instrumented for libFuzzer's
+# coverage and the sanitizers, and tests/fuzz/ adds the libFuzzer targets.
+option(FASC_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(FASC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FASC_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,6 +1,5 @@
 #include "diag/render.h"
 
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -19,40 +18,33 @@ std::string_view severity_word(Severity s) {
   return "error";
 }
 
-// A line's code points, each as printed: a tab as a space, a control byte or a byte that is not
-// UTF-8 as '?', so that nothing raw reaches the terminal and each takes one column.
-std::vector<std::string_view> printable_code_points(std::string_view line) {
-  std::vector<std::string_view> out;
-  for (std::size_t i = 0; i < line.size();) {
-    auto c = static_cast<unsigned char>(line[i]);
-    std::size_t n = utf8_sequence_length(line, i);
-    if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F))) {
-      out.push_back(c == '\t' ? " " : "?");
-      i += 1;
-    } else {
-      out.push_back(line.substr(i, n));
-      i += n;
-    }
-  }
-  return out;
-}
-
-// The source line and a caret line under [col, col+len). A line longer than kWidth code points
-// is cut to a window around the caret, marked with "...".
+// The source line and a caret line under [col, col+len), each code point one column: a tab
+// prints as a space, a control byte or a byte that is not UTF-8 as '?', so that nothing raw
+// reaches the terminal. A line longer than kWidth code points is cut to a window around the
+// caret, marked with "...". One pass to count, one over the window: nothing per code point is
+// kept (a file of 10,000 errors on one long line renders in linear time per error).
 constexpr std::uint32_t kWidth = 120, kBefore = 40;
 void append_excerpt(std::string& out, const SourceFile& file, const Loc& loc) {
-  std::vector<std::string_view> cps = printable_code_points(file.line_text(loc.line));
-  auto n = static_cast<std::uint32_t>(cps.size());
+  std::string_view line = file.line_text(loc.line);
+  auto step = [&](std::size_t i) { return std::max<std::size_t>(1, utf8_sequence_length(line, i)); };
+  std::uint32_t n = 0;
+  for (std::size_t i = 0; i < line.size(); i += step(i)) ++n;
   std::uint32_t first = loc.col - 1;
   std::uint32_t last = first + std::max<std::uint32_t>(loc.len, 1);
   std::uint32_t from = 0, to = n;
   if (n > kWidth) {
-    from = first > kBefore ? std::min(first - kBefore, n > kWidth ? n - kWidth : 0) : 0;
+    from = first > kBefore ? std::min(first - kBefore, n - kWidth) : 0;
     to = std::min(n, from + kWidth);
   }
   std::string shown = from > 0 ? "..." : "", marks(shown.size(), ' ');
-  for (std::uint32_t cp = from; cp < to; ++cp) {
-    shown += cps[cp];
+  std::uint32_t cp = 0;
+  for (std::size_t i = 0; i < line.size() && cp < to; i += step(i), ++cp) {
+    if (cp < from) continue;
+    auto c = static_cast<unsigned char>(line[i]);
+    std::size_t len = utf8_sequence_length(line, i);
+    if (c == '\t') shown += ' ';
+    else if (len == 0 || (len == 1 && (c < 0x20 || c == 0x7F))) shown += '?';
+    else shown += line.substr(i, len);
     if (cp < first) marks += ' ';
     else if (cp < last) marks += cp == first ? '^' : '~';
   }

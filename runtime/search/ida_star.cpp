@@ -301,7 +301,8 @@ class IdaStar {
   // so that a bound cut on the order put first never hides the other order.
   void wake_or_skip(Frame& fr, Time bound) {
     if (fr.sleep.empty()) return;
-    for (auto& [f_child, i] : fr.order) {
+    for (auto& [f_child, index] : fr.order) {
+      std::size_t i = index;  // a structured binding cannot be captured before clang 16
       auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const search::Footprint& s) { return s.same(fr.acts[i]); });
       if (z == fr.sleep.end()) continue;
       if (f_child == kNotComputed) f_child = child_f(fr.acts[i], fr.fired);

@@ -56,8 +56,7 @@ int main(int argc, char** argv) {
   app.add_option("--stdlib", global.stdlib_dirs,
                  "a folder of stdlib modules, searched before the built-in one (repeatable)")
       ->type_name("DIR")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      ->allow_extra_args(false);  // one DIR each time: `check --stdlib DIR FILE` keeps FILE
   app.add_option("--max-input", global.max_input, "the largest source file read (bytes, or 64k, 16M, 1G; default 256M)")
       ->transform(CLI::AsSizeValue(false))
       ->type_name("SIZE");
