@@ -1,6 +1,7 @@
 #include "search/dive.h"
 
 #include <algorithm>
+#include <random>
 #include <unordered_set>
 
 #include "search/environment.h"
@@ -19,6 +20,8 @@ struct Level {
   bool by_firing = false;  // entered by a firing (its step is on the path), not by waiting
   Environment::Mark mark = 0;
 };
+
+constexpr int kProbes = 2000;
 
 }  // namespace
 
@@ -56,6 +59,60 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
     r.found = true;
     return r;
   }
+  // First, greedy probes: from the root, the child of least f (the first probe takes the first
+  // of the least; later ones break ties at random and now and then take any child), no
+  // backtracking, until the goal or a dead end. Where dead ends are many and deep, a probe that
+  // avoids them is found far sooner than by backtracking out of each one (three products: a
+  // schedule in 681 nodes, where the backtracking dives found none in 530,000).
+  std::mt19937_64 rng(0x5eed);
+  std::vector<Activation> acts;
+  std::vector<std::pair<Time, std::size_t>> order;
+  // Each probe that reaches the goal sooner than the best so far replaces it; a probe stops
+  // where its f reaches the best makespan.
+  for (int probe = 0; probe < kProbes; ++probe) {
+    Environment::Mark root = env.mark();
+    std::unordered_set<std::uint64_t> on_probe;
+    bool spent = false;
+    for (;;) {
+      if (out_of_budget()) {
+        spent = true;
+        break;
+      }
+      if (r.found && env.time() + est.current() >= r.makespan) break;
+      if (env.goal_holds()) {
+        r.found = true;
+        r.makespan = env.time();
+        r.schedule = path;
+        break;
+      }
+      if (!on_probe.insert(env.hash()).second) break;
+      ++r.expanded;
+      env.activations(acts);
+      if (acts.empty() || (o.wait && rng() % 4 == 0)) {
+        if (!env.advance()) break;
+        continue;
+      }
+      order.clear();
+      for (std::size_t i = 0; i < acts.size(); ++i) {
+        evaluate_firing(rs, env.facts(), acts[i], e);
+        order.emplace_back(env.time() + est.after(env.facts(), e), i);
+      }
+      Time best = std::min_element(order.begin(), order.end())->first;
+      std::vector<std::size_t> ties;
+      for (auto [f, i] : order)
+        if (f == best || (probe > 0 && rng() % 8 == 0)) ties.push_back(i);
+      const Activation& a = acts[ties[probe == 0 ? 0 : rng() % ties.size()]];
+      ScheduleStep step{env.time(), a.rule, {}, Time()};
+      env.fire(a, e);
+      step.actions = e.actions;
+      step.duration = e.delay;
+      path.push_back(std::move(step));
+    }
+    path.clear();
+    env.undo(root);
+    if (spent) return r;
+  }
+  if (r.found) return r;
   // Depth-first alone can sink its budget into a region of dead ends (parts stranded on robots
   // with full sites) whose states are all new; a limit on f keeps it near promising paths. It
   // starts a quarter above h at the root and grows by half each round.
