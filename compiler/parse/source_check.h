@@ -12,9 +12,9 @@
 
 namespace fas::parse {
 
-// Rule files go through the full grammar, whose memory is about 200 bytes a byte of input; data
-// files of ground facts take the fact scanner's path (about 1 byte a byte) up to the loader's
-// limit (LoadOptions::max_source_bytes, 256 MiB unless --max-input says otherwise).
+// Rule files go through the full grammar: `fasc check` peaks at about 230 bytes a byte of input
+// (docs/reliability.md). Data files of ground facts take the fact scanner's path, about 31 bytes
+// a byte, up to the loader's limit (LoadOptions::max_source_bytes, 256 MiB unless --max-input).
 inline constexpr std::size_t kMaxGrammarBytes = std::size_t{16} << 20;
 
 // Brackets: an expression's levels plus those of the file's structure around it (a rule's
