@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "ast/ast_dump.h"
+#include "fas/time.h"
 #include "sema/checker.h"
 
 namespace fas::sema {
@@ -388,6 +389,12 @@ void Checker::check_period(const ast::DelaySpec& spec, Rule& rule) {
     if (p && p->is_number() && p->as_number() > 0) rule.period_plan = p->as_number();
     else if (p) diags_.report(DiagKind::InvalidPeriod, file_->expr(*spec.plan).loc, "a plan period is a positive number");
   }
+  // The period used is a time the engine keeps exactly (fas/time.h): one tick at least.
+  double used = rule.period_plan ? *rule.period_plan : rule.period.mean();
+  if (auto t = Time::from_units(used); !t || *t < Time::ticks(1))
+    diags_.report(DiagKind::InvalidPeriod, spec.loc,
+                  fmt::format("a period of {} time units is not a time from one tick (1e-9) to {}", used,
+                              Time::ticks(Time::kMaxTicks).text()));
 }
 
 void Checker::check_rule(const ast::FasFile& f, const ast::Rule& r) {
@@ -413,6 +420,15 @@ void Checker::check_rule(const ast::FasFile& f, const ast::Rule& r) {
   scope.body = &rule.body;
   check_conditions(r.pre, scope);
   check_delay(r.delay, scope, rule);
+  // A fixed delay and a period are times the engine keeps exactly (fas/time.h): they must round
+  // to one (and a period to one tick at least), or the run could not use them.
+  if (r.delay.kind != ast::DelaySpec::Kind::None && rule.delay.kind == Delay::Kind::Fixed) {
+    double planned = rule.delay.plan ? *rule.delay.plan : rule.delay.fixed.mean();
+    if (!Time::from_units(planned))
+      diags_.report(DiagKind::NumberOutOfRange, r.delay.loc,
+                    fmt::format("a delay of {} time units is beyond the largest time, {}", planned,
+                                Time::ticks(Time::kMaxTicks).text()));
+  }
   for (const ast::DeleteItem& d : r.deletes)
     if (auto i = check_delete(d, scope))
       if (std::find(rule.deletes.begin(), rule.deletes.end(), *i) == rule.deletes.end())

@@ -395,6 +395,29 @@ def check_takes_files_after_stdlib(d):
 
 
 @case
+def times_are_exact_or_refused(d):
+    # A delay or a period that is no time (fas/time.h) is refused at compile time, one computed
+    # at run time past the largest time stops the run naming the rule.
+    f = write(d, "big.fas", "states { (A) (B) } init { (A) }\n"
+              "rule r { pre (A) delete (A) add (B) delay 1.0e12 }\n"
+              "rule t { pre (B) delete (B) unconditional every 1.0e-12 }\n")
+    rc, _, err = fasc("check", f)
+    clean_exit(rc, err, 1)
+    check("[number-out-of-range]" in err and "[invalid-period]" in err, err)
+    g = write(d, "run.fas", "states { (A ?x) (B) } init { (A 1.0e12) }\n"
+              "rule r { pre (A ?x) delete (A ?x) add (B) delay ?x }\ngoal (B)\n")
+    rc, _, err = fasc("run", g)
+    clean_exit(rc, err, 4)
+    check("rule r" in err and "delay" in err, err)
+    # Sums of decimals are exact: three stows of 1.4 end at 4.2.
+    h = write(d, "sum.fas", "states { (N ?x:int) } init { (N 0) }\n"
+              "rule step { pre (N ?x) ?x < 3 delete (N ?x) add (N ?x + 1) delay 1.4 }\ngoal (N 3)\n")
+    rc, out, err = fasc("run", h)
+    clean_exit(rc, err, 0)
+    check("makespan 4.2 (optimal-nondelay)" in out, out)
+
+
+@case
 def folding_agrees_with_run_time(d):
     f = write(d, "mod.fas", "states { (A ?x) (B ?y) (C ?z) } init { (A -1) }\n"
               "rule r { pre (A ?x) delete (A ?x) add (B 7 % -1) (C 7 % ?x) }\n")
