@@ -1,5 +1,7 @@
 #include "artifact/validate.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "fas/limits.h"
@@ -67,6 +69,10 @@ class Validator {
         if (t.field >= a.arity) fail("an alpha test reads a field past the fact's end");
       for (const SameTest& t : a.sames)
         if (t.a >= a.arity || t.b >= a.arity) fail("an alpha test reads a field past the fact's end");
+      std::vector<NodeId> distinct = a.successors;
+      std::sort(distinct.begin(), distinct.end(), [](NodeId x, NodeId y) { return x.value < y.value; });
+      for (std::size_t k = 1; k < distinct.size(); ++k)
+        if (distinct[k] == distinct[k - 1]) fail(fmt::format("alpha memory a{} lists a successor twice", i));
       for (NodeId s : a.successors)
         if (s.index() >= rs_.nodes.size() || rs_.node(s).alpha.value != i)
           fail(fmt::format("alpha memory a{} lists a successor that does not read it", i));
@@ -78,13 +84,15 @@ class Validator {
     if (rs_.nodes.empty() || rs_.nodes[0].kind != NodeKind::Root || rs_.nodes[0].parent.valid())
       fail("the network has no root");
     levels_.assign(rs_.nodes.size(), {});
-    std::size_t links = 0;
+    // Each node but the root is its parent's child exactly once: a child listed twice would get
+    // every token twice (a fuzzer found it: the same activation added to the agenda twice).
+    std::vector<char> listed_as_child(rs_.nodes.size(), 0);
     for (std::size_t i = 0; i < rs_.nodes.size(); ++i) {
       const BetaNode& n = rs_.nodes[i];
       for (NodeId c : n.children) {
         if (c.index() <= i || c.index() >= rs_.nodes.size() || rs_.node(c).parent.value != i)
           fail(fmt::format("node n{} lists a child that is not its own", i));
-        ++links;
+        if (listed_as_child[c.index()]++) fail(fmt::format("node n{} lists a child twice", i));
       }
       if (i == 0) {
         if (n.level != 0) fail("the root is not at level 0");
@@ -118,7 +126,8 @@ class Validator {
       seen.back() = a.arity;
       for (ExprId f : n.filters) expr(seen, f, n.level, fmt::format("a filter of n{}", i));
     }
-    if (links != rs_.nodes.size() - 1) fail("a node is missing from its parent's children");
+    for (std::size_t i = 1; i < rs_.nodes.size(); ++i)
+      if (!listed_as_child[i]) fail("a node is missing from its parent's children");
   }
 
   // A slot must read a level before `below` that holds a fact with that field.
