@@ -2,6 +2,8 @@
 
 #include "fas/hash.h"
 
+#include <bit>
+
 
 namespace fas::search {
 
@@ -37,10 +39,16 @@ void Environment::activations(std::vector<Activation>& out) const {
 
 std::uint64_t Environment::hash() const { return hash_combine(hash_combine(facts_hash_, delayed_hash_), time_bits(now_)); }
 
+std::uint64_t Environment::check() const {
+  return avalanche((facts_check_ * 0x9FB21C651E98DF25ull) ^ std::rotl(delayed_check_, 23) ^
+                   avalanche(time_bits(now_) + 0x13198A2E03707344ull));
+}
+
 void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
   auto r = wm_.insert(fields, tag);
   if (!r.inserted) return;
   facts_hash_ += fields_hash(fields);
+  facts_check_ += hash_fields_alt(fields);
   if (tracker_) tracker_->count(fields, 1);
   if (rete_) rete_->on_insert(r.id);
   if (record) trail_.push_back(Inserted{r.id});
@@ -51,6 +59,7 @@ void Environment::erase(FactId f, bool record) {
   auto fields = wm_.fields(f);
   if (record) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
   facts_hash_ -= fields_hash(fields);
+  facts_check_ -= hash_fields_alt(fields);
   if (tracker_) tracker_->count(fields, -1);
   if (rete_) rete_->on_erase(f);
   wm_.erase(f);
@@ -134,6 +143,7 @@ std::uint32_t Environment::save(std::span<const Value> fields) {
 #pragma GCC diagnostic ignored "-Wstringop-overread"
 void Environment::delayed_in(Key key, std::span<const Value> fields) {
   delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
+  delayed_check_ += avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(key.first), 31));
   if (tracker_) tracker_->count(fields, 1);
   delayed_.emplace(key, Fields(fields.begin(), fields.end()));
 }
@@ -142,6 +152,7 @@ void Environment::delayed_in(Key key, std::span<const Value> fields) {
 void Environment::delayed_out(Delayed::iterator it, bool keep) {
   std::span<const Value> fields(it->second.data(), it->second.size());
   delayed_hash_ -= hash_combine(fields_hash(fields), time_bits(it->first.first));
+  delayed_check_ -= avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(it->first.first), 31));
   if (tracker_) tracker_->count(fields, -1);
   if (keep) save(fields);
   delayed_.erase(it);

@@ -56,6 +56,9 @@ class Environment {
   void activations(std::vector<Activation>& out) const;
   // A 64-bit hash of the environment: facts, delayed list and time (kept incrementally).
   [[nodiscard]] std::uint64_t hash() const;
+  // A second 64-bit hash of the same, independent of hash(): equal hashes with different
+  // checks are a collision, which the search counts and never takes for the same state.
+  [[nodiscard]] std::uint64_t check() const;
 
   using Mark = std::size_t;
   [[nodiscard]] Mark mark() const { return trail_.size(); }
@@ -99,6 +102,7 @@ class Environment {
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
+  std::uint64_t facts_check_ = 0, delayed_check_ = 0;  // the same sums of the second hash
   std::vector<Entry> trail_;
   std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused

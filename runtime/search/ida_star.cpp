@@ -45,7 +45,7 @@ class IdaStar {
       first = search::dive(rs_, o_, budget_, o_.max_nodes / 4, o_.time_limit / 4);
       stats_.dive_expanded = first.expanded;
     }
-    push_path(env_.hash());
+    push_path(state());
     Time bound = h();
     bound_ = bound;
     while (!budget_.spent(stats_.expanded + stats_.dive_expanded)) {
@@ -101,26 +101,50 @@ class IdaStar {
     return false;
   }
 
+  // A state as Cycle and Trans know it: its hash (cut to key_bits for the collision tests) and
+  // its second, independent hash. Equal keys with different checks are a collision.
+  struct State {
+    std::uint64_t key = 0, check = 0;
+  };
+  State state() const {
+    std::uint64_t key = env_.hash();
+    if (o_.key_bits < 64) key &= (std::uint64_t{1} << o_.key_bits) - 1;
+    return {key, env_.check()};
+  }
+
   // The states on the path from the root, for Cycle: a scan of the first few (the usual depth),
   // a hash map past them, so that a deep path costs no more a node than a shallow one.
   static constexpr std::size_t kScanned = 64;
-  void push_path(std::uint64_t key) {
-    if (path_states_.size() >= kScanned) ++deep_path_[key];
-    path_states_.push_back(key);
+  void push_path(State s) {
+    if (path_states_.size() >= kScanned) deep_path_.emplace(s.key, s.check);
+    path_states_.push_back(s);
   }
   void pop_path() {
-    std::uint64_t key = path_states_.back();
+    State s = path_states_.back();
     path_states_.pop_back();
     if (path_states_.size() >= kScanned) {
-      auto it = deep_path_.find(key);
-      if (--it->second == 0) deep_path_.erase(it);
+      auto [first, last] = deep_path_.equal_range(s.key);
+      for (auto it = first; it != last; ++it)
+        if (it->second == s.check) {
+          deep_path_.erase(it);
+          break;
+        }
     }
   }
-  bool on_path(std::uint64_t key) const {
+  bool on_path(State s) {
     std::size_t n = std::min(path_states_.size(), kScanned);
-    for (std::size_t i = 0; i < n; ++i)
-      if (path_states_[i] == key) return true;
-    return deep_path_.contains(key);
+    bool found = false;
+    for (std::size_t i = 0; i < n && !found; ++i)
+      if (path_states_[i].key == s.key) {
+        if (path_states_[i].check == s.check) found = true;
+        else ++stats_.hash_collisions;
+      }
+    auto [first, last] = deep_path_.equal_range(s.key);
+    for (auto it = first; it != last && !found; ++it) {
+      if (it->second == s.check) found = true;
+      else ++stats_.hash_collisions;
+    }
+    return found;
   }
 
   // One depth of the search, kept from node to node so that expanding a node allocates nothing
@@ -137,7 +161,7 @@ class IdaStar {
     RuleId rule;  // invalid while the child is a time update
     Time time;    // g of this node
     Time entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
-    std::uint64_t key = 0;
+    State state;
     std::size_t next = 0;  // the next entry of `order` to search
     bool waited = false;   // the time update has been searched
     Time least = kInf;     // the least f beyond the bound below this node so far
@@ -184,9 +208,9 @@ class IdaStar {
       record_path();
       return f;
     }
-    fr.key = env_.hash();
+    fr.state = state();
     if (o_.trans)
-      if (const Time* next = tt_.lookup(fr.key, bound - g)) {
+      if (const Time* next = tt_.lookup(fr.state.key, fr.state.check, bound - g, stats_.hash_collisions)) {
         ++stats_.tt_hits;
         return *next;
       }
@@ -256,7 +280,7 @@ class IdaStar {
       Frame& fr = frame();
       if (!next_child(fr)) {
         // Every child searched: this node's value goes to its parent.
-        if (o_.trans) tt_.store(fr.key, bound - fr.time, fr.least);
+        if (o_.trans) tt_.store(fr.state.key, fr.state.check, bound - fr.time, fr.least);
         Time t = fr.least;
         if (depth_ == 0) return t;
         --depth_;
@@ -265,7 +289,7 @@ class IdaStar {
         continue;
       }
       ++stats_.generated;
-      std::uint64_t key = env_.hash();
+      State key = state();
       frame_at(depth_ + 1).entry_f = kInf;
       if (o_.cycle && on_path(key)) {
         ++stats_.cycle_prunes;
@@ -325,8 +349,8 @@ class IdaStar {
   std::deque<Frame> frames_;
   std::size_t depth_ = 0;
   std::vector<ScheduleStep> best_;
-  std::vector<std::uint64_t> path_states_;
-  std::unordered_map<std::uint64_t, std::uint32_t> deep_path_;
+  std::vector<State> path_states_;
+  std::unordered_multimap<std::uint64_t, std::uint64_t> deep_path_;  // key -> check, past kScanned
   Time best_time_;
   Time bound_;
   double next_progress_ = 1;

@@ -22,18 +22,25 @@ class TranspositionTable {
     std::size_t bytes = std::min(mb, kMaxTranspositionMb) << 20;
     entries_.assign(std::bit_floor(bytes / sizeof(Entry)), Entry{});
   }
-  [[nodiscard]] const Time* lookup(std::uint64_t key, Time slack) const {
+  // The entry of the state with hash `key` and second hash `check`; a key that matches with
+  // another check is a hash collision (counted in `collisions`), never a hit.
+  [[nodiscard]] const Time* lookup(std::uint64_t key, std::uint64_t check, Time slack, std::uint64_t& collisions) const {
     if (entries_.empty()) return nullptr;
     const Entry& e = entries_[key & (entries_.size() - 1)];
-    return e.used && e.key == key && e.slack >= slack ? &e.next_f : nullptr;
+    if (!e.used || e.key != key) return nullptr;
+    if (e.check != check) {
+      ++collisions;
+      return nullptr;
+    }
+    return e.slack >= slack ? &e.next_f : nullptr;
   }
-  void store(std::uint64_t key, Time slack, Time next_f) {
-    if (!entries_.empty()) entries_[key & (entries_.size() - 1)] = Entry{key, slack, next_f, true};
+  void store(std::uint64_t key, std::uint64_t check, Time slack, Time next_f) {
+    if (!entries_.empty()) entries_[key & (entries_.size() - 1)] = Entry{key, check, slack, next_f, true};
   }
 
  private:
   struct Entry {
-    std::uint64_t key = 0;
+    std::uint64_t key = 0, check = 0;
     Time slack, next_f;
     bool used = false;
   };

@@ -186,7 +186,7 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
     }
     j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
                   {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
-                  {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"seconds", st.seconds},
+                  {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"hash_collisions", st.hash_collisions}, {"seconds", st.seconds},
                   {"nodes_per_second", rate}};
     std::cout << j.dump() << "\n";
   } else {
@@ -202,8 +202,9 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
                                                        stop_text(r.stopped_by), time_text(r.lower_bound)));
     }
     std::cout << fmt::format(
-        "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}\n",
-        st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes, st.commute_prunes);
+        "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}{}\n",
+        st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes, st.commute_prunes,
+        st.hash_collisions ? fmt::format(", hash collisions caught {}", st.hash_collisions) : "");
     std::cout << fmt::format("seconds {:.3f}, {:.0f} nodes/s\n", st.seconds, rate);
   }
   if (r.stopped_by == "interrupted") return kExitInterrupted;

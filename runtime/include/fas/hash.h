@@ -35,4 +35,17 @@ inline std::uint64_t hash_fields(std::span<const Value> fields) {
   return h;
 }
 
+// A second tuple hash, independent of hash_fields (other constants, another mixing): the search
+// verifies that two states whose 64-bit hashes match are the same state with it.
+inline std::uint64_t hash_fields_alt(std::span<const Value> fields) {
+  std::uint64_t h = 0x243F6A8885A308D3ull ^ fields.size();
+  for (const Value& v : fields) {
+    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
+                                                        : static_cast<std::uint64_t>(v.as_int());
+    h = std::rotl((h ^ avalanche(bits * 0xD6E8FEB86659FD93ull + static_cast<std::uint64_t>(v.kind()))) *
+                      0x9FB21C651E98DF25ull, 29);
+  }
+  return avalanche(h ^ 0x452821E638D01377ull);
+}
+
 }  // namespace fas

@@ -37,6 +37,9 @@ struct SearchOptions {
   std::uint64_t max_nodes = 0;
   double time_limit = 0;         // seconds
   std::size_t max_memory_mb = 0; // the process's resident memory
+  // For tests: the state hash cut to its low `key_bits` bits, so that collisions are frequent and
+  // their check (a second, independent hash) is exercised. 64 in use.
+  int key_bits = 64;
   // Set (by a signal handler, another thread) to stop the search at its next node.
   const std::atomic<bool>* interrupt = nullptr;
   // Called about once a second while the search runs (when set), and once when it ends.
@@ -55,6 +58,8 @@ struct SearchStats {
   std::uint64_t iterations = 0, expanded = 0, generated = 0, tt_hits = 0, cycle_prunes = 0,
                 commute_prunes = 0;
   std::uint64_t dive_expanded = 0;  // the first dive's nodes (not in `expanded`)
+  // States whose hashes matched while their second hashes did not (Cycle and Trans).
+  std::uint64_t hash_collisions = 0;
   double seconds = 0;
 };
 

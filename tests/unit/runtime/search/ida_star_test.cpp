@@ -366,6 +366,28 @@ TEST_CASE("under a budget the search stops as soon as its bound reaches the dive
   CHECK(r.lower_bound == free.makespan);
 }
 
+TEST_CASE("a hash collision never prunes a real path: forced collisions are caught, makespans kept") {
+  // The state hash cut to 3 bits: nearly every Cycle and Trans probe meets another state with
+  // its key; only the second hash tells them apart.
+  int collided = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    auto rs = test::compile_text(random_cell(rng));
+    REQUIRE(rs);
+    std::optional<Time> want = uniform_cost(*rs);
+    SearchOptions o = test::enhancements(15);
+    o.key_bits = 3;
+    SearchResult r = plan_schedule(*rs, o);
+    CAPTURE(seed);
+    REQUIRE(r.found == want.has_value());
+    if (!want) continue;
+    CHECK(r.proven());
+    CHECK(r.makespan == *want);
+    collided += r.stats.hash_collisions > 0;
+  }
+  CHECK(collided > 20);
+}
+
 TEST_CASE("an interrupt stops the search at its next node, with what it has") {
   RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
   std::atomic<bool> stop{true};
