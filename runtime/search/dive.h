@@ -1,7 +1,9 @@
-// The search's first schedule, found fast: one depth-first dive that takes the child of least f
-// first and backtracks out of dead ends, never entering an environment twice. It searches the
-// same space as IDA* (waiting only where --wait allows it), so its makespan bounds the optimum
-// from above while IDA*'s bounds rise from below; when the bound reaches it, it is optimal.
+// The search's first schedule under a budget, found fast: greedy probes from the start (least f,
+// random ties, no backtracking, each improving on the best so far), then, if none reached the
+// goal, depth-first dives that take the child of least f first and backtrack out of dead ends,
+// never entering an environment twice, under a growing limit on f. Both search the same space as
+// IDA* (waiting only where --wait allows it), so the makespan bounds the optimum from above while
+// IDA*'s bounds rise from below; when the bound reaches it, it is optimal.
 #pragma once
 
 #include <cstdint>
