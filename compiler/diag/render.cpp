@@ -38,10 +38,10 @@ void append_excerpt(std::string& out, const SourceFile& file, const Loc& loc) {
   }
   std::string shown = from > 0 ? "..." : "", marks(shown.size(), ' ');
   std::uint32_t cp = 0;
-  for (std::size_t i = 0; i < line.size() && cp < to; i += step(i), ++cp) {
+  for (std::size_t i = 0, len = 0; i < line.size() && cp < to; i += std::max<std::size_t>(1, len), ++cp) {
+    len = utf8_sequence_length(line, i);
     if (cp < from) continue;
     auto c = static_cast<unsigned char>(line[i]);
-    std::size_t len = utf8_sequence_length(line, i);
     if (c == '\t') shown += ' ';
     else if (len == 0 || (len == 1 && (c < 0x20 || c == 0x7F))) shown += '?';
     else shown += line.substr(i, len);

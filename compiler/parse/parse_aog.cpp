@@ -96,15 +96,9 @@ class AogBuilder {
 }  // namespace
 
 ast::AogFile parse_aog(const SourceManager& sources, SourceId file, Diagnostics& diags) {
-  const SourceFile& f = sources.get(file);
   ast::AogFile empty;
   empty.file = file;
   if (!parse::check_source(sources, file, parse::kAogLexicon, diags)) return empty;
-  if (f.text.size() > parse::kMaxGrammarBytes) {
-    diags.report_file(DiagKind::InputTooLarge, f.path,
-                      fmt::format("{} bytes: a graph file may have at most {} MiB", f.text.size(), parse::kMaxGrammarBytes >> 20));
-    return empty;
-  }
   return parse::run_parser<grammar::AogLexer, grammar::AogParser, ast::AogFile>(
       sources, file, diags, [&](auto* tree) { return AogBuilder(file, diags).build(tree); });
 }

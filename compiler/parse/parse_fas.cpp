@@ -363,14 +363,6 @@ ast::FasFile parse_fas(const SourceManager& sources, SourceId file, Diagnostics&
   empty.file = file;
   if (!parse::check_source(sources, file, parse::kFasLexicon, diags)) return empty;
   if (auto facts = parse::scan_fact_file(sources.get(file), file)) return std::move(*facts);
-  const SourceFile& f = sources.get(file);
-  if (f.text.size() > parse::kMaxGrammarBytes) {
-    diags.report_file(DiagKind::InputTooLarge, f.path,
-                      fmt::format("{} bytes: a rule file may have at most {} MiB (a data file of ground init facts "
-                                  "alone may be larger)",
-                                  f.text.size(), parse::kMaxGrammarBytes >> 20));
-    return empty;
-  }
   return parse_fas_with_grammar(sources, file, diags);
 }
 

@@ -10,21 +10,21 @@ namespace fas::parse {
 
 bool check_source(const SourceManager& sources, SourceId file, Lexicon lex, Diagnostics& diags) {
   const SourceFile& f = sources.get(file);
-  const auto* begin = reinterpret_cast<const unsigned char*>(f.text.data());
-  const auto* end = begin + f.text.size();
+  const std::string& text = f.text;
   std::uint32_t line = 1, col = 1;
   auto here = [&](std::uint32_t len = 1) { return Loc{file, line, col, len}; };
   int depth = 0, minus_run = 0;
   enum class In { Code, LineComment, BlockComment, String } in = In::Code;
   Loc comment_start;
-  for (const unsigned char* p = begin; p < end;) {
-    std::size_t n = utf8_sequence_length(f.text, static_cast<std::size_t>(p - begin));
+  for (std::size_t p = 0; p < text.size();) {
+    std::size_t n = utf8_sequence_length(text, p);
     if (n == 0) {
       diags.report(DiagKind::InvalidEncoding, here(),
-                   fmt::format("byte 0x{:02X} is not UTF-8: a source file is UTF-8 text", *p));
+                   fmt::format("byte 0x{:02X} is not UTF-8: a source file is UTF-8 text", static_cast<unsigned char>(text[p])));
       return false;
     }
-    unsigned char c = *p, next = p + 1 < end ? p[1] : 0;
+    auto c = static_cast<unsigned char>(text[p]);
+    unsigned char next = p + 1 < text.size() ? static_cast<unsigned char>(text[p + 1]) : 0;
     switch (in) {
       case In::Code:
         if (c == '/' && next == '/') {

@@ -35,6 +35,24 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
   std::vector<ScheduleStep> path;
   EvaluatedFiring e;
 
+  // The enabled activations here and the f of the child each makes (from the estimator's
+  // counts, without firing it).
+  auto children = [&](std::vector<Activation>& acts, std::vector<std::pair<Time, std::size_t>>& order) {
+    env.activations(acts);
+    order.clear();
+    for (std::size_t i = 0; i < acts.size(); ++i) {
+      evaluate_firing(rs, env.facts(), acts[i], e);
+      order.emplace_back(env.time() + est.after(env.facts(), e), i);
+    }
+  };
+  // Fires `a` and puts its step on the path.
+  auto fire_onto_path = [&](const Activation& a) {
+    ScheduleStep step{env.time(), a.rule, {}, Time()};
+    env.fire(a, e);
+    step.actions = e.actions;
+    step.duration = e.delay;
+    path.push_back(std::move(step));
+  };
   // Enters the environment now current; false when it is a dead end already seen.
   auto enter = [&](bool by_firing, Environment::Mark mark) {
     if (!seen.insert(env.hash()).second) return false;
@@ -42,11 +60,7 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
     Level& l = stack.emplace_back();
     l.by_firing = by_firing;
     l.mark = mark;
-    env.activations(l.acts);
-    for (std::size_t i = 0; i < l.acts.size(); ++i) {
-      evaluate_firing(rs, env.facts(), l.acts[i], e);
-      l.order.emplace_back(env.time() + est.after(env.facts(), e), i);
-    }
+    children(l.acts, l.order);
     std::stable_sort(l.order.begin(), l.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
     return true;
   };
@@ -67,11 +81,13 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
   std::mt19937_64 rng(0x5eed);
   std::vector<Activation> acts;
   std::vector<std::pair<Time, std::size_t>> order;
+  std::vector<std::size_t> ties;
+  std::unordered_set<std::uint64_t> on_probe;
   // Each probe that reaches the goal sooner than the best so far replaces it; a probe stops
   // where its f reaches the best makespan.
   for (int probe = 0; probe < kProbes; ++probe) {
     Environment::Mark root = env.mark();
-    std::unordered_set<std::uint64_t> on_probe;
+    on_probe.clear();
     bool spent = false;
     for (;;) {
       if (out_of_budget()) {
@@ -87,26 +103,16 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
       }
       if (!on_probe.insert(env.hash()).second) break;
       ++r.expanded;
-      env.activations(acts);
+      children(acts, order);
       if (acts.empty() || (o.wait && rng() % 4 == 0)) {
         if (!env.advance()) break;
         continue;
       }
-      order.clear();
-      for (std::size_t i = 0; i < acts.size(); ++i) {
-        evaluate_firing(rs, env.facts(), acts[i], e);
-        order.emplace_back(env.time() + est.after(env.facts(), e), i);
-      }
       Time best = std::min_element(order.begin(), order.end())->first;
-      std::vector<std::size_t> ties;
+      ties.clear();
       for (auto [f, i] : order)
         if (f == best || (probe > 0 && rng() % 8 == 0)) ties.push_back(i);
-      const Activation& a = acts[ties[probe == 0 ? 0 : rng() % ties.size()]];
-      ScheduleStep step{env.time(), a.rule, {}, Time()};
-      env.fire(a, e);
-      step.actions = e.actions;
-      step.duration = e.delay;
-      path.push_back(std::move(step));
+      fire_onto_path(acts[ties[probe == 0 ? 0 : rng() % ties.size()]]);
     }
     path.clear();
     env.undo(root);
@@ -134,12 +140,7 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
           cut = true;
           continue;
         }
-        const Activation& a = l.acts[i];
-        ScheduleStep step{env.time(), a.rule, {}, Time()};
-        env.fire(a, e);
-        step.actions = e.actions;
-        step.duration = e.delay;
-        path.push_back(std::move(step));
+        fire_onto_path(l.acts[i]);
         moved = by_firing = true;
       } else if (!l.waited && (l.acts.empty() || o.wait)) {
         l.waited = true;
@@ -170,7 +171,6 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
     }
     if (!cut || !limit.finite()) return r;  // nothing lies beyond any limit: no schedule
   }
-  return r;
 }
 
 }  // namespace fas::search

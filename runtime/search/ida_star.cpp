@@ -103,10 +103,10 @@ class IdaStar {
 
   // A state as Cycle and Trans know it: its hash (cut to key_bits for the collision tests) and
   // its second, independent hash. Equal keys with different checks are a collision.
-  struct State {
+  struct StateKey {
     std::uint64_t key = 0, check = 0;
   };
-  State state() const {
+  StateKey state() const {
     std::uint64_t key = env_.hash();
     if (o_.key_bits < 64) key &= (std::uint64_t{1} << o_.key_bits) - 1;
     return {key, env_.check()};
@@ -115,12 +115,12 @@ class IdaStar {
   // The states on the path from the root, for Cycle: a scan of the first few (the usual depth),
   // a hash map past them, so that a deep path costs no more a node than a shallow one.
   static constexpr std::size_t kScanned = 64;
-  void push_path(State s) {
+  void push_path(StateKey s) {
     if (path_states_.size() >= kScanned) deep_path_.emplace(s.key, s.check);
     path_states_.push_back(s);
   }
   void pop_path() {
-    State s = path_states_.back();
+    StateKey s = path_states_.back();
     path_states_.pop_back();
     if (path_states_.size() >= kScanned) {
       auto [first, last] = deep_path_.equal_range(s.key);
@@ -131,7 +131,7 @@ class IdaStar {
         }
     }
   }
-  bool on_path(State s) {
+  bool on_path(StateKey s) {
     std::size_t n = std::min(path_states_.size(), kScanned);
     bool found = false;
     for (std::size_t i = 0; i < n && !found; ++i)
@@ -161,7 +161,7 @@ class IdaStar {
     RuleId rule;  // invalid while the child is a time update
     Time time;    // g of this node
     Time entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
-    State state;
+    StateKey state;
     std::size_t next = 0;  // the next entry of `order` to search
     bool waited = false;   // the time update has been searched
     Time least = kInf;     // the least f beyond the bound below this node so far
@@ -289,7 +289,7 @@ class IdaStar {
         continue;
       }
       ++stats_.generated;
-      State key = state();
+      StateKey key = state();
       frame_at(depth_ + 1).entry_f = kInf;
       if (o_.cycle && on_path(key)) {
         ++stats_.cycle_prunes;
@@ -349,7 +349,7 @@ class IdaStar {
   std::deque<Frame> frames_;
   std::size_t depth_ = 0;
   std::vector<ScheduleStep> best_;
-  std::vector<State> path_states_;
+  std::vector<StateKey> path_states_;
   std::unordered_multimap<std::uint64_t, std::uint64_t> deep_path_;  // key -> check, past kScanned
   Time best_time_;
   Time bound_;

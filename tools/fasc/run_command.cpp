@@ -31,8 +31,6 @@ struct RunArgs {
   std::string match = "incremental";
 };
 
-std::string time_text(Time t) { return t.text(); }
-
 std::string tuple_text(const RuleSet& rs, const std::vector<Value>& t) {
   std::string out = "(";
   for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(rs.symbols);
@@ -78,8 +76,8 @@ class Printer {
     std::string actions;
     for (const auto& a : f.actions) actions += (actions.empty() ? "" : " ") + tuple_text(rs_, a);
     if (actions.empty()) actions = "-";
-    std::cout << fmt::format("{:>8}  {:<14} {}{}\n", time_text(f.time), rule.name, actions,
-                             f.delay != Time() ? "  delay " + time_text(f.delay) : "");
+    std::cout << fmt::format("{:>8}  {:<14} {}{}\n", f.time.text(), rule.name, actions,
+                             f.delay != Time() ? "  delay " + f.delay.text() : "");
     if (!matches) return;
     for (std::size_t l = 0; l < f.matched.size(); ++l)
       std::cout << fmt::format("{:>10}L{} {}\n", "", l,
@@ -93,7 +91,7 @@ class Printer {
 
   void goal(Time t) {
     if (args_.json) std::cout << nlohmann::json{{"time", t.units()}, {"goal", true}}.dump() << "\n";
-    else std::cout << fmt::format("{:>8}  goal holds\n", time_text(t));
+    else std::cout << fmt::format("{:>8}  goal holds\n", t.text());
   }
 
   void end(const Session& s, const std::string& why, long long firings) {
@@ -106,9 +104,9 @@ class Printer {
     std::string text = why == "quiescent" ? "nothing enabled, nothing pending"
                        : why == "max-firings" ? fmt::format("--max-firings {} reached", args_.max_firings)
                                               : why;
-    std::cout << fmt::format("end at {}: {}; {} firing{}\n", time_text(s.time()), text, firings, firings == 1 ? "" : "s");
+    std::cout << fmt::format("end at {}: {}; {} firing{}\n", s.time().text(), text, firings, firings == 1 ? "" : "s");
     if (!args_.facts) return;
-    std::cout << fmt::format("facts at {} ({}):\n", time_text(s.time()), s.facts().size());
+    std::cout << fmt::format("facts at {} ({}):\n", s.time().text(), s.facts().size());
     for (FactId f : s.facts().by_tag()) {
       auto fields = s.facts().fields(f);
       std::cout << "  " << tuple_text(rs_, std::vector<Value>(fields.begin(), fields.end())) << "\n";
@@ -140,7 +138,7 @@ std::string proof_text(const SearchResult& r) {
     case Proof::OptimalNondelay: return "optimal-nondelay";
     case Proof::BestFound: break;
   }
-  return fmt::format("best-found: {}; lower bound {}", stop_text(r.stopped_by), time_text(r.lower_bound));
+  return fmt::format("best-found: {}; lower bound {}", stop_text(r.stopped_by), r.lower_bound.text());
 }
 
 int run_plan(const RuleSet& rs, const RunArgs& args) {
@@ -193,13 +191,13 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
     if (r.found) {
       std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", "time", "rule", "action", "duration");
       for (const ScheduleStep& s : r.schedule)
-        std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", time_text(s.time), rs.rule(s.rule).name, actions_text(s),
-                                 time_text(s.duration));
-      std::cout << fmt::format("makespan {} ({})\n", time_text(r.makespan), proof_text(r));
+        std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", s.time.text(), rs.rule(s.rule).name, actions_text(s),
+                                 s.duration.text());
+      std::cout << fmt::format("makespan {} ({})\n", r.makespan.text(), proof_text(r));
     } else {
       std::cout << (r.stopped_by.empty() ? std::string("no schedule reaches the goal\n")
                                          : fmt::format("no schedule found before {}; lower bound {}\n",
-                                                       stop_text(r.stopped_by), time_text(r.lower_bound)));
+                                                       stop_text(r.stopped_by), r.lower_bound.text()));
     }
     std::cout << fmt::format(
         "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}{}\n",

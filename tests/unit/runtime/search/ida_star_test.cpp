@@ -364,6 +364,9 @@ TEST_CASE("under a budget the search stops as soon as its bound reaches the dive
   CHECK(r.stopped_by.empty());
   CHECK(r.makespan == free.makespan);
   CHECK(r.lower_bound == free.makespan);
+  // The dive's schedule ends the iterations at its makespan: no more nodes than without it.
+  CHECK(r.stats.dive_expanded > 0);
+  CHECK(r.stats.expanded <= free.stats.expanded);
 }
 
 TEST_CASE("a hash collision never prunes a real path: forced collisions are caught, makespans kept") {
