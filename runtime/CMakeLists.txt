@@ -12,6 +12,7 @@ add_library(fas_runtime STATIC
   base/time.cpp
   base/utf8.cpp
   base/value.cpp
+  engine/environment.cpp
   engine/firing.cpp
   engine/session.cpp
   match/eval.cpp
@@ -22,7 +23,6 @@ add_library(fas_runtime STATIC
   search/budget.cpp
   search/commute.cpp
   search/dive.cpp
-  search/environment.cpp
   search/estimator.cpp
   search/ida_star.cpp)
 target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}

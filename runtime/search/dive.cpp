@@ -4,7 +4,7 @@
 #include <random>
 #include <unordered_set>
 
-#include "search/environment.h"
+#include "engine/environment.h"
 #include "search/estimator.h"
 
 namespace fas::search {
@@ -27,7 +27,7 @@ constexpr int kProbes = 2000;
 
 DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
   DiveResult r;
-  Environment env(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental);
+  Environment env(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start);
   Estimator est(rs);
   env.track(est);
   std::unordered_set<std::uint64_t> seen;

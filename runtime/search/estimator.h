@@ -20,11 +20,12 @@
 
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
+#include "engine/environment.h"
 #include "engine/firing.h"
 
 namespace fas::search {
 
-class Estimator {
+class Estimator final : public FactCounter {
  public:
   explicit Estimator(const RuleSet& rs);
 
@@ -32,7 +33,7 @@ class Estimator {
 
   // Kept incrementally: the search's environment reports each fact entering or leaving the
   // state list or the delayed list (delta +1 or -1), and `current()` is h of what it holds.
-  void count(std::span<const Value> fields, int delta);
+  void count(std::span<const Value> fields, int delta) override;
   [[nodiscard]] Time current() const { return zero() ? Time() : combine(counts_); }
   // h once a firing is done, without doing it: its deletes leave, its adds (at once or on
   // their way) come. What Sort needs to order children, at the cost of the counts alone.

@@ -9,7 +9,7 @@
 #include "search/budget.h"
 #include "search/commute.h"
 #include "search/dive.h"
-#include "search/environment.h"
+#include "engine/environment.h"
 #include "search/estimator.h"
 #include "search/transposition_table.h"
 
@@ -32,7 +32,7 @@ constexpr Time kNotComputed = Time::ticks(-1);  // no time is negative
 class IdaStar {
  public:
   IdaStar(const RuleSet& rs, const SearchOptions& o)
-      : rs_(rs), o_(o), env_(rs, o.naive ? search::MatchKind::Naive : search::MatchKind::Incremental),
+      : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
         estimator_(rs), tt_(o.trans ? o.tt_mb : 0), budget_(o_) {}
 
   SearchResult run() {
@@ -165,7 +165,7 @@ class IdaStar {
     std::size_t next = 0;  // the next entry of `order` to search
     bool waited = false;   // the time update has been searched
     Time least = kInf;     // the least f beyond the bound below this node so far
-    search::Environment::Mark mark = 0;  // the environment before the child now searched
+    Environment::Mark mark = 0;  // the environment before the child now searched
   };
 
   Frame& frame_at(std::size_t d) {
@@ -341,7 +341,7 @@ class IdaStar {
 
   const RuleSet& rs_;
   SearchOptions o_;
-  search::Environment env_;
+  Environment env_;
   search::Estimator estimator_;
   search::TranspositionTable tt_;
   search::Budget budget_;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fas/environment_state.h"
 #include "fas/rule_set.h"
 #include "fas/time.h"
 
@@ -25,6 +26,9 @@ struct SearchProgress {
 inline constexpr std::size_t kMaxTranspositionMb = std::size_t{1} << 20;
 
 struct SearchOptions {
+  // Where the search starts: the rule set's initial environment, or this one (a decision in the
+  // middle of a run). The schedule's times and the makespan are the system's, not from the start.
+  const EnvironmentState* start = nullptr;
   bool sort = true;     // Sort: children by f (here: by priority when h ties)
   bool cycle = true;    // Cycle: prune a state already on the path
   bool trans = true;    // Trans: a transposition table of searched states

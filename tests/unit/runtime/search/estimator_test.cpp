@@ -9,7 +9,7 @@
 
 #include "compile_rule_set.h"
 #include "fas/search.h"
-#include "search/environment.h"
+#include "engine/environment.h"
 #include "search/estimator.h"
 #include "test_support.h"
 
@@ -24,7 +24,7 @@ RuleSet workstation(const std::string& order) {
 using FactSet = std::vector<std::vector<Value>>;
 
 // Every state reachable where nothing is on its way (the decision points), as its facts.
-void decision_states(search::Environment& env, std::set<std::uint64_t>& seen, std::vector<FactSet>& out, int depth) {
+void decision_states(Environment& env, std::set<std::uint64_t>& seen, std::vector<FactSet>& out, int depth) {
   if (depth > 40 || !seen.insert(env.hash()).second) return;
   if (!env.pending()) {
     FactSet facts;
@@ -55,7 +55,7 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
   for (const char* order : {"CSRH", "SHRC", "HRSC", "RCHS", "HSCR", "SCRH"}) {
     RuleSet rs = workstation(order);
     REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
-    search::Environment env(rs, search::MatchKind::Incremental);
+    Environment env(rs, MatchKind::Incremental);
     std::set<std::uint64_t> seen;
     std::vector<FactSet> found;
     decision_states(env, seen, found, 0);
@@ -85,14 +85,14 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
 TEST_CASE("the estimate kept from the environment's deltas equals a recount, through fires, time and undo") {
   RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
   REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
-  search::Environment env(rs, search::MatchKind::Incremental);
+  Environment env(rs, MatchKind::Incremental);
   search::Estimator tracked(rs), fresh(rs);
   env.track(tracked);
   std::mt19937 rng(11);
   std::size_t checks = 0, distinct = 0, after_checks = 0, after_differs = 0;
   Time last = Time::ticks(-1);
   // Random walks from the start: down by firing or advancing, back up by undoing a few steps.
-  std::vector<search::Environment::Mark> marks;
+  std::vector<Environment::Mark> marks;
   for (int step = 0; step < 4000; ++step) {
     Time want = fresh.estimate(env.facts(), env.pending_facts());
     REQUIRE(tracked.current() == want);
@@ -108,7 +108,7 @@ TEST_CASE("the estimate kept from the environment's deltas equals a recount, thr
       evaluate_firing(rs, env.facts(), a, e);
       Time predicted = tracked.after(env.facts(), e);
       REQUIRE(tracked.current() == want);
-      search::Environment::Mark m = env.mark();
+      Environment::Mark m = env.mark();
       env.fire(a, e);
       REQUIRE(predicted == tracked.current());
       env.undo(m);

@@ -1,11 +1,12 @@
-#include "search/environment.h"
+#include "engine/environment.h"
 
 #include "fas/hash.h"
 
+#include <algorithm>
 #include <bit>
 
 
-namespace fas::search {
+namespace fas {
 
 namespace {
 std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); }
@@ -15,14 +16,60 @@ std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); 
 // order; a weaker mix lets differences confined to the top bit cancel in the sum.
 std::uint64_t Environment::fields_hash(std::span<const Value> fields) { return hash_fields(fields); }
 
-Environment::Environment(const RuleSet& rs, MatchKind kind) : rs_(rs), kind_(kind), ticks_(rs.rules.size(), Time::infinity()) {
+Environment::Environment(const RuleSet& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
+    : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   else naive_ = std::make_unique<NaiveMatcher>(rs);
-  for (const auto& f : rs.init) insert(f, 0, false);
   for (std::size_t r = 0; r < rs.rules.size(); ++r)
     if (rs.rules[r].unconditional)
       ticks_[r] = plan_period(rs.rules[r]);
+  if (!start) {
+    for (const auto& f : rs.init) insert(f, 0, false);
+    return;
+  }
+  now_ = start->time;
+  for (const auto& f : start->facts) insert(f, 0, false);
+  for (const auto& p : start->delayed) delayed_in(Key{std::max(p.at, now_), seq_++}, p.fields);
+  for (std::size_t r = 0; r < start->ticks.size() && r < ticks_.size(); ++r)
+    if (rs.rules[r].unconditional) ticks_[r] = start->ticks[r];
 }
+
+EnvironmentState Environment::snapshot() const {
+  EnvironmentState s;
+  s.time = now_;
+  for (FactId f : wm_.by_tag()) s.facts.emplace_back(wm_.fields(f).begin(), wm_.fields(f).end());
+  for (const auto& [key, fields] : delayed_) s.delayed.push_back({key.first, std::vector<Value>(fields.begin(), fields.end())});
+  s.ticks = ticks_;
+  return s;
+}
+
+Time Environment::next_event() const {
+  Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
+  std::vector<Activation> periodic;
+  periodic_activations(periodic);
+  for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
+  return next;
+}
+
+bool Environment::assert_fact(std::span<const Value> fields) {
+  std::size_t before = wm_.size();
+  insert(fields, 0, true);
+  return wm_.size() != before;
+}
+
+bool Environment::retract_fact(FactId id) {
+  if (!wm_.alive(id)) return false;
+  erase(id, true);
+  return true;
+}
+
+void Environment::schedule(Time at, std::span<const Value> fields) {
+  auto key = std::pair(std::max(at, now_), seq_++);
+  delayed_in(key, fields);
+  record(DelayedIn{key});
+}
+
+void Environment::retire(Agenda::Handle h) { agenda_.retire(h); }
 
 bool Environment::goal_holds() const {
   return rete_ ? rete_->goal_matches() > 0 : naive_->goal_matches(wm_) > 0;
@@ -51,13 +98,13 @@ void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool 
   facts_check_ += hash_fields_alt(fields);
   if (tracker_) tracker_->count(fields, 1);
   if (rete_) rete_->on_insert(r.id);
-  if (record) trail_.push_back(Inserted{r.id});
+  if (record) this->record(Inserted{r.id});
 }
 
 void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
-  if (record) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
+  if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
   facts_hash_ -= fields_hash(fields);
   facts_check_ -= hash_fields_alt(fields);
   if (tracker_) tracker_->count(fields, -1);
@@ -67,6 +114,12 @@ void Environment::erase(FactId f, bool record) {
 
 void Environment::fire(const Activation& a, EvaluatedFiring& out) {
   evaluate_firing(rs_, wm_, a, out);
+  apply(a, out);
+}
+
+void Environment::evaluate(const Activation& a, EvaluatedFiring& out) const { evaluate_firing(rs_, wm_, a, out); }
+
+void Environment::apply(const Activation& a, const EvaluatedFiring& out) {
   for (FactId d : out.deletes) erase(d, true);
   for (const auto& fields : out.adds) {
     if (out.delay == Time()) {
@@ -75,7 +128,7 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
     }
     auto key = std::pair(arrival_time(rs_.rule(a.rule), now_, out.delay), seq_++);
     delayed_in(key, fields);
-    trail_.push_back(DelayedIn{key});
+    record(DelayedIn{key});
   }
 }
 
@@ -92,13 +145,13 @@ void Environment::periodic_activations(std::vector<Activation>& out) const {
       });
 }
 
-bool Environment::advance() {
+bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
   // An unconditional rule's tick is a next instant only while it has a match to fire.
   periodic_activations(periodic_);
   for (const Activation& a : periodic_) next = std::min(next, ticks_[a.rule.index()]);
   if (!next.finite()) return false;
-  trail_.push_back(TimeWas{now_});
+  record(TimeWas{now_});
   now_ = next;
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
@@ -106,8 +159,9 @@ bool Environment::advance() {
     auto arity = static_cast<std::uint16_t>(it->second.size());
     delayed_out(it, true);
     std::uint32_t offset = static_cast<std::uint32_t>(saved_.size() - arity);
-    trail_.push_back(DelayedOut{key, offset, arity});
     insert(std::span<const Value>(saved_.data() + offset, arity), 0, true);
+    if (trail_on_) trail_.push_back(DelayedOut{key, offset, arity});
+    else saved_.erase(saved_.begin() + offset, saved_.end());
   }
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
   // instant included, as in a chain run), in agenda order.
@@ -117,14 +171,27 @@ bool Environment::advance() {
     if (!rs_.rules[r].unconditional || ticks_[r] > now_) continue;
     const Rule& rule = rs_.rules[r];
     Time period = plan_period(rule);
-    trail_.push_back(TickWas{r, ticks_[r]});
+    record(TickWas{r, ticks_[r]});
     ticks_[r] = first_tick_from(ticks_[r], period, now_);
     if (ticks_[r] == now_) {
       for (const Activation& a : periodic_)
         if (a.rule.index() == r) {
+          // The same match still holds: its facts are there, not others under reused ids.
           bool alive = true;
-          for (FactId f : a.facts) alive = alive && (!f.valid() || wm_.alive(f));
-          if (alive) fire(a, e);
+          for (FactId f : a.facts)
+            alive = alive && (!f.valid() || (wm_.alive(f) && std::find(a.tags.begin(), a.tags.end(), wm_.tag(f)) != a.tags.end()));
+          if (!alive) continue;
+          if (!periodic) {
+            fire(a, e);
+            continue;
+          }
+          PeriodicFiring& p = periodic->emplace_back();
+          p.activation = a;
+          for (FactId f : a.facts)
+            p.matched.push_back(f.valid() ? std::vector<Value>(wm_.fields(f).begin(), wm_.fields(f).end()) : std::vector<Value>{});
+          fire(a, e);
+          p.actions = e.actions;
+          p.delay = e.delay;
         }
       ticks_[r] += period;
     }
@@ -158,7 +225,7 @@ void Environment::delayed_out(Delayed::iterator it, bool keep) {
   delayed_.erase(it);
 }
 
-void Environment::track(Estimator& e) {
+void Environment::track(FactCounter& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
     if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
@@ -190,4 +257,4 @@ void Environment::undo(Mark m) {
   }
 }
 
-}  // namespace fas::search
+}  // namespace fas

@@ -1,7 +1,10 @@
-// A search node's environment (seed 000, Definition 2), kept as one mutable state with an undo
-// trail: firing a child or advancing time records what it changed, and backtracking undoes
-// exactly that. The matcher follows every fact in and out, so the agenda of each node comes
-// from the deltas (incremental), or is rematched from scratch (naive, the reference).
+// The environment core (seed 000, Definition 2): the state list, the system time, the delayed
+// list and the unconditional rules' ticks, with Definition 4's time update. One implementation
+// under chain runs (fas::Session), the search and the simulator. With its undo trail on (the
+// search), firing a child or advancing time records what it changed, and backtracking undoes
+// exactly that; off (chain runs, the simulator), nothing is recorded. The matcher follows every
+// fact in and out, so the agenda comes from the deltas (incremental), or is rematched from
+// scratch (naive, the reference).
 #pragma once
 
 #include <cstdint>
@@ -16,19 +19,43 @@
 
 #include "engine/firing.h"
 #include "fas/agenda.h"
+#include "fas/environment_state.h"
 #include "fas/rule_set.h"
 #include "fas/working_memory.h"
 #include "match/naive_matcher.h"
 #include "match/rete_matcher.h"
-#include "search/estimator.h"
 
-namespace fas::search {
+namespace fas {
 
 enum class MatchKind { Incremental, Naive };
+enum class Trail { On, Off };
+
+// Told of every fact entering (+1) and leaving (-1) the state and delayed lists (the search's
+// estimator, which follows the environment so).
+class FactCounter {
+ public:
+  virtual void count(std::span<const Value> fields, int delta) = 0;
+
+ protected:
+  ~FactCounter() = default;
+};
+
+// An unconditional rule's firing at a tick, as advance() did it: the match (ids and fields, taken
+// before the firing) and what the firing did.
+struct PeriodicFiring {
+  Activation activation;
+  std::vector<std::vector<Value>> matched;
+  std::vector<std::vector<Value>> actions;
+  Time delay;
+};
 
 class Environment {
  public:
-  Environment(const RuleSet& rs, MatchKind kind);
+  // The rule set's initial environment, or `start` when given.
+  Environment(const RuleSet& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr);
+  // The matcher and the agenda point into this object.
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
 
   [[nodiscard]] Time time() const { return now_; }
   [[nodiscard]] bool goal_holds() const;
@@ -54,6 +81,10 @@ class Environment {
   [[nodiscard]] PendingFacts pending_facts() const { return {delayed_}; }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
+  // The agenda (incremental matching only).
+  [[nodiscard]] const Agenda& agenda() const { return agenda_; }
+  // This environment as data: what a search elsewhere can start from.
+  [[nodiscard]] EnvironmentState snapshot() const;
   // A 64-bit hash of the environment: facts, delayed list and time (kept incrementally).
   [[nodiscard]] std::uint64_t hash() const;
   // A second 64-bit hash of the same, independent of hash(): equal hashes with different
@@ -64,13 +95,26 @@ class Environment {
   [[nodiscard]] Mark mark() const { return trail_.size(); }
   // Fires `a` (which must be enabled): deletes now, adds at time + delay. `out` gets what it did.
   void fire(const Activation& a, EvaluatedFiring& out);
+  // The same in two steps, for a caller that changes the delay in between (the simulator's
+  // sampled durations): evaluate (from the match, changing nothing), then apply.
+  void evaluate(const Activation& a, EvaluatedFiring& out) const;
+  void apply(const Activation& a, const EvaluatedFiring& e);
+  // Refraction (chain runs, the simulator; trail off): the fired activation does not fire again
+  // while its match holds.
+  void retire(Agenda::Handle h);
   // Definition 4's time update: to the earliest delayed facts (and unconditional firings due
-  // then). False, changing nothing, when nothing is pending.
-  bool advance();
+  // then, reported in `periodic` when given). False, changing nothing, when nothing is pending.
+  bool advance(std::vector<PeriodicFiring>* periodic = nullptr);
+  // The time of the next delayed fact or unconditional firing (infinity: none).
+  [[nodiscard]] Time next_event() const;
   void undo(Mark m);
-  // From now on, `e` counts every fact entering and leaving the state and delayed lists (it is
+  // A host's facts: in now (false: already there), out now (false: not there), in at `at`.
+  bool assert_fact(std::span<const Value> fields);
+  bool retract_fact(FactId id);
+  void schedule(Time at, std::span<const Value> fields);
+  // From now on, `c` counts every fact entering and leaving the state and delayed lists (it is
   // given those there now), so that its estimate follows the environment.
-  void track(Estimator& e);
+  void track(FactCounter& c);
 
  private:
   // A trail entry that must restore a fact's fields keeps them in saved_ (a stack, popped as
@@ -84,6 +128,9 @@ class Environment {
   using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
 
   void periodic_activations(std::vector<Activation>& out) const;
+  void record(Entry e) {
+    if (trail_on_) trail_.push_back(std::move(e));
+  }
   void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
   void delayed_in(Key key, std::span<const Value> fields);
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
@@ -93,6 +140,7 @@ class Environment {
 
   const RuleSet& rs_;
   MatchKind kind_;
+  bool trail_on_;
   WorkingMemory wm_;
   Agenda agenda_;
   std::unique_ptr<ReteMatcher> rete_;
@@ -106,7 +154,7 @@ class Environment {
   std::vector<Entry> trail_;
   std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused
-  Estimator* tracker_ = nullptr;
+  FactCounter* tracker_ = nullptr;
 };
 
-}  // namespace fas::search
+}  // namespace fas

@@ -1,0 +1,27 @@
+// An environment (seed 000, Definition 2) as plain data: the state list, the system time, the
+// delayed list and the unconditional rules' next ticks. What a search starts from when it is
+// not the rule set's initial environment (a decision in the middle of a simulated or real run).
+#pragma once
+
+#include <vector>
+
+#include "fas/time.h"
+#include "fas/value.h"
+
+namespace fas {
+
+struct EnvironmentState {
+  Time time;
+  // The state list, oldest first: the order gives the facts their recency (the agenda's order).
+  std::vector<std::vector<Value>> facts;
+  struct Pending {
+    Time at;
+    std::vector<Value> fields;
+  };
+  // The delayed list: facts and when they enter the state list (in this order when due together).
+  std::vector<Pending> delayed;
+  // Per rule, the next tick of an unconditional rule; empty: each at its first period.
+  std::vector<Time> ticks;
+};
+
+}  // namespace fas
