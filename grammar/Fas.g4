@@ -17,6 +17,7 @@ item
 heuristicDecl : HEURISTIC ID ('{' heuristicItem* '}')? ;
 heuristicItem
   : HELD tuple            # heldItem
+  | UNITS tuple           # unitsItem
   | ROBOTS INT            # robotsItem
   | FETCH number          # fetchItem
   | OP_TIME number        # opTimeItem
@@ -93,7 +94,7 @@ word : ID | keyword ;
 // plain symbols, so `(Robot add)` is a fact like any other.
 keyword
   : IMPORT | PRIORITIES | STATES | INIT | RULE | PRE | DELETE | ADD | ACTION | DELAY | PRIORITY
-  | UNCONDITIONAL | EVERY | KW_NULL | GOAL | NOT | PLAN | HEURISTIC | HELD | ROBOTS | FETCH | OP_TIME
+  | UNCONDITIONAL | EVERY | KW_NULL | GOAL | NOT | PLAN | HEURISTIC | HELD | UNITS | ROBOTS | FETCH | OP_TIME
   ;
 
 IMPORT        : 'import' ;
@@ -115,6 +116,7 @@ NOT           : 'not' ;
 PLAN          : 'plan' ;
 HEURISTIC     : 'heuristic' ;
 HELD          : 'held' ;
+UNITS         : 'units' ;
 ROBOTS        : 'robots' ;
 FETCH         : 'fetch' ;
 OP_TIME       : 'op_time' ;

@@ -124,6 +124,7 @@ struct HeuristicDecl {
   std::string name;
   Loc loc;
   std::optional<Tuple> held;
+  std::optional<Tuple> units;  // `units (Unit ?unit ?graph)`: the units in play and their graphs
   std::optional<std::int64_t> robots;
   std::optional<double> fetch, op_time;
   Loc robots_loc, fetch_loc, op_time_loc;

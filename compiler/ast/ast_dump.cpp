@@ -125,6 +125,7 @@ void dump_fas(std::string& out, const FasFile& f) {
   for (const HeuristicDecl& h : f.heuristics) {
     out += fmt::format("  heuristic {} {}\n", h.name, at(h.loc));
     if (h.held) out += fmt::format("    held {}\n", tuple_text(f, *h.held));
+    if (h.units) out += fmt::format("    units {}\n", tuple_text(f, *h.units));
     if (h.robots) out += fmt::format("    robots {}\n", *h.robots);
     if (h.fetch) out += fmt::format("    fetch {}\n", format_decimal(*h.fetch));
     if (h.op_time) out += fmt::format("    op_time {}\n", format_decimal(*h.op_time));

@@ -39,6 +39,7 @@ void rule(std::string& out, const Program& p, const Rule& r) {
   for (const Template& t : i.actions) out += "  action " + templ(p, t) + "\n";
   out += "  delay " + (i.delay.kind == Delay::Kind::Expr ? expr_text(p.exprs, p.symbols, i.delay.expr)
                                                           : i.delay.fixed.to_string());
+  if (i.delay.kind == Delay::Kind::Expr && i.delay.stochastic()) out += " * " + i.delay.fixed.to_string();
   if (i.delay.plan) out += fmt::format(" plan {}", *i.delay.plan);
   out += "\n";
   if (i.unconditional) out += "  unconditional every " + i.period.to_string() + "\n";

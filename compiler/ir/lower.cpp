@@ -179,9 +179,21 @@ Program lower(const sema::Program& in) {
     for (std::uint16_t i = 0; i < h.held.terms.size(); ++i) {
       const sema::Term& t = h.held.terms[i];
       if (t.kind == sema::Term::Kind::Const) r.held.consts.push_back(ConstTest{i, t.value});
-      else if (t.kind == sema::Term::Kind::Var && i != h.field) r.held.sames.push_back(SameTest{h.field, i});
+      else if (t.kind != sema::Term::Kind::Var) continue;
+      // A variable repeated in the pattern: its fields must be equal to its first.
+      for (std::optional<std::uint16_t> named : {std::optional<std::uint16_t>(h.field), h.unit_field})
+        if (named && i != *named && t.var == h.held.terms[*named].var) r.held.sames.push_back(SameTest{*named, i});
     }
     r.field = h.field;
+    r.unit_field = h.unit_field;
+    if (h.units) {
+      AlphaNode& u = r.units.emplace();
+      u.arity = static_cast<std::uint16_t>(h.units->terms.size());
+      for (std::uint16_t i = 0; i < h.units->terms.size(); ++i)
+        if (h.units->terms[i].kind == sema::Term::Kind::Const) u.consts.push_back(ConstTest{i, h.units->terms[i].value});
+      r.units_unit = h.units_unit;
+      r.units_graph = h.units_graph;
+    }
     r.robots = h.robots;
     r.fetch = h.fetch;
     r.op_time = h.op_time;

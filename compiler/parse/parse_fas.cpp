@@ -289,6 +289,7 @@ class FasBuilder {
     h.loc = loc(c->ID());
     for (auto* item : c->heuristicItem()) {
       if (auto* held = dynamic_cast<G::HeldItemContext*>(item)) h.held = tuple(held->tuple());
+      else if (auto* u = dynamic_cast<G::UnitsItemContext*>(item)) h.units = tuple(u->tuple());
       else if (auto* r = dynamic_cast<G::RobotsItemContext*>(item)) {
         h.robots = parse_int(r->INT()->getText(), loc(r->INT()));
         h.robots_loc = loc(r->INT());

@@ -181,16 +181,42 @@ void Checker::check_heuristic(const ast::Program& program) {
         scope.body = &body;
         auto p = check_pattern(*h.held, scope, false);
         if (!p) return;
-        int vars = 0;
-        for (std::size_t i = 0; i < p->terms.size(); ++i)
-          if (p->terms[i].kind == Term::Kind::Var && (vars == 0 || p->terms[i].var != p->terms[c.field].var)) {
-            ++vars;
-            c.field = static_cast<std::uint16_t>(i);
-          }
-        if (vars != 1) {
+        // One variable names the assembly; with two, the first names its unit (a copy of a
+        // product, so that a stream may hold several of one graph).
+        std::vector<std::uint16_t> firsts;  // each distinct variable's first field
+        for (std::size_t i = 0; i < p->terms.size(); ++i) {
+          if (p->terms[i].kind != Term::Kind::Var) continue;
+          bool seen = false;
+          for (std::uint16_t at : firsts) seen = seen || p->terms[at].var == p->terms[i].var;
+          if (!seen) firsts.push_back(static_cast<std::uint16_t>(i));
+        }
+        if (firsts.empty() || firsts.size() > 2) {
           diags_.report(DiagKind::InvalidHeuristic, h.held->loc,
-                        "the held pattern names the assembly with one variable (use ?_ for the other fields)");
+                        "the held pattern names the assembly with one variable, and may name its unit with "
+                        "one before it (use ?_ for the other fields)");
           return;
+        }
+        c.field = firsts.back();
+        if (firsts.size() == 2) c.unit_field = firsts.front();
+        if (h.units) {
+          if (!c.unit_field) {
+            diags_.report(DiagKind::InvalidHeuristic, h.units->loc,
+                          "`units` needs a held pattern that names the unit: held (Has ?_ ?unit ?assembly)");
+            return;
+          }
+          auto u = check_pattern(*h.units, scope, false);
+          if (!u) return;
+          std::vector<std::uint16_t> vars;
+          for (std::size_t i = 0; i < u->terms.size(); ++i)
+            if (u->terms[i].kind == Term::Kind::Var) vars.push_back(static_cast<std::uint16_t>(i));
+          if (vars.size() != 2 || u->terms[vars[0]].var == u->terms[vars[1]].var) {
+            diags_.report(DiagKind::InvalidHeuristic, h.units->loc,
+                          "the units pattern names a unit, then its graph, with two variables (use ?_ for the other fields)");
+            return;
+          }
+          c.units_unit = vars[0];
+          c.units_graph = vars[1];
+          c.units = std::move(*u);
         }
         c.held = std::move(*p);
         if (h.robots) {

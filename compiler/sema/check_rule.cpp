@@ -315,11 +315,31 @@ void Checker::check_delay(const ast::DelaySpec& spec, Scope& scope, Rule& rule) 
     scope.body->patterns.push_back(std::move(p));
     rule.delay.kind = Delay::Kind::Expr;
     rule.delay.expr = add_expr(Expr{ExprOp::Var, Type::Num, Value::integer(0), d, {}, {}});
+    rule.delay.fixed = Distribution::constant(1);
     return;
   }
 
   const ast::Expr& e = file_->expr(spec.value);
-  if (e.kind == ast::ExprKind::Call) {
+  // `?time * triangular(0.8, 1, 1.4)`: a computed duration scaled by a distribution (the search
+  // plans on the scale's mean, or its plan value; the simulator samples it).
+  auto is_dist = [&](ast::ExprId id) {
+    const ast::Expr& c = file_->expr(id);
+    return c.kind == ast::ExprKind::Call && find_distribution(c.name()).has_value();
+  };
+  if (e.kind == ast::ExprKind::Binary && e.op == ast::BinOp::Mul && is_dist(e.lhs) != is_dist(e.rhs)) {
+    ast::ExprId call = is_dist(e.lhs) ? e.lhs : e.rhs, other = is_dist(e.lhs) ? e.rhs : e.lhs;
+    auto dist = check_distribution(file_->expr(call));
+    auto x = check_expr(other, &scope, Use::Delay);
+    if (!dist || !x) return;
+    if (!numeric(out_.expr(*x).type)) {
+      diags_.report(DiagKind::TypeMismatch, file_->expr(other).loc,
+                    fmt::format("a delay is a number of time units, not a value of type {}", type_name(out_.expr(*x).type)));
+      return;
+    }
+    rule.delay.kind = Delay::Kind::Expr;
+    rule.delay.expr = *x;
+    rule.delay.fixed = *dist;
+  } else if (e.kind == ast::ExprKind::Call) {
     auto dist = check_distribution(e);
     if (!dist) return;
     rule.delay.fixed = *dist;
@@ -343,6 +363,7 @@ void Checker::check_delay(const ast::DelaySpec& spec, Scope& scope, Rule& rule) 
     } else {
       rule.delay.kind = Delay::Kind::Expr;
       rule.delay.expr = *x;
+      rule.delay.fixed = Distribution::constant(1);
     }
   }
   if (spec.plan) {

@@ -83,8 +83,10 @@ struct Tuple {
 
 struct Delay {
   enum class Kind : std::uint8_t { Fixed, Expr } kind = Kind::Fixed;
-  Distribution fixed = Distribution::constant(0);  // Fixed: a constant or a distribution
-  std::optional<double> plan;  // the point value the search plans on (else the mean)
+  // Fixed: the duration, a constant or a distribution. Expr: the scale the computed duration
+  // is multiplied by (constant 1 when the rule gives none).
+  Distribution fixed = Distribution::constant(0);
+  std::optional<double> plan;  // the point value the search plans on for `fixed` (else the mean)
   ExprId expr;                 // Expr: computed from the bindings (a lookup's duration among them)
 };
 
@@ -132,6 +134,9 @@ struct HeuristicChoice {
   bool assembly = false;  // else zero
   Pattern held;           // `held (...)`: an assembly at a robot
   std::uint16_t field = 0;
+  std::optional<std::uint16_t> unit_field;  // a second variable: the unit (copy of a product)
+  std::optional<Pattern> units;             // `units (...)`: a unit and its graph's name
+  std::uint16_t units_unit = 0, units_graph = 0;
   std::int64_t robots = 1;
   double fetch = 0;
   std::optional<double> op_time;

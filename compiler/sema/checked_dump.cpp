@@ -119,7 +119,9 @@ class Dumper {
     }
     for (const Tuple& t : r.adds) out_ += fmt::format("  add {}\n", tuple(r.body, t));
     for (const Tuple& t : r.actions) out_ += fmt::format("  action {}\n", tuple(r.body, t));
-    if (r.delay.kind == Delay::Kind::Expr) out_ += fmt::format("  delay {}\n", expr(r.body, r.delay.expr));
+    if (r.delay.kind == Delay::Kind::Expr && r.delay.fixed.kind != DistributionKind::Constant)
+      out_ += fmt::format("  delay {} * {}\n", expr(r.body, r.delay.expr), r.delay.fixed.to_string());
+    else if (r.delay.kind == Delay::Kind::Expr) out_ += fmt::format("  delay {}\n", expr(r.body, r.delay.expr));
     else out_ += fmt::format("  delay {}\n", r.delay.fixed.to_string());
     if (r.delay.plan) out_ += fmt::format("  plan {}\n", *r.delay.plan);
     if (r.unconditional)

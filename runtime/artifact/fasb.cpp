@@ -12,6 +12,7 @@ using artifact::Reader;
 using artifact::Writer;
 
 constexpr std::string_view kMagic{"FASB\r\n\x1a\n", 8};
+constexpr std::uint16_t kNoUnitField = 0xFFFF;  // the heuristic names no unit
 
 constexpr std::uint32_t tag(const char (&s)[5]) {
   return static_cast<std::uint32_t>(s[0]) | static_cast<std::uint32_t>(s[1]) << 8 |
@@ -269,6 +270,13 @@ std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
   hw.u8(static_cast<std::uint8_t>(rs.heuristic.kind));
   alpha_tests(hw, rs.heuristic.held);
   hw.u16(rs.heuristic.field);
+  hw.u16(rs.heuristic.unit_field.value_or(kNoUnitField));
+  hw.u8(rs.heuristic.units ? 1 : 0);
+  if (rs.heuristic.units) {
+    alpha_tests(hw, *rs.heuristic.units);
+    hw.u16(rs.heuristic.units_unit);
+    hw.u16(rs.heuristic.units_graph);
+  }
   hw.i64(rs.heuristic.robots);
   hw.f64(rs.heuristic.fetch);
   opt(hw, rs.heuristic.op_time);
@@ -440,6 +448,14 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
       h.kind = static_cast<Heuristic::Kind>(kind);
       alpha_tests(r, syms, h.held);
       h.field = r.u16();
+      if (std::uint16_t u = r.u16(); u != kNoUnitField) h.unit_field = u;
+      if (std::uint8_t has_units = r.u8(); has_units > 1) {
+        r.fail("a flag is neither 0 nor 1");
+      } else if (has_units) {
+        alpha_tests(r, syms, h.units.emplace());
+        h.units_unit = r.u16();
+        h.units_graph = r.u16();
+      }
       h.robots = r.i64();
       h.fetch = r.f64();
       h.op_time = opt(r);

@@ -36,12 +36,22 @@ class Validator {
     const Heuristic& h = rs_.heuristic;
     if (h.kind == Heuristic::Kind::Assembly) {
       if (h.held.arity == 0 || h.field >= h.held.arity || h.robots < 1 || !(h.fetch >= 0) ||
+          (h.unit_field && (*h.unit_field >= h.held.arity || *h.unit_field == h.field)) ||
           (h.op_time && !(*h.op_time >= 0)))
         fail("the heuristic's settings are out of range");
       for (const ConstTest& t : h.held.consts)
         if (t.field >= h.held.arity) fail("the heuristic's pattern reads a field past the fact's end");
       for (const SameTest& t : h.held.sames)
         if (t.a >= h.held.arity || t.b >= h.held.arity) fail("the heuristic's pattern reads a field past the fact's end");
+      if (h.units) {
+        const AlphaNode& u = *h.units;
+        if (!h.unit_field || u.arity == 0 || h.units_unit >= u.arity || h.units_graph >= u.arity || h.units_unit == h.units_graph)
+          fail("the heuristic's units pattern is out of range");
+        for (const ConstTest& t : u.consts)
+          if (t.field >= u.arity) fail("the heuristic's pattern reads a field past the fact's end");
+        for (const SameTest& t : u.sames)
+          if (t.a >= u.arity || t.b >= u.arity) fail("the heuristic's pattern reads a field past the fact's end");
+      }
     }
   }
 

@@ -64,7 +64,8 @@ void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activatio
   tuples(rule.actions, out.actions, "an action:");
   if (rule.delay.kind == Delay::Kind::Expr) {
     Value d = value(rule.delay.expr, "the delay");
-    std::optional<Time> t = d.is_number() ? Time::from_units(d.as_number()) : std::nullopt;
+    double scale = rule.delay.plan_value();
+    std::optional<Time> t = d.is_number() ? Time::from_units(d.as_number() * scale) : std::nullopt;
     if (!t || *t < Time())
       throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number of time units up to {}", rule.name,
                                  d.to_string(rs.symbols), Time::ticks(Time::kMaxTicks).text()));

@@ -6,9 +6,10 @@
 
 namespace fas::search {
 
-Estimator::Estimator(const RuleSet& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()) {
+Estimator::Estimator(const RuleSet& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()), graph_by_name_(rs.symbols.size(), -1) {
   for (std::size_t gi = 0; gi < rs.graphs.size(); ++gi) {
     const andor::Graph& g = rs.graphs[gi];
+    if (SymbolId sym = rs.symbols.find(g.name); sym.valid()) graph_by_name_[sym.index()] = static_cast<std::int32_t>(gi);
     GraphInfo info;
     info.order.resize(g.nodes.size());
     for (std::size_t i = 0; i < g.nodes.size(); ++i) info.order[i] = i;
@@ -22,10 +23,18 @@ Estimator::Estimator(const RuleSet& rs) : rs_(rs), nodes_by_name_(rs.symbols.siz
     for (const andor::Op& op : g.ops)
       info.op_time.push_back(Time::from_units(rs.heuristic.op_time ? *rs.heuristic.op_time : op.time.mean()).value_or(Time()));
     graphs_.push_back(std::move(info));
-    counts_.emplace_back(g.nodes.size(), 0);
   }
+  reset(counts_);
   scratch_ = counts_;
   fetch_ = Time::from_units(rs.heuristic.fetch).value_or(Time());
+}
+
+void Estimator::reset(Counts& counts) const {
+  counts.clear();
+  if (rs_.heuristic.unit_field) return;  // units come as their facts do
+  for (std::size_t gi = 0; gi < rs_.graphs.size(); ++gi)
+    counts.push_back(Product{Value::integer(0), static_cast<std::uint32_t>(gi), true, 0, 0,
+                             std::vector<int>(rs_.graphs[gi].nodes.size(), 0)});
 }
 
 void Estimator::count(std::span<const Value> fields, int delta) {
@@ -42,18 +51,42 @@ Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
   return h;
 }
 
-void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) const {
-  const AlphaNode& a = rs_.heuristic.held;
-  if (fields.size() != a.arity) return;
+Estimator::Product& Estimator::product(Counts& counts, const Value& unit, std::uint32_t graph) const {
+  for (Product& q : counts)
+    if (q.graph == graph && q.unit == unit) return q;
+  return counts.emplace_back(Product{unit, graph, false, 0, 0, std::vector<int>(rs_.graphs[graph].nodes.size(), 0)});
+}
+
+namespace {
+bool passes(const AlphaNode& a, std::span<const Value> fields) {
+  if (fields.size() != a.arity) return false;
   for (const ConstTest& t : a.consts)
-    if (!(fields[t.field] == t.value)) return;
+    if (!(fields[t.field] == t.value)) return false;
   for (const SameTest& t : a.sames)
-    if (!(fields[t.a] == fields[t.b])) return;
-  const Value& v = fields[rs_.heuristic.field];
+    if (!(fields[t.a] == fields[t.b])) return false;
+  return true;
+}
+}  // namespace
+
+void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) const {
+  const Heuristic& h = rs_.heuristic;
+  if (h.units && passes(*h.units, fields)) {
+    const Value& g = fields[h.units_graph];
+    if (g.kind() == ValueKind::Symbol && g.as_symbol().index() < graph_by_name_.size())
+      if (std::int32_t gi = graph_by_name_[g.as_symbol().index()]; gi >= 0)
+        product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi)).registered += delta;
+  }
+  if (!passes(h.held, fields)) return;
+  const Value& v = fields[h.field];
   if (v.kind() != ValueKind::Symbol) return;
   std::size_t sym = v.as_symbol().index();
   if (sym >= nodes_by_name_.size()) return;
-  for (auto [g, n] : nodes_by_name_[sym]) counts[g][n] += delta;
+  const std::optional<std::uint16_t>& unit = rs_.heuristic.unit_field;
+  for (auto [g, n] : nodes_by_name_[sym]) {
+    Product* p = unit ? &product(counts, fields[*unit], g) : &counts[g];
+    p->counts[n] += delta;
+    p->total += delta;
+  }
 }
 
 Time Estimator::combine(const Counts& present) const {
@@ -61,13 +94,15 @@ Time Estimator::combine(const Counts& present) const {
   Time path, work;
   std::vector<Time>& w = work_;
   std::vector<Time>& p = path_;
-  for (std::size_t gi = 0; gi < rs_.graphs.size(); ++gi) {
+  for (const Product& product : present) {
+    if (!product.always && product.total <= 0 && product.registered <= 0) continue;
+    std::size_t gi = product.graph;
     const andor::Graph& g = rs_.graphs[gi];
     w.assign(g.nodes.size(), Time());
     p.assign(g.nodes.size(), Time());
     for (std::size_t i : graphs_[gi].order) {
       const andor::Node& n = g.nodes[i];
-      if (present[gi][i] > 0) continue;  // at a robot (or on its way): nothing more
+      if (product.counts[i] > 0) continue;  // at a robot (or on its way): nothing more
       if (n.is_part) {
         w[i] = p[i] = fetch_;
         continue;

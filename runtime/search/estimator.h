@@ -5,7 +5,11 @@
 // robot costs one fetch; any other node the cheapest op making it, its time plus
 //   work: the sum of its children's costs (all the work left, done one at a time), or
 //   path: the largest of its children's costs (the critical path, any number working at once).
-// h = max(the largest path, the total work / robots). Each is a lower bound on the time left:
+// h = max(the largest path, the total work / robots). When the held pattern also names a unit (a
+// copy of a product: `held (Has ?_ ?unit ?assembly)`), each unit that has an assembly at a robot
+// counts as one product of its graph, as does each unit a `units` fact puts in play (its graph
+// named there), and a unit with neither counts nothing (a stream of products of the same
+// graphs); without units, every imported graph's product counts once. Each is a lower bound on the time left:
 // every op of the remaining tree and every fetch must be done, by at most `robots` at a time,
 // and no op can start before its children exist. (The tree the bound takes may fetch parts that
 // are inside assemblies already made; that only lowers the bound.) Times are exact (fas/time.h),
@@ -44,7 +48,7 @@ class Estimator final : public FactCounter {
   template <class Pending>
   Time estimate(const WorkingMemory& wm, const Pending& pending) const {
     if (zero()) return Time();
-    for (auto& p : scratch_) std::fill(p.begin(), p.end(), 0);
+    reset(scratch_);
     for (std::size_t id = 0; id < wm.id_bound(); ++id)
       if (wm.alive(FactId::from_index(id))) add(scratch_, wm.fields(FactId::from_index(id)), 1);
     for (const auto& fields : pending) add(scratch_, fields, 1);
@@ -52,7 +56,19 @@ class Estimator final : public FactCounter {
   }
 
  private:
-  using Counts = std::vector<std::vector<int>>;  // per graph, per node: facts saying it is held
+  // Per product (a graph's, or a unit's of a graph), per node of its graph: the facts saying it
+  // is held. A unit's entry counts while it holds anything; a graph's (no units) always.
+  struct Product {
+    Value unit = Value::integer(0);
+    std::uint32_t graph = 0;
+    bool always = false;
+    int total = 0;       // held facts
+    int registered = 0;  // `units` facts
+    std::vector<int> counts;
+  };
+  using Counts = std::vector<Product>;
+  void reset(Counts& counts) const;
+  Product& product(Counts& counts, const Value& unit, std::uint32_t graph) const;
   struct GraphInfo {
     std::vector<std::size_t> order;  // bottom-up
     std::vector<Time> op_time;       // per op: the time the estimate gives it
@@ -64,6 +80,7 @@ class Estimator final : public FactCounter {
   std::vector<GraphInfo> graphs_;
   // Per symbol: the graph nodes it names (graph, node); a name may be in several graphs.
   std::vector<boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 2>> nodes_by_name_;
+  std::vector<std::int32_t> graph_by_name_;  // per symbol: the graph it names, or -1
   Time fetch_;
   Counts counts_;
   mutable Counts scratch_;

@@ -136,7 +136,7 @@ def a_plan_of_100000_steps(d):
 
 def flashlight_without_handle(d):
     return write(d, "no-handle.fas", f'import "{CELL}/cell.fas";\nimport "{CELL}/products/flashlight.aog";\n'
-                 "init { (Arrival 1 Stick) (Arrival 2 Receptacle) (Arrival 3 Cap) }\ngoal (Has Out Flashlight)\n")
+                 "init { (Unit f1 Flashlight) (Open f1) (Arrival 1 f1 Stick) (Arrival 2 f1 Receptacle) (Arrival 3 f1 Cap) }\n")
 
 
 @case

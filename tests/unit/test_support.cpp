@@ -52,7 +52,9 @@ RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& 
   for (const std::string& f : files) paths.push_back((fs::path(FASC_SOURCE_DIR) / f).string());
   SourceManager sources;
   Diagnostics diags;
-  FrontEnd fe = run_front_end(paths, options, sources, diags);
+  LoadOptions with_stdlib = options;  // the source tree's stdlib, as fasc finds it
+  with_stdlib.stdlib_dirs.push_back((fs::path(FASC_SOURCE_DIR) / "stdlib").string());
+  FrontEnd fe = run_front_end(paths, with_stdlib, sources, diags);
   INFO(render_all(diags, sources));
   REQUIRE(fe.checked);
   return compile_rule_set(*fe.checked);

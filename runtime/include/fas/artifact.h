@@ -13,7 +13,7 @@
 
 namespace fas {
 
-inline constexpr std::uint32_t kFasbVersion = 1;
+inline constexpr std::uint32_t kFasbVersion = 2;
 
 struct ArtifactInfo {
   std::uint32_t format_version = kFasbVersion;

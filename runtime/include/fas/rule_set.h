@@ -116,11 +116,16 @@ struct Template {  // a fact to add or an action to emit
 
 struct Delay {
   enum class Kind : std::uint8_t { Fixed, Expr } kind = Kind::Fixed;
+  // Fixed: the duration. Expr: the scale the computed duration is multiplied by (constant 1
+  // unless the rule says `delay EXPR * DIST`).
   Distribution fixed = Distribution::constant(0);
   std::optional<double> plan;
   ExprId expr;
-  // The duration the search plans on (for Fixed): the plan value, else the mean.
+  // The point value of `fixed` the search plans on: the plan value, else the mean. For Fixed it
+  // is the duration, for Expr the scale.
   [[nodiscard]] double plan_value() const { return plan ? *plan : fixed.mean(); }
+  // True when the simulator's duration can differ from the planned one.
+  [[nodiscard]] bool stochastic() const { return fixed.kind != DistributionKind::Constant; }
 };
 
 struct VarInfo {  // for traces: a variable's name and where its value is
@@ -164,6 +169,10 @@ struct Heuristic {
   enum class Kind : std::uint8_t { Zero, Assembly } kind = Kind::Zero;
   AlphaNode held;              // the facts that say an assembly is at a robot...
   std::uint16_t field = 0;     // ...and which field names it
+  std::optional<std::uint16_t> unit_field;  // ...and which names its unit (a product's copy)
+  // The facts that put a unit in play before any of it is held, with the graph it is a copy of.
+  std::optional<AlphaNode> units;
+  std::uint16_t units_unit = 0, units_graph = 0;
   std::int64_t robots = 1;     // how many operations can run at once
   double fetch = 0;            // the least time to bring a part to a robot
   std::optional<double> op_time;  // every op's time; else the graph's (the mean)

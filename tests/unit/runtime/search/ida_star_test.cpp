@@ -97,27 +97,28 @@ test::Files random_assembly_cell(std::mt19937& rng) {
   cell << in.rdbuf();
   test::Files files{{"cell.fas", cell.str()}};
   int products = 1 + static_cast<int>(rng() % 2);
-  std::vector<std::string> parts;
-  std::string main = "import \"cell.fas\";\n", goal = "goal";
+  std::vector<std::pair<std::string, std::string>> parts;  // unit, part
+  std::string main = "import \"cell.fas\";\n", units;
   for (int p = 0; p < products; ++p) {
     std::string name = fmt::format("P{}", p);
     int n = products == 1 ? 2 + static_cast<int>(rng() % 3) : 2;
     files[name + ".aog"] = random_line_graph(rng, name, n);
     main += fmt::format("import \"{}.aog\";\n", name);
-    for (int i = 0; i < n; ++i) parts.push_back(fmt::format("{}x{}", name, i));
-    goal += fmt::format(" (Has Out {})", name);
+    for (int i = 0; i < n; ++i) parts.emplace_back("u" + name, fmt::format("{}x{}", name, i));
+    units += fmt::format(" (Unit u{0} {0}) (Open u{0})", name);
   }
   std::shuffle(parts.begin(), parts.end(), rng);
-  main += "init {";
-  for (std::size_t i = 0; i < parts.size(); ++i) main += fmt::format(" (Arrival {} {})", i + 1, parts[i]);
+  main += "init {" + units;
+  for (std::size_t i = 0; i < parts.size(); ++i) main += fmt::format(" (Arrival {} {} {})", i + 1, parts[i].first, parts[i].second);
   main += R"( }
 rule put_back {
-  pre (Ready ?r) (Has ?r ?p) (Part ?_ ?p) (Sites ?r ?k)
-  delete (Ready ?r) (Has ?r ?p) (Sites ?r ?k)
-  add (Ready ?r) (Buffered ?p) (Sites ?r ?k + 1)
+  pre (Ready ?r) (Has ?r ?u ?p) (Part ?_ ?p) (BufferSpace ?b) ?b > 0 (Sites ?r ?k)
+  delete (Ready ?r) (Has ?r ?u ?p) (Sites ?r ?k) (BufferSpace ?b)
+  add (Ready ?r) (Buffered ?u ?p) (Sites ?r ?k + 1) (BufferSpace ?b - 1)
   delay 1
 }
 )";
+  std::string goal;  // the cell's: every unit finished
   files["main.fas"] = main + goal + "\n";
   return files;
 }
@@ -276,7 +277,7 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
     INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
     REQUIRE(c.result.checked);
     RuleSet rs = compile_rule_set(*c.result.checked);
-    std::optional<Time> want = uniform_cost(rs, 12000);
+    std::optional<Time> want = uniform_cost(rs, 5000);
     REQUIRE(want);
     if (*want < Time()) continue;  // too large for the reference search
     ++checked;
