@@ -20,6 +20,10 @@ add_library(fas_runtime STATIC
   match/rete_matcher.cpp
   match/working_memory.cpp
   network/network_dump.cpp
+  sim/sample.cpp
+  sim/scenario.cpp
+  sim/simulator.cpp
+  sim/svg.cpp
   search/budget.cpp
   search/commute.cpp
   search/dive.cpp

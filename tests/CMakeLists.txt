@@ -146,6 +146,14 @@ foreach(c ${reliability_cases})
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py)
 
+# The simulator (tests/sim/run.py): determinism, feasibility, scenario errors, the pictures.
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py --list
+                OUTPUT_VARIABLE sim_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
+foreach(c ${sim_cases})
+  add_test(NAME sim/${c} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py --fasc $<TARGET_FILE:fasc> --case ${c})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py)
+
 # The fuzz targets in this build (tests/fuzz/replay_main.cpp): each runs its seeds (the shipped
 # examples and golden cases) and every regression input found by fuzzing, under this build's
 # sanitizers. tests/fuzz/run runs them with libFuzzer (clang).

@@ -83,6 +83,8 @@ class Environment {
   void activations(std::vector<Activation>& out) const;
   // The agenda (incremental matching only).
   [[nodiscard]] const Agenda& agenda() const { return agenda_; }
+  // Per rule, the next tick of an unconditional rule.
+  [[nodiscard]] const std::vector<Time>& ticks() const { return ticks_; }
   // This environment as data: what a search elsewhere can start from.
   [[nodiscard]] EnvironmentState snapshot() const;
   // A 64-bit hash of the environment: facts, delayed list and time (kept incrementally).

@@ -64,7 +64,8 @@ int main(int argc, char** argv) {
       ->check(integer_in(0, INT32_MAX))
       ->type_name("N");
 
-  std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global), add_graph(app, global)};
+  std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global), add_graph(app, global),
+                                add_simulate(app, global)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
