@@ -136,23 +136,21 @@ add_test(NAME bench/quick
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/run --quick --fasc $<TARGET_FILE:fasc>
                  --out ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
 
-# Reliability (tests/reliability/run.py): bad inputs, budgets, signals, outputs, each case a test.
-execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py --list
-                OUTPUT_VARIABLE reliability_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
-foreach(c ${reliability_cases})
-  add_test(NAME reliability/${c}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py --fasc $<TARGET_FILE:fasc>
-                   --sanitized ${FASC_SANITIZE} --case ${c})
-endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py)
+# Scripts of cases run on the real binary (tests/script_cases.py): one ctest test a case, named
+# PREFIX/case; the case list is read at configure time and again when the script changes.
+function(fasc_script_cases prefix script)
+  execute_process(COMMAND ${Python3_EXECUTABLE} ${script} --list OUTPUT_VARIABLE cases OUTPUT_STRIP_TRAILING_WHITESPACE)
+  foreach(c ${cases})
+    add_test(NAME ${prefix}/${c}
+             COMMAND ${Python3_EXECUTABLE} ${script} --fasc $<TARGET_FILE:fasc> --sanitized ${FASC_SANITIZE} --case ${c})
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${script} ${CMAKE_CURRENT_SOURCE_DIR}/script_cases.py)
+endfunction()
 
-# The simulator (tests/sim/run.py): determinism, feasibility, scenario errors, the pictures.
-execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py --list
-                OUTPUT_VARIABLE sim_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
-foreach(c ${sim_cases})
-  add_test(NAME sim/${c} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py --fasc $<TARGET_FILE:fasc> --case ${c})
-endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py)
+# Reliability: bad inputs, budgets, signals, outputs.
+fasc_script_cases(reliability ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py)
+# The simulator: determinism, feasibility, scenario errors, the pictures.
+fasc_script_cases(sim ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py)
 
 # The fuzz targets in this build (tests/fuzz/replay_main.cpp): each runs its seeds (the shipped
 # examples and golden cases) and every regression input found by fuzzing, under this build's

@@ -14,11 +14,7 @@ namespace fas {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Nothing when the file cannot be read; `too_large` when it is larger than `limit` (then it is
-// not read at all).
-std::optional<std::string> read_file(const fs::path& path, std::size_t limit, std::uintmax_t& too_large) {
+std::optional<std::string> read_file(const std::filesystem::path& path, std::size_t limit, std::uintmax_t& too_large) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   std::uintmax_t size = fs::file_size(path, ec);
@@ -33,6 +29,8 @@ std::optional<std::string> read_file(const fs::path& path, std::size_t limit, st
   if (in.bad()) return std::nullopt;
   return ss.str();
 }
+
+namespace {
 
 bool is_bare_name(const std::string& s) {
   if (s.empty()) return false;

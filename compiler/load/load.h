@@ -3,6 +3,8 @@
 // cycles are diagnostics.
 #pragma once
 
+#include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +25,10 @@ struct LoadOptions {
   // `--max-input SIZE`: the largest source file read, in bytes (parse/source_check.h).
   std::size_t max_source_bytes = std::size_t{256} << 20;
 };
+
+// A regular file's bytes: nothing when it cannot be read; `too_large` set when it is larger than
+// `limit` (then it is not read at all). Sources and the simulator's scenarios are read so.
+std::optional<std::string> read_file(const std::filesystem::path& path, std::size_t limit, std::uintmax_t& too_large);
 
 ast::Program load(std::span<const std::string> inputs, const LoadOptions& options,
                   SourceManager& sources, Diagnostics& diags);

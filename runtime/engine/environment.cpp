@@ -45,17 +45,16 @@ EnvironmentState Environment::snapshot() const {
 
 Time Environment::next_event() const {
   Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
-  std::vector<Activation> periodic;
-  periodic_activations(periodic);
-  for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
+  // An unconditional rule's tick counts only while it has a match to fire (as in advance()).
+  if (rete_) {
+    agenda_.for_each_periodic([&](Agenda::Handle h) { next = std::min(next, ticks_[agenda_.get(h).rule.index()]); });
+    return next;
+  }
+  for (const Activation& a : naive_->activations(wm_, true)) next = std::min(next, ticks_[a.rule.index()]);
   return next;
 }
 
-bool Environment::assert_fact(std::span<const Value> fields) {
-  std::size_t before = wm_.size();
-  insert(fields, 0, true);
-  return wm_.size() != before;
-}
+WorkingMemory::Insert Environment::assert_fact(std::span<const Value> fields) { return insert(fields, 0, true); }
 
 bool Environment::retract_fact(FactId id) {
   if (!wm_.alive(id)) return false;
@@ -91,14 +90,15 @@ std::uint64_t Environment::check() const {
                    avalanche(time_bits(now_) + 0x13198A2E03707344ull));
 }
 
-void Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
+WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
   auto r = wm_.insert(fields, tag);
-  if (!r.inserted) return;
+  if (!r.inserted) return r;
   facts_hash_ += fields_hash(fields);
   facts_check_ += hash_fields_alt(fields);
   if (tracker_) tracker_->count(fields, 1);
   if (rete_) rete_->on_insert(r.id);
   if (record) this->record(Inserted{r.id});
+  return r;
 }
 
 void Environment::erase(FactId f, bool record) {

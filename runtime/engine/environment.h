@@ -110,8 +110,8 @@ class Environment {
   // The time of the next delayed fact or unconditional firing (infinity: none).
   [[nodiscard]] Time next_event() const;
   void undo(Mark m);
-  // A host's facts: in now (false: already there), out now (false: not there), in at `at`.
-  bool assert_fact(std::span<const Value> fields);
+  // A host's facts: in now (inserted false: already there), out now (false: not there), in at `at`.
+  WorkingMemory::Insert assert_fact(std::span<const Value> fields);
   bool retract_fact(FactId id);
   void schedule(Time at, std::span<const Value> fields);
   // From now on, `c` counts every fact entering and leaving the state and delayed lists (it is
@@ -133,7 +133,7 @@ class Environment {
   void record(Entry e) {
     if (trail_on_) trail_.push_back(std::move(e));
   }
-  void insert(std::span<const Value> fields, std::uint64_t tag, bool record);
+  WorkingMemory::Insert insert(std::span<const Value> fields, std::uint64_t tag, bool record);
   void delayed_in(Key key, std::span<const Value> fields);
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);

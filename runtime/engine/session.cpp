@@ -51,10 +51,7 @@ std::size_t Session::pending() const {
   return n;
 }
 
-WorkingMemory::Insert Session::assert_fact(std::span<const Value> fields) {
-  bool inserted = impl_->env.assert_fact(fields);
-  return {impl_->env.facts().find(fields), inserted};
-}
+WorkingMemory::Insert Session::assert_fact(std::span<const Value> fields) { return impl_->env.assert_fact(fields); }
 bool Session::retract_fact(FactId id) { return impl_->env.retract_fact(id); }
 
 std::optional<Firing> Session::step() {

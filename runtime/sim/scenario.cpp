@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "fas/simulate.h"
+#include "fas/utf8.h"
 #include "sim/sample.h"
 
 namespace fas {
@@ -124,6 +125,14 @@ Scenario parse_scenario(const std::string& text, const RuleSet& rs, std::uint64_
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // Names reach terminals and JSON: the text must be UTF-8 (docs/reliability.md).
+    for (std::size_t i = 0, col = 1; i < line.size(); ++col) {
+      std::size_t n = utf8_sequence_length(line, i);
+      if (n == 0)
+        throw ScenarioError(line_no, static_cast<int>(col),
+                            fmt::format("byte 0x{:02X} is not UTF-8 (a scenario is UTF-8 text)", static_cast<unsigned char>(line[i])));
+      i += n;
+    }
     std::vector<Token> t = tokens(line, line_no);
     if (t.empty()) continue;
     const std::string& head = t[0].text;

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "engine/environment.h"
-#include "fas/network_dump.h"
+#include "fas/search.h"
 #include "fas/session.h"
 #include "fas/simulate.h"
 #include "sim/sample.h"
@@ -53,20 +53,16 @@ class Simulator {
   Simulator(const RuleSet& rs, const Scenario& sc, const SimulateOptions& o)
       : world_(rs), sc_(sc), o_(o), rng_(o.seed) {
     for (const Arrival& a : sc.arrivals) world_.symbols.intern(a.unit);
-    sym_ = [&](const char* name) {
-      SymbolId id = world_.symbols.find(name);
-      if (!id.valid()) throw ScenarioError(0, 0, fmt::format("the rule set has no '{}' facts: import the stdlib's conveyor, robot and buffer (docs/simulation.md)", name));
-      return Value::symbol(id);
-    };
-    arrival_ = sym_("Arrival");
-    unit_ = sym_("Unit");
-    open_ = sym_("Open");
-    ready_ = sym_("Ready");
-    sites_ = sym_("Sites");
-    if (SymbolId b = world_.symbols.find("Buffered"); b.valid()) buffered_ = Value::symbol(b);
+    arrival_ = required("Arrival");
+    unit_ = required("Unit");
+    open_ = required("Open");
+    ready_ = required("Ready");
+    sites_ = required("Sites");
+    buffered_ = optional("Buffered");
+    std::optional<Value> site_count = optional("SiteCount"), productive = optional("Productive");
     for (const auto& f : world_.init) {
-      if (f.size() == 3 && f[0] == sym_("SiteCount")) robots_.push_back({f[1], f[2].as_int()});
-      if (f.size() == 2 && world_.symbols.find("Productive").valid() && f[0] == sym_("Productive")) productive_.insert(f[1]);
+      if (f.size() == 3 && f[0] == site_count) robots_.push_back({f[1], f[2].as_int()});
+      if (f.size() == 2 && f[0] == productive) productive_.push_back(f[1]);
     }
     std::sort(robots_.begin(), robots_.end(), [&](auto& a, auto& b) { return text(a.first) < text(b.first); });
     env_.emplace(world_, MatchKind::Incremental, Trail::Off);
@@ -89,9 +85,8 @@ class Simulator {
 
   SimReport run() {
     Environment& env = *env_;
-    std::vector<PeriodicFiring> ticked;
     // Facts due at time 0 come in first.
-    if (env.next_event() == env.time()) env.advance(&ticked);
+    if (env.next_event() == env.time()) advance();
     for (;;) {
       if (o_.interrupt && o_.interrupt->load(std::memory_order_relaxed)) return finish("interrupted");
       Time now = env.time();
@@ -101,7 +96,8 @@ class Simulator {
         return finish("");
       }
       if (report_.firings.size() >= o_.max_firings) return finish("max-firings");
-      handles_ = env.agenda().ordered();
+      handles_.clear();
+      env.agenda().for_each_ordered([&](Agenda::Handle h) { handles_.push_back(h); });
       if (!handles_.empty()) {
         std::optional<std::size_t> pick = decide(now);
         if (pick) {
@@ -115,24 +111,38 @@ class Simulator {
       if (!next.finite()) return finish("dead-end");
       if (next > o_.until) {
         account(now, o_.until);
-        report_.end = o_.until;
-        return finish("until", false);
+        return finish("until", o_.until);
       }
       account(now, next);
-      ticked.clear();
-      env.advance(&ticked);
-      for (PeriodicFiring& p : ticked) {
-        SimFiring f;
-        f.start = env.time();
-        f.duration = f.planned = p.delay;
-        f.rule = p.activation.rule;
-        if (!p.actions.empty()) f.action = action_text(p.actions[0]);
-        report_.firings.push_back(std::move(f));
-      }
+      advance();
     }
   }
 
  private:
+  Value required(const char* name) const {
+    if (std::optional<Value> v = optional(name)) return *v;
+    throw ScenarioError(0, 0, fmt::format("the rule set has no '{}' facts: import the stdlib's conveyor, robot and buffer "
+                                          "(docs/simulation.md)", name));
+  }
+  std::optional<Value> optional(const char* name) const {
+    SymbolId id = world_.symbols.find(name);
+    return id.valid() ? std::optional(Value::symbol(id)) : std::nullopt;
+  }
+
+  // Definition 4's time update in the world, its unconditional firings recorded.
+  void advance() {
+    ticked_.clear();
+    env_->advance(&ticked_);
+    for (PeriodicFiring& p : ticked_) {
+      SimFiring f;
+      f.start = env_->time();
+      f.duration = f.planned = p.delay;
+      f.rule = p.activation.rule;
+      if (!p.actions.empty()) f.action = action_text(p.actions[0]);
+      report_.firings.push_back(std::move(f));
+    }
+  }
+
   std::string text(const Value& v) const { return v.to_string(world_.symbols); }
   std::string action_text(const std::vector<Value>& a) const {
     std::string s = "(";
@@ -206,7 +216,7 @@ class Simulator {
       }
       st.delayed.push_back({a.at, fields_of(i)});
     }
-    if (o_.policy == Policy::Offline) return finish_state(st);
+    if (o_.policy == Policy::Offline) return ordered(std::move(st));
     // The parts still to come of the units known, after the known ones, at the mean rate.
     Time last = view > 0 ? sc_.arrivals[view - 1].at : now;
     Time gap = sc_.random ? sc_.mean_interarrival
@@ -226,13 +236,14 @@ class Simulator {
         }
       }
     }
-    return finish_state(st);
+    return ordered(std::move(st));
   }
 
-  EnvironmentState finish_state(EnvironmentState& st) {
+  // The delayed facts by time (the order they come in at one time kept), and the ticks.
+  EnvironmentState ordered(EnvironmentState st) const {
     std::stable_sort(st.delayed.begin(), st.delayed.end(), [](auto& a, auto& b) { return a.at < b.at; });
     st.ticks = env_->ticks();
-    return std::move(st);
+    return st;
   }
 
   void fire(Agenda::Handle h) {
@@ -248,7 +259,7 @@ class Simulator {
     scratch_.delay = f.duration;
     if (!scratch_.actions.empty()) {
       f.action = action_text(scratch_.actions[0]);
-      f.productive = productive_.count(scratch_.actions[0][0]) > 0;
+      f.productive = std::find(productive_.begin(), productive_.end(), scratch_.actions[0][0]) != productive_.end();
     }
     for (FactId d : scratch_.deletes) {
       auto fields = env.facts().fields(d);
@@ -303,9 +314,10 @@ class Simulator {
     buffer_area_ += static_cast<double>(buffered) * span.units();
   }
 
-  SimReport finish(const char* stopped, bool set_end = true) {
+  SimReport finish(const char* stopped) { return finish(stopped, env_->time()); }
+  SimReport finish(const char* stopped, Time end) {
     report_.stopped = stopped;
-    if (set_end) report_.end = env_->time();
+    report_.end = end;
     report_.buffer_mean = report_.end > Time() ? buffer_area_ / report_.end.units() : 0;
     report_.policy = o_.policy == Policy::Search ? "search" : o_.policy == Policy::Priority ? "priority" : "offline";
     for (RobotUse& u : report_.robots) {
@@ -322,17 +334,15 @@ class Simulator {
   const Scenario& sc_;
   SimulateOptions o_;
   sim::Sampler rng_;
-  std::function<Value(const char*)> sym_;
   Value arrival_ = Value::integer(0), unit_ = arrival_, open_ = arrival_, ready_ = arrival_, sites_ = arrival_;
   std::optional<Value> buffered_;
   std::vector<std::pair<Value, std::int64_t>> robots_;  // robot, sites
-  std::set<Value, bool (*)(const Value&, const Value&)> productive_{[](const Value& a, const Value& b) {
-    return a.kind() != b.kind() ? a.kind() < b.kind() : a.as_int() < b.as_int();
-  }};
+  std::vector<Value> productive_;  // the first words of productive actions
   std::map<std::uint32_t, std::size_t> unit_index_;  // unit symbol: its UnitResult
   std::optional<Environment> env_;
   std::vector<Agenda::Handle> handles_;
   std::vector<InProgress> running_;
+  std::vector<PeriodicFiring> ticked_;
   EvaluatedFiring scratch_;
   std::size_t next_arrival_ = 0;
   double buffer_area_ = 0;

@@ -47,7 +47,7 @@ std::string axis(double y, double end, double scale) {
 
 }  // namespace
 
-std::string gantt_svg(const RuleSet&, const SimReport& r) {
+std::string gantt_svg(const SimReport& r) {
   double end = std::max(r.end.units(), 1.0), scale = kWidth / end;
   std::size_t lanes = r.robots.size() + 2;  // robots, the buffer, the conveyor
   double h = kTop + static_cast<double>(lanes) * kLane + 40;
@@ -98,7 +98,7 @@ std::string gantt_svg(const RuleSet&, const SimReport& r) {
   return out + "</svg>\n";
 }
 
-std::string report_svg(const RuleSet&, const SimReport& r) {
+std::string report_svg(const SimReport& r) {
   double bar = 22, chart_top = kTop + static_cast<double>(r.robots.size()) * (bar + 10) + 40, chart_h = 160;
   double h = chart_top + chart_h + 50;
   std::string out = header(kLeft + kWidth + 60, h, fmt::format("utilisation and buffer ({} policy, {} products)", r.policy, r.finished()));

@@ -3,11 +3,8 @@
 input gets a clear message and a clean exit status, every budget holds, nothing is left
 half-written. Each case runs the real binary on inputs it makes in a temporary folder.
 
-  run.py --fasc PATH --case NAME     run one case (ctest registers each)
-  run.py --fasc PATH                 run them all
-  run.py --list                      the case names
+The command line is tests/script_cases.py's.
 """
-import argparse
 import json
 import os
 import resource
@@ -16,51 +13,22 @@ import stat
 import struct
 import subprocess
 import sys
-import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from script_cases import Cases, check, write  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CELL = os.path.join(ROOT, "examples", "two-robot-cell")
-FASC = None
-SANITIZED = False
-CASES = {}
-
-
-def case(fn):
-    CASES[fn.__name__] = fn
-    return fn
-
-
-class Failed(Exception):
-    pass
-
-
-def check(cond, what):
-    if not cond:
-        raise Failed(what)
-
-
-def fasc(*args, cwd=None, timeout=120, stdout=subprocess.PIPE, preexec_fn=None):
-    """Runs fasc; returns (exit status, stdout, stderr) as text (bytes that are not UTF-8 kept
-    as escapes, so that a raw byte in the output can be seen)."""
-    p = subprocess.run([FASC, *args], cwd=cwd, stdout=stdout, stderr=subprocess.PIPE, timeout=timeout,
-                       preexec_fn=preexec_fn)
-    out = p.stdout.decode("utf-8", "backslashreplace") if p.stdout is not None else ""
-    err = p.stderr.decode("utf-8", "backslashreplace")
-    return p.returncode, out, err
+CASES = Cases()
+case = CASES.case
+fasc = CASES.fasc
 
 
 def clean_exit(rc, err, want):
     check(rc == want, f"exit {rc}, want {want}; stderr: {err[:500]}")
     check("terminate called" not in err and "Sanitizer" not in err and "runtime error" not in err,
           f"a crash or a sanitizer report: {err[:500]}")
-
-
-def write(d, name, data):
-    path = os.path.join(d, name)
-    with open(path, "wb" if isinstance(data, bytes) else "w") as f:
-        f.write(data)
-    return path
 
 
 def fnv1a(data):
@@ -189,7 +157,7 @@ def fasb_counts_allocate_nothing(d):
     struct.pack_into("<I", body, i + 4 + len(name), 0xFFFFFFFF)
     bad = write(d, "bad.fasb", reseal(bytes(body)))
     rc, _, err = fasc("run", bad, timeout=20,
-                      preexec_fn=None if SANITIZED else lambda: resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30)))
+                      preexec_fn=None if CASES.sanitized else lambda: resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30)))
     clean_exit(rc, err, 1)
     check("too large" in err, err)
 
@@ -244,7 +212,7 @@ def graph_trees_are_not_all_enumerated(d):
                     lines.append(f"  op o{op} join {name(s)} <- {name(left)} {name(right)};")
                     op += 1
     f = write(d, "every.aog", "\n".join(lines + ["}"]) + "\n")
-    limit = None if SANITIZED else lambda: resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+    limit = None if CASES.sanitized else lambda: resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
     rc, out, err = fasc("graph", f, "--max-trees", "1", preexec_fn=limit)
     clean_exit(rc, err, 0)
     check("solution trees: 34459425" in out and "best cost: 9 (1 tree;" in out, out)
@@ -268,7 +236,7 @@ def many_errors_print_little(d):
 
 @case
 def out_of_memory_is_a_message(d):
-    if SANITIZED:
+    if CASES.sanitized:
         return  # the sanitizers reserve terabytes of address space: RLIMIT_AS cannot be set
     f = os.path.join(CELL, "instances", "flashlight.fas")
     rc, out, err = fasc("run", f, "--tt-mb", "4096",
@@ -326,7 +294,7 @@ def outputs_are_written_whole_and_only_to_files(d):
 def interrupt_prints_what_the_search_has(d):
     f = os.path.join(CELL, "instances", "three-products.fas")
     for sig in (signal.SIGINT, signal.SIGTERM):
-        p = subprocess.Popen([FASC, "run", f, "--tt-mb", "16"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        p = subprocess.Popen([CASES.binary, "run", f, "--tt-mb", "16"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         time.sleep(1.5)
         p.send_signal(sig)
         out, err = p.communicate(timeout=60)
@@ -336,7 +304,7 @@ def interrupt_prints_what_the_search_has(d):
     # Chain mode too: a rule set that never ends.
     loop = write(d, "loop.fas", "states { (N ?x:int) } init { (N 0) }\n"
                  "rule up { pre (N ?x) delete (N ?x) add (N ?x + 1) delay 1 }\n")
-    p = subprocess.Popen([FASC, "run", loop, "--mode", "chain", "--max-firings", "9000000000", "--trace", "none"],
+    p = subprocess.Popen([CASES.binary, "run", loop, "--mode", "chain", "--max-firings", "9000000000", "--trace", "none"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     time.sleep(1.0)
     p.send_signal(signal.SIGINT)
@@ -423,33 +391,5 @@ def folding_agrees_with_run_time(d):
     check("(B 0)" in out and "(C 0)" in out, out)
 
 
-def main():
-    global FASC, SANITIZED
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--fasc")
-    ap.add_argument("--case")
-    ap.add_argument("--sanitized", default="OFF")
-    ap.add_argument("--list", action="store_true")
-    a = ap.parse_args()
-    if a.list:
-        print(";".join(CASES))
-        return 0
-    FASC = os.path.abspath(a.fasc)
-    SANITIZED = a.sanitized.upper() in ("ON", "1", "TRUE")
-    names = [a.case] if a.case else list(CASES)
-    passed = failed = 0
-    for name in names:
-        with tempfile.TemporaryDirectory() as d:
-            try:
-                CASES[name](d)
-                passed += 1
-                print(f"ok {name}")
-            except (Failed, subprocess.TimeoutExpired) as e:
-                failed += 1
-                print(f"FAILED {name}: {e}")
-    print(f"{passed} passed, {failed} failed")
-    return 1 if failed else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(CASES.main())

@@ -4,44 +4,30 @@ and from the .fasb), the realised schedule is feasible when checked here, outsid
 bad scenarios are refused at their line and column, the Gantt chart matches its golden file and
 renders (rsvg-convert) to a picture that is not blank. Each case runs the real binary.
 
-  run.py --fasc PATH --case NAME     run one case (ctest registers each)
-  run.py --list                      the case names
+The command line is tests/script_cases.py's.
 """
-import argparse
 import os
+import re
 import shutil
 import struct
 import subprocess
 import sys
-import tempfile
 import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from script_cases import Cases, check, write  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CELL = os.path.join(ROOT, "examples", "two-robot-cell")
 STREAM = os.path.join(CELL, "stream.fas")
 SCENARIOS = sorted(f for f in os.listdir(os.path.join(CELL, "scenarios")) if f.endswith(".scn"))
 GOLDEN = os.path.join(ROOT, "tests", "sim", "golden")
-FASC = None
-CASES = {}
+CASES = Cases()
+case = CASES.case
 
 
-def case(fn):
-    CASES[fn.__name__] = fn
-    return fn
-
-
-class Failed(Exception):
-    pass
-
-
-def check(cond, what):
-    if not cond:
-        raise Failed(what)
-
-
-def fasc(*args, timeout=300):
-    p = subprocess.run([FASC, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
-    return p.returncode, p.stdout.decode(), p.stderr.decode()
+def fasc(*args):
+    return CASES.fasc(*args, timeout=300)
 
 
 def scenario(name):
@@ -70,17 +56,18 @@ def runs_reproduce_from_source_and_fasb(d):
     check(a != b, "the seed changes nothing")
 
 
+# A --trace line: time, rule, the action (or -), the sampled duration, (planned P).
+TRACE = re.compile(r"^\s*(\S+)\s+(\S+)\s+(\(.*\)|-)\s+(\S+) \(planned \S+\)$")
+
+
 def parse_trace(out):
+    """(start, rule, action words, duration) for each firing --trace printed."""
     steps = []
     for line in out.splitlines():
-        parts = line.split()
-        if len(parts) < 4 or not parts[0][0].isdigit() or "(planned" not in line:
-            continue
-        start = float(parts[0])
-        action = line[line.index("(") if "(" in line.split("(planned")[0] else 0:line.rindex("(planned")].strip()
-        head = action[:action.rfind(")") + 1] if action.startswith("(") else "-"
-        duration = float(action[action.rfind(")") + 1:].strip() or 0) if action.startswith("(") else float(parts[3])
-        steps.append((start, parts[1], head[1:-1].split() if head != "-" else [], duration))
+        m = TRACE.match(line)
+        if m:
+            action = m.group(3)[1:-1].split() if m.group(3) != "-" else []
+            steps.append((float(m.group(1)), m.group(2), action, float(m.group(4))))
     return steps
 
 
@@ -118,13 +105,6 @@ def realised_schedules_are_feasible(d):
         check(abs(end - max(finished.values())) < 1e-6, f"{policy}: completed at {end}, the last finish ends at {max(finished.values())}")
 
 
-def write(d, name, text):
-    path = os.path.join(d, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
-
-
 @case
 def bad_scenarios_are_refused_where_they_go_wrong(d):
     cases = [
@@ -136,22 +116,21 @@ def bad_scenarios_are_refused_where_they_go_wrong(d):
         ("stream 3 mix Pump:1 every exponential(-1)\n", "bad.scn:1:27: error:"),
         ("arrive 3 pump1 PumpShaft\n", "bad.scn:1:1: error: 'arrive' starts no scenario line"),
         ("# nothing\n", "bad.scn: error: the scenario brings no part"),
+        (b"0 pump\xff1 PumpShaft\n", "bad.scn:1:7: error: byte 0xFF is not UTF-8"),
     ]
     for text, want in cases:
         path = write(d, "bad.scn", text)
         rc, out, err = fasc("simulate", STREAM, "--scenario", path)
-        check(rc == 1, f"{text!r}: exit {rc}, {err}")
+        check(rc == 1 and "terminate called" not in err, f"{text!r}: exit {rc}, {err}")
         check(out == "", f"{text!r}: simulated anyway: {out}")
         check(err.replace(d + "/", "").startswith(want), f"{text!r}: {err!r}, not {want!r}")
 
 
 @case
 def a_rule_set_without_a_goal_runs_until_told(d):
-    rules = write(d, "nogoal.fas", f'import "{CELL}/cell.fas";\nimport "{CELL}/products/pump.aog";\n')
     text = open(os.path.join(CELL, "cell.fas")).read().replace("goal not (Open ?_)", "")
     cell = write(d, "cell.fas", text)
     rules = write(d, "nogoal.fas", f'import "{cell}";\nimport "{CELL}/products/pump.aog";\n')
-    shutil.copy(scenario("pump-gearbox.scn"), d)
     scn = write(d, "pump.scn", "0 pump1 PumpShaft\n1 pump1 Impeller\n")
     rc, out, err = fasc("simulate", rules, "--scenario", scn)
     check(rc == 1 and "no goal" in err and "--until" in err, err)
@@ -160,10 +139,11 @@ def a_rule_set_without_a_goal_runs_until_told(d):
 
 
 def png_size_and_ink(path):
-    """The PNG's width and height, and whether any pixel is not white."""
+    """The PNG's width and height, and whether any pixel differs from the first (8-bit RGB or
+    RGBA, rows unfiltered as the PNG specification says)."""
     data = open(path, "rb").read()
     check(data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG")
-    pos, idat, w, h, ctype = 8, b"", 0, 0, 0
+    pos, idat = 8, b""
     while pos < len(data):
         n, kind = struct.unpack(">I4s", data[pos:pos + 8])
         body = data[pos + 8:pos + 8 + n]
@@ -172,10 +152,28 @@ def png_size_and_ink(path):
         elif kind == b"IDAT":
             idat += body
         pos += 12 + n
-    raw = zlib.decompress(idat)
-    channels = {2: 3, 6: 4}.get(ctype, 1)
-    ink = any(b not in (0, 255) for i, b in enumerate(raw) if i % (w * channels + 1) != 0 and (channels != 4 or (i % (w * channels + 1)) % 4 != 0))
-    return w, h, ink
+    check(depth == 8 and ctype in (2, 6), f"a PNG of depth {depth}, colour type {ctype}: not 8-bit RGB(A)")
+    bpp = 3 if ctype == 2 else 4
+    raw, stride = zlib.decompress(idat), w * bpp
+    prev, pixels = bytearray(stride), set()
+    for y in range(h):
+        kind, row = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for x in range(stride):
+            a = row[x - bpp] if x >= bpp else 0
+            b, c = prev[x], prev[x - bpp] if x >= bpp else 0
+            if kind == 1:
+                row[x] = (row[x] + a) & 255
+            elif kind == 2:
+                row[x] = (row[x] + b) & 255
+            elif kind == 3:
+                row[x] = (row[x] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                row[x] = (row[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        pixels.update(bytes(row[i:i + bpp]) for i in range(0, stride, bpp))
+        prev = row
+    return w, h, len(pixels) > 1
 
 
 @case
@@ -200,28 +198,5 @@ def the_gantt_chart_matches_its_golden_file_and_renders(d):
         check(ink, f"{name}: the rendered picture is blank")
 
 
-def main():
-    global FASC
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--fasc")
-    ap.add_argument("--case")
-    ap.add_argument("--list", action="store_true")
-    a = ap.parse_args()
-    if a.list:
-        print(";".join(CASES))
-        return 0
-    FASC = os.path.abspath(a.fasc)
-    failed = 0
-    for name in [a.case] if a.case else list(CASES):
-        with tempfile.TemporaryDirectory() as d:
-            try:
-                CASES[name](d)
-                print(f"ok {name}")
-            except (Failed, subprocess.TimeoutExpired) as e:
-                failed += 1
-                print(f"FAILED {name}: {e}")
-    return 1 if failed else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(CASES.main())

@@ -1,12 +1,9 @@
 // fasc simulate: the rule set's cell run on a scenario under a policy (docs/simulation.md).
 #include <unistd.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -96,7 +93,7 @@ int print_report(const RuleSet& rs, const SimReport& r, const SimulateArgs& a) {
   }
   for (auto [path, svg] : {std::pair{a.gantt, &gantt_svg}, std::pair{a.report, &report_svg}}) {
     if (path.empty()) continue;
-    if (std::string why = write_file_atomically(path, svg(rs, r)); !why.empty()) {
+    if (std::string why = write_file_atomically(path, svg(r)); !why.empty()) {
       std::cerr << fmt::format("fasc: error: {}\n", why);
       return kExitOutput;
     }
@@ -165,21 +162,16 @@ Command add_simulate(CLI::App& app, const GlobalOptions& global) {
                            "give --until T to stop it\n";
               return kExitInputError;
             }
-            struct stat st {};
-            if (stat(a.scenario.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
-              std::cerr << fmt::format("{}: error: cannot read the scenario (not a readable file)\n", a.scenario);
+            std::uintmax_t too_large = 0;
+            std::optional<std::string> text = read_file(a.scenario, global.max_input, too_large);
+            if (!text) {
+              if (too_large) std::cerr << fmt::format("{}: error: the scenario is {} bytes, past --max-input\n", a.scenario, too_large);
+              else std::cerr << fmt::format("{}: error: cannot read the scenario (not a readable file)\n", a.scenario);
               return kExitInputError;
             }
-            if (static_cast<std::size_t>(st.st_size) > global.max_input) {
-              std::cerr << fmt::format("{}: error: the scenario is {} bytes, past --max-input\n", a.scenario, st.st_size);
-              return kExitInputError;
-            }
-            std::ifstream in(a.scenario, std::ios::binary);
-            std::stringstream text;
-            text << in.rdbuf();
             Scenario sc;
             try {
-              sc = parse_scenario(text.str(), *rs, a.sim.seed);
+              sc = parse_scenario(*text, *rs, a.sim.seed);
             } catch (const ScenarioError& e) {
               if (e.line > 0) std::cerr << fmt::format("{}:{}:{}: error: {}\n", a.scenario, e.line, e.col, e.what());
               else std::cerr << fmt::format("{}: error: {}\n", a.scenario, e.what());

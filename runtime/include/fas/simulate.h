@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "fas/rule_set.h"
-#include "fas/search.h"
 #include "fas/time.h"
 
 namespace fas {
@@ -59,7 +58,7 @@ struct SimulateOptions {
   Time until = Time::infinity();        // stop there, goal or not
   std::uint64_t max_firings = 10'000'000;
   const std::atomic<bool>* interrupt = nullptr;
-  // Called every `progress_every` simulated firings (when set).
+  // Called every 1000 firings (when set): for a progress line.
   std::function<void(Time now, std::size_t finished, std::size_t decisions)> on_progress;
 };
 
@@ -111,7 +110,7 @@ SimReport simulate(const RuleSet& rs, const Scenario& scenario, const SimulateOp
 // The pictures (docs/simulation.md): a Gantt chart (a lane per robot and for the buffer, the
 // operations as labelled bars, arrivals as ticks) and a report (each robot's busy, blocked and
 // idle shares, as seed 000's figure 5, and the buffer's occupancy over time). SVG text.
-std::string gantt_svg(const RuleSet& rs, const SimReport& r);
-std::string report_svg(const RuleSet& rs, const SimReport& r);
+std::string gantt_svg(const SimReport& r);
+std::string report_svg(const SimReport& r);
 
 }  // namespace fas

@@ -118,8 +118,7 @@ rule put_back {
   delay 1
 }
 )";
-  std::string goal;  // the cell's: every unit finished
-  files["main.fas"] = main + goal + "\n";
+  files["main.fas"] = main;  // the goal is the cell's: every unit finished
   return files;
 }
 
