@@ -13,6 +13,7 @@ option(FASC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(FASC_TESTS "Build the tests" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(FascCcache)
 include(FascWarnings)
 include(FascSanitizers)

@@ -1,9 +1,12 @@
 # The compiler: .fas and .aog sources to a checked program, the rule IR and a RETE network.
 add_library(fas_compiler STATIC
   andor/check_graph.cpp
+  build_info.cpp
+  compile.cpp
   ast/ast_dump.cpp
   compile_rule_set.cpp
   diag/diagnostic.cpp
+  emit/emit_cpp.cpp
   diag/render.cpp
   front_end.cpp
   ir/ir_dump.cpp
@@ -24,8 +27,14 @@ add_library(fas_compiler STATIC
   source/source_manager.cpp
   $<TARGET_OBJECTS:fasc_grammar_fas>
   $<TARGET_OBJECTS:fasc_grammar_aog>)
-target_include_directories(fas_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fas_compiler PUBLIC fas_runtime fmt::fmt Boost::headers PRIVATE fasc_warnings antlr4_shared)
+# Public: fas/compile.h (installed). The compiler's own headers reach only this tree.
+target_include_directories(fas_compiler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(fas_compiler PROPERTIES EXPORT_NAME compiler OUTPUT_NAME fas-compiler)
+add_library(fas::compiler ALIAS fas_compiler)
+target_link_libraries(fas_compiler PUBLIC fas_runtime $<BUILD_INTERFACE:fas_runtime_internal>
+                                    PRIVATE fmt::fmt Boost::headers fasc_warnings antlr4_shared)
 # Only parse/ sees the generated parser and the ANTLR headers.
 set_source_files_properties(parse/error_listener.cpp parse/parse_aog.cpp parse/parse_fas.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-char8_t")

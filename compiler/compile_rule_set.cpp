@@ -5,7 +5,7 @@
 
 namespace fas {
 
-RuleSet compile_rule_set(const sema::Program& program) {
+CompiledRules compile_rule_set(const sema::Program& program) {
   return rete::build_network(ir::lower(program));
 }
 

@@ -2,11 +2,11 @@
 // RETE network: the compiled rule set a session runs.
 #pragma once
 
-#include "fas/rule_set.h"
+#include "detail/compiled_rules.h"
 #include "sema/checked.h"
 
 namespace fas {
 
-RuleSet compile_rule_set(const sema::Program& program);
+CompiledRules compile_rule_set(const sema::Program& program);
 
 }  // namespace fas

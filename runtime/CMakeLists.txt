@@ -2,6 +2,10 @@
 # the compiler.
 add_library(fas_runtime STATIC
   agenda/agenda.cpp
+  api/error.cpp
+  api/fact.cpp
+  api/rule_set.cpp
+  api/session.cpp
   artifact/fasb.cpp
   artifact/fasb_file.cpp
   artifact/validate.cpp
@@ -14,7 +18,7 @@ add_library(fas_runtime STATIC
   base/value.cpp
   engine/environment.cpp
   engine/firing.cpp
-  engine/session.cpp
+  engine/chain_session.cpp
   match/eval.cpp
   match/naive_matcher.cpp
   match/rete_matcher.cpp
@@ -29,6 +33,15 @@ add_library(fas_runtime STATIC
   search/dive.cpp
   search/estimator.cpp
   search/ida_star.cpp)
-target_include_directories(fas_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}
+# The public headers (fas/, installed) are all a host sees; the runtime's own headers (detail/,
+# engine/, ...) reach only the targets in this tree that link fas_runtime_internal.
+target_include_directories(fas_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fas_runtime PUBLIC Boost::headers fmt::fmt PRIVATE fasc_warnings)
+target_link_libraries(fas_runtime PRIVATE Boost::headers fmt::fmt fasc_warnings)
+set_target_properties(fas_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME fas-runtime)
+add_library(fas::runtime ALIAS fas_runtime)
+
+add_library(fas_runtime_internal INTERFACE)
+target_include_directories(fas_runtime_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fas_runtime_internal INTERFACE fas_runtime Boost::headers fmt::fmt)

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "fas/artifact.h"
-#include "fas/session.h"
+#include "detail/artifact.h"
+#include "engine/chain_session.h"
 
 namespace {
 
@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
   }
   long long cycles = std::atoll(argv[2]);
   try {
-    auto rules = std::make_shared<const fas::RuleSet>(fas::load_rule_set_file(argv[1]));
-    fas::Session session(rules);
+    auto rules = std::make_shared<const fas::CompiledRules>(fas::load_rule_set_file(argv[1]));
+    fas::ChainSession session(rules);
     // The cell's facts (examples/cell-throughput): parts parked at robot 1's sites, which the
     // mounting rules join with the robot's other parts.
     auto sym = [&](const char* s) {

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/value.h"
+#include "detail/value.h"
 
 namespace fas::andor {
 

@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "fas/graph.h"
+#include "detail/graph.h"
 #include "ast/ast.h"
 #include "diag/diagnostic.h"
 

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/value.h"
+#include "detail/value.h"
 
 namespace fas::ast {
 

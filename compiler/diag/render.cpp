@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/utf8.h"
+#include "detail/utf8.h"
 
 namespace fas {
 

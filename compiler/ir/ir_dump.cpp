@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 
-#include "fas/network_dump.h"
+#include "detail/network_dump.h"
 #include "ir/rule_ir.h"
 
 namespace fas::ir {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "fas/graph.h"
-#include "fas/rule_set.h"
+#include "detail/graph.h"
+#include "detail/compiled_rules.h"
 
 namespace fas::ir {
 

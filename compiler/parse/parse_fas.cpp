@@ -9,7 +9,7 @@
 #include "parse/fact_scanner.h"
 #include "parse/run_parser.h"
 #include "parse/source_check.h"
-#include "fas/limits.h"
+#include "detail/limits.h"
 #include "parse/parse.h"
 
 namespace fas {

@@ -8,7 +8,7 @@
 #include <cstddef>
 
 #include "diag/diagnostic.h"
-#include "fas/limits.h"
+#include "detail/limits.h"
 
 namespace fas::parse {
 

@@ -19,7 +19,7 @@ class Builder {
     rs_.nodes.push_back(BetaNode{});  // the root, level 0
   }
 
-  RuleSet run() {
+  CompiledRules run() {
     for (std::size_t i = 0; i < p_.rules.size(); ++i) {
       const ir::Rule& r = p_.rules[i];
       rs_.rules.push_back(r.info);
@@ -104,11 +104,11 @@ class Builder {
   }
 
   const ir::Program& p_;
-  RuleSet rs_;
+  CompiledRules rs_;
 };
 
 }  // namespace
 
-RuleSet build_network(const ir::Program& program) { return Builder(program).run(); }
+CompiledRules build_network(const ir::Program& program) { return Builder(program).run(); }
 
 }  // namespace fas::rete

@@ -3,11 +3,11 @@
 // nodes; each rule (and the goal) ends in a terminal node of its own.
 #pragma once
 
-#include "fas/rule_set.h"
+#include "detail/compiled_rules.h"
 #include "ir/rule_ir.h"
 
 namespace fas::rete {
 
-RuleSet build_network(const ir::Program& program);
+CompiledRules build_network(const ir::Program& program);
 
 }  // namespace fas::rete

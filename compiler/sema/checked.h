@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "fas/graph.h"
+#include "detail/graph.h"
 #include "ast/ast.h"
-#include "fas/distribution.h"
-#include "fas/symbol_table.h"
-#include "fas/value.h"
+#include "detail/distribution.h"
+#include "detail/symbol_table.h"
+#include "detail/value.h"
 
 namespace fas::sema {
 

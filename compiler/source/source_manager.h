@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fas/id.h"
+#include "detail/id.h"
 
 namespace fas {
 

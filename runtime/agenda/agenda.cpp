@@ -1,11 +1,11 @@
-#include "fas/agenda.h"
+#include "detail/agenda.h"
 
 #include <algorithm>
 #include <stdexcept>
 
 namespace fas {
 
-Activation make_activation(const RuleSet& rs, const WorkingMemory& wm, RuleId rule,
+Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
                            std::span<const FactId> facts) {
   Activation a;
   a.rule = rule;

@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 
-#include "fas/graph.h"
+#include "detail/graph.h"
 
 namespace fas::andor {
 

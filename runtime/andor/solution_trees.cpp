@@ -1,4 +1,4 @@
-#include "fas/solution_trees.h"
+#include "detail/solution_trees.h"
 
 #include <algorithm>
 #include <functional>

@@ -10,8 +10,8 @@
 
 #include <fmt/format.h>
 
-#include "fas/artifact.h"
-#include "fas/utf8.h"
+#include "detail/artifact.h"
+#include "detail/utf8.h"
 
 namespace fas::artifact {
 

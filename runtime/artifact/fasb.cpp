@@ -147,7 +147,7 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h) {
 
 bool looks_like_fasb(std::string_view bytes) { return bytes.substr(0, kMagic.size()) == kMagic; }
 
-std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
+std::string save_rule_set(const CompiledRules& rs, const ArtifactInfo& info) {
   Writer out;
   out.bytes(kMagic);
   out.u32(kFasbVersion);
@@ -287,7 +287,7 @@ std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info) {
   return std::move(out.data());
 }
 
-RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
+CompiledRules load_rule_set(std::string_view bytes, ArtifactInfo* info) {
   if (!looks_like_fasb(bytes)) throw ArtifactError("not a compiled rule set (.fasb): it does not start with FASB");
   if (bytes.size() < kMagic.size() + 8) throw ArtifactError("the file is truncated");
   std::string_view body = bytes.substr(0, bytes.size() - 8);
@@ -305,7 +305,7 @@ RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info) {
   std::uint32_t sections = head.u32();
   if (sections != kSections.size()) head.fail(fmt::format("{} sections, not {}", sections, kSections.size()));
 
-  RuleSet rs;
+  CompiledRules rs;
   for (std::uint32_t want : kSections) {
     std::uint32_t got = head.u32();
     std::string name(reinterpret_cast<const char*>(&want), 4);

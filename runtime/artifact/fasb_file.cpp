@@ -5,11 +5,11 @@
 
 #include <fmt/format.h>
 
-#include "fas/artifact.h"
+#include "detail/artifact.h"
 
 namespace fas {
 
-RuleSet load_rule_set_file(const std::string& path, ArtifactInfo* info) {
+CompiledRules load_rule_set_file(const std::string& path, ArtifactInfo* info) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::file_status st = fs::status(path, ec);  // through symlinks: what would be read

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/limits.h"
+#include "detail/limits.h"
 #include "fas/time.h"
 
 namespace fas::artifact {
@@ -18,7 +18,7 @@ constexpr int kNoFact = -1;  // a `not` level: no fact to read
 
 class Validator {
  public:
-  explicit Validator(const RuleSet& rs) : rs_(rs) {}
+  explicit Validator(const CompiledRules& rs) : rs_(rs) {}
 
   void run() {
     exprs();
@@ -201,13 +201,13 @@ class Validator {
     }
   }
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   std::vector<int> depth_;
   std::vector<std::vector<int>> levels_;
 };
 
 }  // namespace
 
-void validate(const RuleSet& rs) { Validator(rs).run(); }
+void validate(const CompiledRules& rs) { Validator(rs).run(); }
 
 }  // namespace fas::artifact

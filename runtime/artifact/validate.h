@@ -3,10 +3,10 @@
 // ArtifactError on the first problem.
 #pragma once
 
-#include "fas/artifact.h"
+#include "detail/artifact.h"
 
 namespace fas::artifact {
 
-void validate(const RuleSet& rs);
+void validate(const CompiledRules& rs);
 
 }  // namespace fas::artifact

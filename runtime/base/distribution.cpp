@@ -1,4 +1,4 @@
-#include "fas/distribution.h"
+#include "detail/distribution.h"
 
 #include <array>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/value.h"
+#include "detail/value.h"
 
 namespace fas {
 

@@ -1,4 +1,4 @@
-#include "fas/symbol_table.h"
+#include "detail/symbol_table.h"
 
 namespace fas {
 

@@ -1,4 +1,4 @@
-#include "fas/utf8.h"
+#include "detail/utf8.h"
 
 namespace fas {
 

@@ -1,4 +1,4 @@
-#include "fas/value.h"
+#include "detail/value.h"
 
 #include <charconv>
 

@@ -1,6 +1,6 @@
 #include "engine/environment.h"
 
-#include "fas/hash.h"
+#include "detail/hash.h"
 
 #include <algorithm>
 #include <bit>
@@ -16,7 +16,7 @@ std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); 
 // order; a weaker mix lets differences confined to the top bit cancel in the sum.
 std::uint64_t Environment::fields_hash(std::span<const Value> fields) { return hash_fields(fields); }
 
-Environment::Environment(const RuleSet& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
+Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   else naive_ = std::make_unique<NaiveMatcher>(rs);
@@ -66,6 +66,12 @@ void Environment::schedule(Time at, std::span<const Value> fields) {
   auto key = std::pair(std::max(at, now_), seq_++);
   delayed_in(key, fields);
   record(DelayedIn{key});
+}
+
+void Environment::set_time(Time t) {
+  if (t <= now_) return;
+  record(TimeWas{now_});
+  now_ = t;
 }
 
 void Environment::retire(Agenda::Handle h) { agenda_.retire(h); }

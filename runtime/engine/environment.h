@@ -1,6 +1,6 @@
 // The environment core (seed 000, Definition 2): the state list, the system time, the delayed
 // list and the unconditional rules' ticks, with Definition 4's time update. One implementation
-// under chain runs (fas::Session), the search and the simulator. With its undo trail on (the
+// under chain runs (fas::ChainSession), the search and the simulator. With its undo trail on (the
 // search), firing a child or advancing time records what it changed, and backtracking undoes
 // exactly that; off (chain runs, the simulator), nothing is recorded. The matcher follows every
 // fact in and out, so the agenda comes from the deltas (incremental), or is rematched from
@@ -10,18 +10,18 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <memory_resource>
 #include <span>
 #include <variant>
 #include <vector>
 
 #include <boost/container/small_vector.hpp>
-#include <boost/pool/pool_alloc.hpp>
 
 #include "engine/firing.h"
-#include "fas/agenda.h"
-#include "fas/environment_state.h"
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/agenda.h"
+#include "detail/environment_state.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 #include "match/naive_matcher.h"
 #include "match/rete_matcher.h"
 
@@ -52,7 +52,7 @@ struct PeriodicFiring {
 class Environment {
  public:
   // The rule set's initial environment, or `start` when given.
-  Environment(const RuleSet& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr);
+  Environment(const CompiledRules& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr);
   // The matcher and the agenda point into this object.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
@@ -61,11 +61,12 @@ class Environment {
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
-  // The delayed list: by due time, then creation order. Its tree nodes come from a pool and
-  // its facts' fields are kept inline (up to 8), so entries coming and going allocate nothing.
+  // The delayed list: by due time, then creation order. Its tree nodes come from this
+  // environment's pool and its facts' fields are kept inline (up to 8), so entries coming and
+  // going allocate nothing, and environments in different threads share no allocator.
   using Key = std::pair<Time, std::uint64_t>;
   using Fields = boost::container::small_vector<Value, 8>;
-  using Delayed = std::map<Key, Fields, std::less<Key>, boost::fast_pool_allocator<std::pair<const Key, Fields>>>;
+  using Delayed = std::pmr::map<Key, Fields>;
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
     const Delayed& m;
@@ -107,6 +108,8 @@ class Environment {
   // Definition 4's time update: to the earliest delayed facts (and unconditional firings due
   // then, reported in `periodic` when given). False, changing nothing, when nothing is pending.
   bool advance(std::vector<PeriodicFiring>* periodic = nullptr);
+  // A host's clock: the system time moves on to `t` (now <= t <= next_event()), nothing due.
+  void set_time(Time t);
   // The time of the next delayed fact or unconditional firing (infinity: none).
   [[nodiscard]] Time next_event() const;
   void undo(Mark m);
@@ -140,7 +143,7 @@ class Environment {
   void erase(FactId f, bool record);
   static std::uint64_t fields_hash(std::span<const Value> fields);
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   MatchKind kind_;
   bool trail_on_;
   WorkingMemory wm_;
@@ -148,7 +151,8 @@ class Environment {
   std::unique_ptr<ReteMatcher> rete_;
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
-  Delayed delayed_;
+  std::pmr::unsynchronized_pool_resource pool_;
+  Delayed delayed_{&pool_};
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike

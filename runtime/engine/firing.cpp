@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "fas/network_dump.h"
-#include "fas/session.h"
+#include "detail/network_dump.h"
+#include "engine/chain_session.h"
 #include "match/eval.h"
 
 namespace fas {
@@ -19,7 +19,7 @@ Time plan_period(const Rule& rule) {
 
 Time arrival_time(const Rule& rule, Time now, Time delay) {
   if (auto t = Time::checked_add(now, delay)) return *t;
-  throw RunError(fmt::format("rule {}: its adds would arrive at {} + {}, past the largest time {}", rule.name, now.text(),
+  throw RunError(rule.name, fmt::format("rule {}: its adds would arrive at {} + {}, past the largest time {}", rule.name, now.text(),
                              delay.text(), Time::ticks(Time::kMaxTicks).text()));
 }
 
@@ -31,14 +31,14 @@ Time first_tick_from(Time at, Time period, Time now) {
   return at + Time::ticks(add);
 }
 
-void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
+void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
   const Rule& rule = rs.rule(a.rule);
   std::span<const FactId> facts(a.facts.data(), a.facts.size());
   auto at = [&](std::uint16_t level) { return facts[level]; };
   auto value = [&](ExprId e, std::string_view what) {
     EvalResult r = eval(rs.exprs, wm, e, at);
     if (!r.ok())
-      throw RunError(fmt::format("rule {}: {} computing {} {}", rule.name, eval_error_text(r.error), what,
+      throw RunError(rule.name, fmt::format("rule {}: {} computing {} {}", rule.name, eval_error_text(r.error), what,
                                  expr_text(rs.exprs, rs.symbols, e)));
     return r.value;
   };
@@ -67,7 +67,7 @@ void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activatio
     double scale = rule.delay.plan_value();
     std::optional<Time> t = d.is_number() ? Time::from_units(d.as_number() * scale) : std::nullopt;
     if (!t || *t < Time())
-      throw RunError(fmt::format("rule {}: the delay {} is not a non-negative number of time units up to {}", rule.name,
+      throw RunError(rule.name, fmt::format("rule {}: the delay {} is not a non-negative number of time units up to {}", rule.name,
                                  d.to_string(rs.symbols), Time::ticks(Time::kMaxTicks).text()));
     out.delay = *t;
   } else {

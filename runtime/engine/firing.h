@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "fas/agenda.h"
-#include "fas/rule_set.h"
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
 #include "fas/time.h"
-#include "fas/working_memory.h"
+#include "detail/working_memory.h"
 
 namespace fas {
 
@@ -33,7 +33,7 @@ Time arrival_time(const Rule& rule, Time now, Time delay);
 // The first of at, at + period, at + 2 period, ... that is not before `now`.
 Time first_tick_from(Time at, Time period, Time now);
 
-// Throws RunError (fas/session.h) when a field or the delay cannot be computed.
-void evaluate_firing(const RuleSet& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out);
+// Throws RunError (detail/run_error.h) when a field or the delay cannot be computed.
+void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out);
 
 }  // namespace fas

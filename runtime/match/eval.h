@@ -8,8 +8,8 @@
 #include <span>
 #include <string_view>
 
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 
 namespace fas {
 

@@ -6,7 +6,7 @@
 
 namespace fas {
 
-NaiveMatcher::NaiveMatcher(const RuleSet& rs) : rs_(rs), chains_(rs.nodes.size()) {
+NaiveMatcher::NaiveMatcher(const CompiledRules& rs) : rs_(rs), chains_(rs.nodes.size()) {
   for (std::size_t i = 0; i < rs.nodes.size(); ++i) {
     if (rs.nodes[i].kind != NodeKind::Terminal) continue;
     std::vector<NodeId> chain;

@@ -6,15 +6,15 @@
 
 #include <vector>
 
-#include "fas/agenda.h"
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 
 namespace fas {
 
 class NaiveMatcher {
  public:
-  explicit NaiveMatcher(const RuleSet& rs);
+  explicit NaiveMatcher(const CompiledRules& rs);
 
   // Every activation that holds in `wm`, in agenda order (unconditional rules' included when
   // `periodic` is true, else left out).
@@ -25,7 +25,7 @@ class NaiveMatcher {
   template <class F>
   void matches(const WorkingMemory& wm, NodeId terminal, F&& on_match) const;
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   std::vector<std::vector<NodeId>> chains_;  // per terminal node: its conditions, root first
 };
 

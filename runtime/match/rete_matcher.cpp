@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-#include "fas/hash.h"
+#include "detail/hash.h"
 #include "match/eval.h"
 
 namespace fas {
@@ -35,7 +35,7 @@ void for_each_candidate(const BetaNode& n, const Items& all, const JoinIndex& in
 
 }  // namespace
 
-ReteMatcher::ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& agenda)
+ReteMatcher::ReteMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda)
     : rs_(rs), wm_(wm), agenda_(agenda), nodes_(rs.nodes.size()), alphas_(rs.alphas.size()) {
   for (std::size_t i = 0; i < rs.alphas.size(); ++i) {
     const AlphaNode& a = rs.alphas[i];
@@ -63,7 +63,7 @@ bool ReteMatcher::alpha_accepts(const AlphaNode& a, std::span<const Value> f) co
   return true;
 }
 
-void ReteMatcher::split(AlphaGroup& g, const RuleSet& rs) {
+void ReteMatcher::split(AlphaGroup& g, const CompiledRules& rs) {
   if (g.rest.size() < kSplitAt) return;
   std::uint16_t arity = rs.alpha(g.rest[0]).arity;
   std::uint16_t best = 0;

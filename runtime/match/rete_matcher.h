@@ -9,16 +9,16 @@
 
 #include <boost/container/small_vector.hpp>
 
-#include "fas/agenda.h"
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 #include "match/join_index.h"
 
 namespace fas {
 
 class ReteMatcher {
  public:
-  ReteMatcher(const RuleSet& rs, const WorkingMemory& wm, Agenda& agenda);
+  ReteMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda);
 
   // Call after wm.insert(...) made a new fact.
   void on_insert(FactId f);
@@ -83,7 +83,7 @@ class ReteMatcher {
   void right_activate(NodeId node, FactId f, std::uint64_t key);
   void emit(NodeId node, TokenId t);
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   const WorkingMemory& wm_;
   Agenda& agenda_;
   std::vector<NodeState> nodes_;
@@ -103,7 +103,7 @@ class ReteMatcher {
     std::uint16_t field = 0;    // 0: not split
     std::unordered_map<std::uint64_t, std::vector<AlphaId>> by_value;  // hash of the constant
   };
-  static void split(AlphaGroup& g, const RuleSet& rs);
+  static void split(AlphaGroup& g, const CompiledRules& rs);
   void for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const;
   std::unordered_map<std::uint64_t, AlphaGroup> alpha_by_head_;  // (arity, field 0)
   std::vector<AlphaGroup> alpha_by_arity_;  // alphas with no test on field 0

@@ -1,6 +1,6 @@
-#include "fas/working_memory.h"
+#include "detail/working_memory.h"
 
-#include "fas/hash.h"
+#include "detail/hash.h"
 
 #include <algorithm>
 #include <bit>

@@ -1,4 +1,4 @@
-#include "fas/network_dump.h"
+#include "detail/network_dump.h"
 
 #include <array>
 
@@ -10,18 +10,18 @@ namespace {
 
 constexpr std::array kOpText = {
 #define FASC_EXPR_OP(e, text) std::string_view(text),
-#include "fas/expr_ops.def"
+#include "detail/expr_ops.def"
 #undef FASC_EXPR_OP
 };
 constexpr std::array kNodeText = {
 #define FASC_NODE_KIND(e, text) std::string_view(text),
-#include "fas/node_kinds.def"
+#include "detail/node_kinds.def"
 #undef FASC_NODE_KIND
 };
 
 std::string slot_text(Slot s) { return fmt::format("L{}[{}]", s.level, s.field); }
 
-std::string node_line(const RuleSet& rs, std::size_t i) {
+std::string node_line(const CompiledRules& rs, std::size_t i) {
   const BetaNode& n = rs.nodes[i];
   std::string out = fmt::format("n{} {}", i, kNodeText[static_cast<std::size_t>(n.kind)]);
   if (n.kind == NodeKind::Root) return out;
@@ -59,7 +59,7 @@ std::string alpha_text(const AlphaNode& a, const SymbolTable& symbols) {
   return out;
 }
 
-std::string dump_network(const RuleSet& rs) {
+std::string dump_network(const CompiledRules& rs) {
   std::string out = fmt::format("network: {} alpha memories, {} nodes, {} rules\n", rs.alphas.size(),
                                 rs.nodes.size(), rs.rules.size());
   for (std::size_t i = 0; i < rs.alphas.size(); ++i) {
@@ -71,7 +71,7 @@ std::string dump_network(const RuleSet& rs) {
   return out;
 }
 
-std::string network_dot(const RuleSet& rs) {
+std::string network_dot(const CompiledRules& rs) {
   std::string out = "digraph rete {\n  rankdir=TB;\n  node [fontname=\"monospace\" fontsize=10];\n";
   auto quote = [](std::string s) {
     std::string q;

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fas/search.h"
+#include "detail/search.h"
 
 namespace fas::search {
 

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "fas/hash.h"
+#include "detail/hash.h"
 
 namespace fas::search {
 
-void Footprint::assign(const RuleSet& rs, const WorkingMemory& wm, const Activation& a) {
+void Footprint::assign(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a) {
   const Rule& r = rs.rule(a.rule);
   rule = a.rule;
   matched.assign(a.facts.begin(), a.facts.end());

@@ -15,9 +15,9 @@
 #include <boost/container/small_vector.hpp>
 
 #include "engine/firing.h"
-#include "fas/agenda.h"
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 
 namespace fas::search {
 
@@ -31,7 +31,7 @@ struct Footprint {
   bool has_not = false;
 
   // Before the firing: what it matches and deletes. After it: what it added at once.
-  void assign(const RuleSet& rs, const WorkingMemory& wm, const Activation& a);
+  void assign(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a);
   void set_adds(const EvaluatedFiring& e);
   // The same activation: rule and facts (facts asleep stay alive, so their ids are not reused).
   [[nodiscard]] bool same(const Activation& a) const;

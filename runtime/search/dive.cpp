@@ -25,14 +25,14 @@ constexpr int kProbes = 2000;
 
 }  // namespace
 
-DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
+DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
   DiveResult r;
   Environment env(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start);
   Estimator est(rs);
   env.track(est);
   std::unordered_set<std::uint64_t> seen;
   std::vector<Level> stack;
-  std::vector<ScheduleStep> path;
+  std::vector<PlanStep> path;
   EvaluatedFiring e;
 
   // The enabled activations here and the f of the child each makes (from the estimator's
@@ -47,7 +47,7 @@ DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::
   };
   // Fires `a` and puts its step on the path.
   auto fire_onto_path = [&](const Activation& a) {
-    ScheduleStep step{env.time(), a.rule, {}, Time()};
+    PlanStep step{env.time(), a.rule, {}, Time()};
     env.fire(a, e);
     step.actions = e.actions;
     step.duration = e.delay;

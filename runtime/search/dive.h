@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "fas/search.h"
+#include "detail/search.h"
 #include "search/budget.h"
 
 namespace fas::search {
@@ -17,12 +17,12 @@ namespace fas::search {
 struct DiveResult {
   bool found = false;
   Time makespan;
-  std::vector<ScheduleStep> schedule;
+  std::vector<PlanStep> schedule;
   std::uint64_t expanded = 0;
 };
 
 // At most `max_nodes` expansions and `max_seconds` of the budget's clock (0: no cap of its own),
 // and never past `budget`.
-DiveResult dive(const RuleSet& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds);
+DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds);
 
 }  // namespace fas::search

@@ -6,7 +6,7 @@
 
 namespace fas::search {
 
-Estimator::Estimator(const RuleSet& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()), graph_by_name_(rs.symbols.size(), -1) {
+Estimator::Estimator(const CompiledRules& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()), graph_by_name_(rs.symbols.size(), -1) {
   for (std::size_t gi = 0; gi < rs.graphs.size(); ++gi) {
     const andor::Graph& g = rs.graphs[gi];
     if (SymbolId sym = rs.symbols.find(g.name); sym.valid()) graph_by_name_[sym.index()] = static_cast<std::int32_t>(gi);

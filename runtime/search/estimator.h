@@ -22,8 +22,8 @@
 
 #include <boost/container/small_vector.hpp>
 
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 #include "engine/environment.h"
 #include "engine/firing.h"
 
@@ -31,7 +31,7 @@ namespace fas::search {
 
 class Estimator final : public FactCounter {
  public:
-  explicit Estimator(const RuleSet& rs);
+  explicit Estimator(const CompiledRules& rs);
 
   [[nodiscard]] bool zero() const { return rs_.heuristic.kind == Heuristic::Kind::Zero; }
 
@@ -76,7 +76,7 @@ class Estimator final : public FactCounter {
   void add(Counts& counts, std::span<const Value> fields, int delta) const;
   Time combine(const Counts& present) const;
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   std::vector<GraphInfo> graphs_;
   // Per symbol: the graph nodes it names (graph, node); a name may be in several graphs.
   std::vector<boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 2>> nodes_by_name_;

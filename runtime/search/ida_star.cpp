@@ -5,7 +5,7 @@
 #include <deque>
 #include <unordered_map>
 
-#include "fas/search.h"
+#include "detail/search.h"
 #include "search/budget.h"
 #include "search/commute.h"
 #include "search/dive.h"
@@ -31,7 +31,7 @@ constexpr Time kNotComputed = Time::ticks(-1);  // no time is negative
 
 class IdaStar {
  public:
-  IdaStar(const RuleSet& rs, const SearchOptions& o)
+  IdaStar(const CompiledRules& rs, const SearchOptions& o)
       : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
         estimator_(rs), tt_(o.trans ? o.tt_mb : 0), budget_(o_) {}
 
@@ -186,7 +186,7 @@ class IdaStar {
     best_.clear();
     for (std::size_t d = 0; d < depth_; ++d)
       if (frames_[d].rule.valid())
-        best_.push_back(ScheduleStep{frames_[d].time, frames_[d].rule, frames_[d].fired.actions, frames_[d].fired.delay});
+        best_.push_back(PlanStep{frames_[d].time, frames_[d].rule, frames_[d].fired.actions, frames_[d].fired.delay});
   }
 
   // Enters the node now current at depth_: its value when it is a leaf (beyond the bound, the
@@ -339,7 +339,7 @@ class IdaStar {
     }
   }
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   SearchOptions o_;
   Environment env_;
   search::Estimator estimator_;
@@ -348,7 +348,7 @@ class IdaStar {
   SearchStats stats_;
   std::deque<Frame> frames_;
   std::size_t depth_ = 0;
-  std::vector<ScheduleStep> best_;
+  std::vector<PlanStep> best_;
   std::vector<StateKey> path_states_;
   std::unordered_multimap<std::uint64_t, std::uint64_t> deep_path_;  // key -> check, past kScanned
   Time best_time_;
@@ -359,6 +359,6 @@ class IdaStar {
 
 }  // namespace
 
-SearchResult plan_schedule(const RuleSet& rs, const SearchOptions& options) { return IdaStar(rs, options).run(); }
+SearchResult plan_schedule(const CompiledRules& rs, const SearchOptions& options) { return IdaStar(rs, options).run(); }
 
 }  // namespace fas

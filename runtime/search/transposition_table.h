@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "fas/search.h"
+#include "detail/search.h"
 #include "fas/time.h"
 
 namespace fas::search {

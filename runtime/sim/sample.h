@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-#include "fas/distribution.h"
+#include "detail/distribution.h"
 
 namespace fas::sim {
 

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "fas/simulate.h"
-#include "fas/utf8.h"
+#include "detail/simulate.h"
+#include "detail/utf8.h"
 #include "sim/sample.h"
 
 namespace fas {
@@ -94,7 +94,7 @@ Distribution distribution(const Token& t, int line_no) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const RuleSet& rs, std::uint64_t seed) {
+Scenario parse_scenario(const std::string& text, const CompiledRules& rs, std::uint64_t seed) {
   // Every part of every graph, with its graph.
   std::map<std::string, std::vector<std::string>> graphs_of;
   std::map<std::string, const andor::Graph*> graph_named;

@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 
 #include "engine/environment.h"
-#include "fas/search.h"
-#include "fas/session.h"
-#include "fas/simulate.h"
+#include "detail/search.h"
+#include "engine/chain_session.h"
+#include "detail/simulate.h"
 #include "sim/sample.h"
 
 namespace fas {
@@ -50,7 +50,7 @@ struct InProgress {
 
 class Simulator {
  public:
-  Simulator(const RuleSet& rs, const Scenario& sc, const SimulateOptions& o)
+  Simulator(const CompiledRules& rs, const Scenario& sc, const SimulateOptions& o)
       : world_(rs), sc_(sc), o_(o), rng_(o.seed) {
     for (const Arrival& a : sc.arrivals) world_.symbols.intern(a.unit);
     arrival_ = required("Arrival");
@@ -176,7 +176,7 @@ class Simulator {
     if (r.proven()) ++report_.proven;
     report_.nodes += r.stats.expanded + r.stats.dive_expanded;
     if (!r.found || r.schedule.empty()) return 0;  // nothing to go by: the agenda's choice
-    const ScheduleStep& first = r.schedule.front();
+    const PlanStep& first = r.schedule.front();
     if (first.time > now) {
       if (!env_->next_event().finite()) return 0;
       ++report_.waits;
@@ -283,7 +283,7 @@ class Simulator {
     double draw = rng_.draw(rule.delay.fixed);
     double units = rule.delay.kind == Delay::Kind::Fixed ? draw : (point > 0 ? planned.units() / point * draw : 0.0);
     std::optional<Time> t = Time::from_units(units);
-    if (!t || *t < Time()) throw RunError(fmt::format("rule {}: a sampled duration of {} is not a time", rule.name, units));
+    if (!t || *t < Time()) throw RunError(rule.name, fmt::format("rule {}: a sampled duration of {} is not a time", rule.name, units));
     return *t;
   }
 
@@ -330,7 +330,7 @@ class Simulator {
     return std::move(report_);
   }
 
-  RuleSet world_;
+  CompiledRules world_;
   const Scenario& sc_;
   SimulateOptions o_;
   sim::Sampler rng_;
@@ -351,7 +351,7 @@ class Simulator {
 
 }  // namespace
 
-SimReport simulate(const RuleSet& rs, const Scenario& scenario, const SimulateOptions& options) {
+SimReport simulate(const CompiledRules& rs, const Scenario& scenario, const SimulateOptions& options) {
   return Simulator(rs, scenario, options).run();
 }
 

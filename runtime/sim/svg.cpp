@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/simulate.h"
+#include "detail/simulate.h"
 
 namespace fas {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "fas/artifact.h"
-#include "fas/session.h"
+#include "detail/artifact.h"
+#include "engine/chain_session.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -19,8 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((h >> (8 * i)) & 0xFF));
   }
   try {
-    auto rs = std::make_shared<const fas::RuleSet>(fas::load_rule_set(bytes));
-    fas::Session s(rs);
+    auto rs = std::make_shared<const fas::CompiledRules>(fas::load_rule_set(bytes));
+    fas::ChainSession s(rs);
     for (int i = 0; i < 16 && s.step(); ++i) {
     }
   } catch (const fas::ArtifactError&) {

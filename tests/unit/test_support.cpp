@@ -47,7 +47,7 @@ std::vector<std::string> kinds_of(const std::string& fas_text) {
   return c.kinds();
 }
 
-RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& options) {
+CompiledRules compile_files(const std::vector<std::string>& files, const LoadOptions& options) {
   std::vector<std::string> paths;
   for (const std::string& f : files) paths.push_back((fs::path(FASC_SOURCE_DIR) / f).string());
   SourceManager sources;
@@ -60,7 +60,7 @@ RuleSet compile_files(const std::vector<std::string>& files, const LoadOptions& 
   return compile_rule_set(*fe.checked);
 }
 
-std::optional<RuleSet> compile_text(const std::string& fas_text, std::string* errors) {
+std::optional<CompiledRules> compile_text(const std::string& fas_text, std::string* errors) {
   SourceManager sources;
   Diagnostics diags;
   SourceId id = sources.add("test.fas", fas_text);

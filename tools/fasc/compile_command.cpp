@@ -1,12 +1,18 @@
-// fasc compile FILE... [--dump=ast|checked]: checks, then prints the form asked for.
+// fasc compile FILE... [--dump=FORM] [-o FILE.fasb] [--emit cpp NAME]: checks, then prints or
+// writes the forms asked for.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "ast/ast_dump.h"
+#include "build_info.h"
 #include "command.h"
 #include "option_checks.h"
 #include "compile_rule_set.h"
-#include "fas/network_dump.h"
+#include "detail/network_dump.h"
+#include "emit/emit_cpp.h"
 #include "front_end.h"
 #include "ir/lower.h"
 #include "output_file.h"
@@ -21,6 +27,7 @@ struct CompileArgs {
   std::string dump;
   std::string dot;
   std::string output;
+  std::vector<std::string> emit;  // {"cpp", NAME}
 };
 }  // namespace
 
@@ -42,7 +49,17 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")
       ->check(non_empty_path())
       ->type_name("FILE");
+  sub->add_option("--emit", args->emit, "write the compiled rule set as C++: --emit cpp NAME writes NAME.hpp and NAME.cpp")
+      ->expected(2)
+      ->type_name("cpp NAME")
+      ->check(CLI::Validator(
+          [](std::string& s) { return s.empty() ? std::string("an empty name") : std::string(); }, "NAME"));
   return {sub, [args, &global] {
+            if (!args->emit.empty() && args->emit[0] != "cpp") {
+              std::cerr << fmt::format("fasc: error: --emit {} {}: the one language is cpp (--emit cpp NAME)\n", args->emit[0],
+                                       args->emit[1]);
+              return kExitUsage;
+            }
             CompiledInputs c;
             compile_inputs(args->in, global, c);
             int status = c.status;
@@ -52,8 +69,8 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
             if (args->dump == "ast") std::cout << ast::dump(fe.ast, sources);
             if (args->dump == "checked") std::cout << sema::dump(*fe.checked);
             if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked));
-            if (args->dump == "rete" || !args->dot.empty() || !args->output.empty()) {
-              RuleSet rs = compile_rule_set(*fe.checked);
+            if (args->dump == "rete" || !args->dot.empty() || !args->output.empty() || !args->emit.empty()) {
+              CompiledRules rs = compile_rule_set(*fe.checked);
               if (args->dump == "rete") std::cout << dump_network(rs);
               auto write = [](const std::string& path, const std::string& text) {
                 std::string err = write_file_atomically(path, text);
@@ -63,6 +80,15 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
               if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitOutput;
               if (!args->output.empty() && !write(args->output, save_rule_set(rs, artifact_info(sources))))
                 return kExitOutput;
+              if (!args->emit.empty()) {
+                std::filesystem::path base(args->emit[1]);
+                std::string header = base.filename().string() + ".hpp";
+                EmittedCpp code = emit_cpp(save_rule_set(rs, artifact_info(sources)),
+                                           cpp_identifier(base.filename().string()), header);
+                // The source first: a header without its source is the smaller harm.
+                if (!write(args->emit[1] + ".cpp", code.source) || !write(args->emit[1] + ".hpp", code.header))
+                  return kExitOutput;
+              }
             }
             return status;
           }};

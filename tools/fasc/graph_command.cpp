@@ -11,7 +11,7 @@
 
 #include "command.h"
 #include "option_checks.h"
-#include "fas/solution_trees.h"
+#include "detail/solution_trees.h"
 #include "front_end.h"
 #include "output_file.h"
 #include "rule_set_input.h"

@@ -6,24 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "build_info.h"
 #include "compile_rule_set.h"
-#include "fas/version.h"
-#include "fas/solution_trees.h"
 #include "front_end.h"
 
 namespace fas::cli {
-
-ArtifactInfo artifact_info(const SourceManager& sources) {
-  ArtifactInfo info;
-  info.compiler_version = std::string("fasc ") + kVersion;
-  std::uint64_t h = fnv1a("");
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    const SourceFile& f = sources.get(SourceId::from_index(i));
-    h = fnv1a(f.text, fnv1a(f.path + '\0', h));
-  }
-  info.source_hash = h;
-  return info;
-}
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
@@ -64,13 +51,7 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   out.status = report(diags, out.sources, global);
   if (out.status != kExitOk) return;
   if (!in.sequence.empty()) {
-    std::vector<std::string> order = split_list(in.sequence);
-    std::string why = "no imported graph has these ops";
-    for (const andor::Graph& g : fe.checked->graphs) {
-      why = andor::fixed_sequence_problem(g, order);
-      if (why.empty()) break;
-    }
-    if (!why.empty()) {
+    if (std::string why = sequence_problem(*fe.checked, split_list(in.sequence)); !why.empty()) {
       std::cerr << fmt::format("fasc: error: --sequence {} is not an assembly sequence: {}\n", in.sequence, why);
       out.status = kExitInputError;
       fe.checked.reset();
@@ -78,7 +59,7 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   }
 }
 
-std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
+std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
   const auto& files = in.files;
   if (files.size() == 1 && files[0].ends_with(".fasb")) {
     if (!in.facts.empty() || !in.graph.empty() || !in.only.empty() || !in.sequence.empty()) {
@@ -87,7 +68,7 @@ std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, cons
       return nullptr;
     }
     try {
-      return std::make_shared<const RuleSet>(load_rule_set_file(files[0]));
+      return std::make_shared<const CompiledRules>(load_rule_set_file(files[0]));
     } catch (const ArtifactError& e) {
       std::cerr << fmt::format("{}: error: {}\n", files[0], e.what());
       status = kExitInputError;
@@ -106,7 +87,7 @@ std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, cons
   if (!c.fe.checked) return nullptr;
   // The syntax tree is done with once checked; a data file's tree is the largest thing held.
   c.fe.ast = {};
-  return std::make_shared<const RuleSet>(compile_rule_set(*c.fe.checked));
+  return std::make_shared<const CompiledRules>(compile_rule_set(*c.fe.checked));
 }
 
 }  // namespace fas::cli

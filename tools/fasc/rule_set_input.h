@@ -1,5 +1,5 @@
 // What `fasc run` runs: one compiled .fasb file, or source files compiled on the spot. Either
-// way the same RuleSet, so both give the same output.
+// way the same CompiledRules, so both give the same output.
 #pragma once
 
 #include <memory>
@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "command.h"
-#include "fas/artifact.h"
-#include "fas/rule_set.h"
+#include "detail/artifact.h"
+#include "detail/compiled_rules.h"
 #include "front_end.h"
 
 namespace fas::cli {
@@ -28,7 +28,7 @@ struct RuleSetInputs {
 };
 
 // The rule set, or nothing with the errors printed and `status` set.
-std::shared_ptr<const RuleSet> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status);
+std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status);
 
 // Compiles the sources of `in` (not a .fasb): the front end's result, diagnostics printed.
 struct CompiledInputs {
@@ -40,8 +40,5 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
 
 // "a,b c" -> {a, b, c}
 std::vector<std::string> split_list(const std::string& s);
-
-// The version and source hash stamped into a .fasb compiled from `sources`.
-ArtifactInfo artifact_info(const SourceManager& sources);
 
 }  // namespace fas::cli

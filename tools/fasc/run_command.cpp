@@ -12,8 +12,8 @@
 #include "command.h"
 #include "interrupt.h"
 #include "option_checks.h"
-#include "fas/search.h"
-#include "fas/session.h"
+#include "detail/search.h"
+#include "engine/chain_session.h"
 #include "rule_set_input.h"
 
 namespace fas::cli {
@@ -31,13 +31,13 @@ struct RunArgs {
   std::string match = "incremental";
 };
 
-std::string tuple_text(const RuleSet& rs, const std::vector<Value>& t) {
+std::string tuple_text(const CompiledRules& rs, const std::vector<Value>& t) {
   std::string out = "(";
   for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(rs.symbols);
   return out + ")";
 }
 
-nlohmann::json value_json(const RuleSet& rs, const Value& v) {
+nlohmann::json value_json(const CompiledRules& rs, const Value& v) {
   switch (v.kind()) {
     case ValueKind::Int: return v.as_int();
     case ValueKind::Decimal: return v.as_decimal();
@@ -45,7 +45,7 @@ nlohmann::json value_json(const RuleSet& rs, const Value& v) {
   }
 }
 
-nlohmann::json tuple_json(const RuleSet& rs, const std::vector<Value>& t) {
+nlohmann::json tuple_json(const CompiledRules& rs, const std::vector<Value>& t) {
   nlohmann::json a = nlohmann::json::array();
   for (const Value& v : t) a.push_back(value_json(rs, v));
   return a;
@@ -53,9 +53,9 @@ nlohmann::json tuple_json(const RuleSet& rs, const std::vector<Value>& t) {
 
 class Printer {
  public:
-  Printer(const RuleSet& rs, const RunArgs& args) : rs_(rs), args_(args) {}
+  Printer(const CompiledRules& rs, const RunArgs& args) : rs_(rs), args_(args) {}
 
-  void firing(const Firing& f) {
+  void firing(const ChainFiring& f) {
     if (args_.trace == "none" || (args_.trace == "actions" && f.actions.empty())) return;
     const Rule& rule = rs_.rule(f.rule);
     bool matches = args_.trace == "matches";
@@ -94,7 +94,7 @@ class Printer {
     else std::cout << fmt::format("{:>8}  goal holds\n", t.text());
   }
 
-  void end(const Session& s, const std::string& why, long long firings) {
+  void end(const ChainSession& s, const std::string& why, long long firings) {
     if (args_.json) {
       nlohmann::json j{{"end", why}, {"time", s.time().units()}, {"firings", firings}, {"goal", s.goal_holds()}};
       if (args_.facts) j["facts"] = facts_json(s);
@@ -114,7 +114,7 @@ class Printer {
   }
 
  private:
-  nlohmann::json facts_json(const Session& s) {
+  nlohmann::json facts_json(const ChainSession& s) {
     nlohmann::json a = nlohmann::json::array();
     for (FactId f : s.facts().by_tag()) {
       auto fields = s.facts().fields(f);
@@ -123,7 +123,7 @@ class Printer {
     return a;
   }
 
-  const RuleSet& rs_;
+  const CompiledRules& rs_;
   const RunArgs& args_;
 };
 
@@ -141,7 +141,7 @@ std::string proof_text(const SearchResult& r) {
   return fmt::format("best-found: {}; lower bound {}", stop_text(r.stopped_by), r.lower_bound.text());
 }
 
-int run_plan(const RuleSet& rs, const RunArgs& args) {
+int run_plan(const CompiledRules& rs, const RunArgs& args) {
   if (!rs.goal) {
     std::cerr << "fasc: error: the rule set has no `goal`, so there is no schedule to plan; "
                  "--mode chain runs it as a production system\n";
@@ -162,7 +162,7 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
     o.on_progress_end = [] { std::fprintf(stderr, "\r\33[K"); };
   }
   SearchResult r = plan_schedule(rs, o);
-  auto actions_text = [&](const ScheduleStep& s) {
+  auto actions_text = [&](const PlanStep& s) {
     std::string out;
     for (const auto& a : s.actions) out += (out.empty() ? "" : " ") + tuple_text(rs, a);
     return out.empty() ? std::string("-") : out;
@@ -177,7 +177,7 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
     j["lower_bound"] = r.lower_bound.units();
     if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
     j["schedule"] = nlohmann::json::array();
-    for (const ScheduleStep& s : r.schedule) {
+    for (const PlanStep& s : r.schedule) {
       std::string a;
       for (const auto& t : s.actions) a += (a.empty() ? "" : " ") + tuple_text(rs, t);
       j["schedule"].push_back({{"time", s.time.units()}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration.units()}});
@@ -190,7 +190,7 @@ int run_plan(const RuleSet& rs, const RunArgs& args) {
   } else {
     if (r.found) {
       std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", "time", "rule", "action", "duration");
-      for (const ScheduleStep& s : r.schedule)
+      for (const PlanStep& s : r.schedule)
         std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", s.time.text(), rs.rule(s.rule).name, actions_text(s),
                                  s.duration.text());
       std::cout << fmt::format("makespan {} ({})\n", r.makespan.text(), proof_text(r));
@@ -270,7 +270,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             Printer out(*rs, *args);
             InterruptScope interrupt;
             try {
-              Session session(rs);
+              ChainSession session(rs);
               long long firings = 0;
               bool goal = session.goal_holds();
               if (goal) out.goal(session.time());

@@ -12,8 +12,8 @@
 #include "interrupt.h"
 #include "option_checks.h"
 #include "output_file.h"
-#include "fas/session.h"
-#include "fas/simulate.h"
+#include "engine/chain_session.h"
+#include "detail/simulate.h"
 #include "rule_set_input.h"
 
 namespace fas::cli {
@@ -37,7 +37,7 @@ double percentile(std::vector<double> v, double p) {
 
 double share(Time part, Time whole) { return whole > Time() ? part.units() / whole.units() : 0; }
 
-int print_report(const RuleSet& rs, const SimReport& r, const SimulateArgs& a) {
+int print_report(const CompiledRules& rs, const SimReport& r, const SimulateArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j;
     j["policy"] = a.policy;
@@ -69,6 +69,15 @@ int print_report(const RuleSet& rs, const SimReport& r, const SimulateArgs& a) {
     for (const UnitResult& u : r.units)
       j["units"].push_back({{"unit", u.unit}, {"product", u.product}, {"arrival", u.first_arrival.units()},
                             {"finished", u.finished.finite() ? nlohmann::ordered_json(u.finished.units()) : nlohmann::ordered_json()}});
+    if (a.trace) {  // what a client replaying the run needs (tests/serve): the stream and the firings
+      j["arrivals"] = nlohmann::ordered_json::array();
+      for (const Arrival& ar : r.arrivals)
+        j["arrivals"].push_back({{"at", ar.at.units()}, {"unit", ar.unit}, {"part", ar.part}, {"product", ar.product}});
+      j["trace"] = nlohmann::ordered_json::array();
+      for (const SimFiring& f : r.firings)
+        j["trace"].push_back({{"start", f.start.units()}, {"rule", rs.rule(f.rule).name}, {"action", f.action},
+                              {"duration", f.duration.units()}, {"planned", f.planned.units()}});
+    }
     std::cout << j.dump() << "\n";
   } else {
     if (a.trace)
@@ -141,7 +150,8 @@ Command add_simulate(CLI::App& app, const GlobalOptions& global) {
       ->type_name("N");
   sub->add_flag("--json", args->json, "print the report as one JSON object");
   sub->add_flag("--timing", args->timing, "also report the decisions' wall time (which differs from run to run)");
-  sub->add_flag("--trace", args->trace, "print each firing: time, rule, action, sampled and planned duration");
+  sub->add_flag("--trace", args->trace, "print each firing: time, rule, action, sampled and planned duration (with --json: "
+                                       "the arrivals and the firings as arrays)");
   sub->add_option("--gantt", args->gantt, "draw the schedule: a lane per robot and for the buffer (SVG)")->type_name("FILE.svg");
   sub->add_option("--report", args->report, "draw utilisation and buffer occupancy (SVG)")->type_name("FILE.svg");
   return {sub, [args, &global] {

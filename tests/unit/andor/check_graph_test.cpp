@@ -6,7 +6,7 @@ using fas::test::Compilation;
 using fas::test::Files;
 
 TEST_CASE("the flashlight graph of seed 001 checks: 4 parts, 7 subassemblies, 15 operations") {
-  fas::RuleSet rs = fas::test::compile_files({"examples/flashlight/flashlight.aog"});
+  fas::CompiledRules rs = fas::test::compile_files({"examples/flashlight/flashlight.aog"});
   REQUIRE(rs.graphs.size() == 1);
   const auto& g = rs.graphs[0];
   CHECK(g.name == "Flashlight");

@@ -5,15 +5,15 @@
 #include <set>
 
 #include "compile_rule_set.h"
-#include "fas/session.h"
+#include "engine/chain_session.h"
 #include "test_support.h"
 
 using namespace fas;
 
 TEST_CASE("the robot cell ships every kit and leaves every robot idle") {
-  auto rs = std::make_shared<const RuleSet>(
+  auto rs = std::make_shared<const CompiledRules>(
       test::compile_files({"examples/cell-throughput/cell.fas", "examples/cell-throughput/data/cell_2_3.fas"}));
-  Session s(rs);
+  ChainSession s(rs);
   std::set<std::int64_t> bases;
   for (FactId f : s.facts().by_tag()) {
     auto fields = s.facts().fields(f);

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "compile_rule_set.h"
-#include "fas/session.h"
+#include "engine/chain_session.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -19,9 +19,9 @@ struct Guest {
 };
 
 void check_seating(const std::string& data) {
-  auto rs = std::make_shared<const RuleSet>(
+  auto rs = std::make_shared<const CompiledRules>(
       test::compile_files({"examples/manners/manners.fas", "examples/manners/data/" + data}));
-  Session s(rs);
+  ChainSession s(rs);
   std::map<std::string, Guest> guests;
   std::int64_t seats = 0;
   auto text = [&](const Value& v) { return std::string(rs->symbols.text(v.as_symbol())); };

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "fas/search.h"
+#include "detail/search.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -25,14 +25,14 @@ struct Instance {
   std::vector<std::string> products;
 };
 
-void check_feasible(const RuleSet& rs, const SearchResult& r, const Instance& inst) {
+void check_feasible(const CompiledRules& rs, const SearchResult& r, const Instance& inst) {
   REQUIRE(r.found);
   std::map<std::string, std::vector<std::pair<double, double>>> busy;  // robot: intervals
   std::vector<std::string> taken;                                      // from the conveyor
   std::set<std::string> finished;
   std::vector<std::pair<double, double>> buffer;  // one robot at a time reaches into it
   double end = 0;
-  for (const ScheduleStep& s : r.schedule) {
+  for (const PlanStep& s : r.schedule) {
     if (rs.rule(s.rule).name == "close") {  // bookkeeping: no action, no time
       CHECK(s.actions.empty());
       CHECK(s.duration == Time());
@@ -66,7 +66,7 @@ void check_feasible(const RuleSet& rs, const SearchResult& r, const Instance& in
 
 TEST_CASE("the one-product cell: optimal with every enhancement on and off, and feasible") {
   Instance inst{"flashlight", 15, {"Stick", "Handle", "Receptacle", "Cap"}, {"Flashlight"}};
-  RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/flashlight.fas"});
+  CompiledRules rs = test::compile_files({"examples/two-robot-cell/instances/flashlight.fas"});
   for (int combo = 0; combo < 16; ++combo) {
     SearchResult r = plan_schedule(rs, test::enhancements(combo));
     CAPTURE(combo);
@@ -82,7 +82,7 @@ TEST_CASE("the pump and the gearbox: 11 parts, optimal makespan 32, feasible") {
                 {"GearA", "PumpShaft", "GearCase", "Impeller", "OutputShaft", "PumpHousing", "InputShaft",
                  "PumpSeal", "GearB", "PumpCover", "GearLid"},
                 {"Pump", "Gearbox"}};
-  RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/pump-gearbox.fas"});
+  CompiledRules rs = test::compile_files({"examples/two-robot-cell/instances/pump-gearbox.fas"});
   SearchOptions o;
   o.sort = false;  // the faster setting here (examples/two-robot-cell/README.md)
   SearchResult r = plan_schedule(rs, o);

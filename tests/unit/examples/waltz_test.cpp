@@ -5,15 +5,15 @@
 #include <map>
 
 #include "compile_rule_set.h"
-#include "fas/session.h"
+#include "engine/chain_session.h"
 #include "test_support.h"
 
 using namespace fas;
 
 TEST_CASE("Waltz labels the benchmark's drawing") {
-  auto rs = std::make_shared<const RuleSet>(
+  auto rs = std::make_shared<const CompiledRules>(
       test::compile_files({"examples/waltz/waltz.fas", "examples/waltz/data/waltz_1.fas"}));
-  Session s(rs);
+  ChainSession s(rs);
   while (s.step()) {
   }
   CHECK(s.goal_holds());

@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "compile_rule_set.h"
-#include "fas/search.h"
+#include "detail/search.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -31,7 +31,7 @@ constexpr Row kTable2[] = {
 double makespan(const std::string& order, const std::vector<std::string>& only) {
   LoadOptions options;
   options.only_ops = only;
-  RuleSet rs = test::compile_files(
+  CompiledRules rs = test::compile_files(
       {"examples/workstation/workstation.fas", "examples/workstation/orders/" + order + ".fas"}, options);
   SearchOptions o;
   o.tt_mb = 4;

@@ -1,13 +1,13 @@
 #include <doctest/doctest.h>
 
-#include "fas/network_dump.h"
+#include "detail/network_dump.h"
 #include "test_support.h"
 
 using namespace fas;
 
 namespace {
 const char* kStates = "states { (A ?x ?y) (B ?x ?y) (C ?x) }\n";
-std::size_t count(const RuleSet& rs, NodeKind k) {
+std::size_t count(const CompiledRules& rs, NodeKind k) {
   std::size_t n = 0;
   for (const BetaNode& b : rs.nodes) n += b.kind == k;
   return n;

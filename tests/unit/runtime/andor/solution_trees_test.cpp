@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "fas/solution_trees.h"
+#include "detail/solution_trees.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -107,7 +107,7 @@ std::string random_graph(std::mt19937& rng, int parts, int max_ops) {
 }  // namespace
 
 TEST_CASE("seed 001's flashlight: 8 trees, best cost 11 twice, the rest 13 13 13 13 14 14, 10 sequences") {
-  RuleSet rs = test::compile_files({"examples/flashlight/flashlight.aog"});
+  CompiledRules rs = test::compile_files({"examples/flashlight/flashlight.aog"});
   REQUIRE(rs.graphs.size() == 1);
   const Graph& g = rs.graphs[0];
   CHECK(count_solution_trees(g, g.root) == 8);

@@ -1,15 +1,15 @@
 #include <doctest/doctest.h>
 
-#include "fas/artifact.h"
-#include "fas/network_dump.h"
-#include "fas/session.h"
+#include "detail/artifact.h"
+#include "detail/network_dump.h"
+#include "engine/chain_session.h"
 #include "test_support.h"
 
 using namespace fas;
 
 namespace {
 
-RuleSet sample() {
+CompiledRules sample() {
   std::string errors;
   auto rs = test::compile_text(R"(states { (Robot ?r Ready) (Robot ?r Site ?s:int ?k ?p) (Time ?r ?op ?d:num)
                                            (Fault ?r) (Log ?m:str) (Done ?p) }
@@ -25,8 +25,8 @@ RuleSet sample() {
   return std::move(*rs);
 }
 
-std::string trace(const RuleSet& rs) {
-  Session s(std::make_shared<const RuleSet>(rs));
+std::string trace(const CompiledRules& rs) {
+  ChainSession s(std::make_shared<const CompiledRules>(rs));
   std::string out;
   for (int i = 0; i < 10; ++i) {
     auto f = s.step();
@@ -48,11 +48,11 @@ std::string expect_refused(std::string_view bytes) {
 }  // namespace
 
 TEST_CASE("a saved rule set loads back the same: network, rules, facts, and its runs") {
-  RuleSet rs = sample();
+  CompiledRules rs = sample();
   ArtifactInfo info{kFasbVersion, "fasc test", 42};
   std::string bytes = save_rule_set(rs, info);
   ArtifactInfo read;
-  RuleSet back = load_rule_set(bytes, &read);
+  CompiledRules back = load_rule_set(bytes, &read);
   CHECK(read.compiler_version == "fasc test");
   CHECK(read.source_hash == 42);
   CHECK(dump_network(back) == dump_network(rs));
@@ -90,15 +90,15 @@ TEST_CASE("another format version is refused by name") {
 
 TEST_CASE("a file with a valid checksum but references out of range is refused, not run") {
   auto refused = [](auto&& mutate) {
-    RuleSet rs = sample();
+    CompiledRules rs = sample();
     mutate(rs);
     return expect_refused(save_rule_set(rs, {}));
   };
-  CHECK(refused([](RuleSet& rs) { rs.nodes[1].alpha = AlphaId(999); }).find("alpha") != std::string::npos);
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.nodes[2].tests.push_back(JoinTest{Slot{0, 40}, 0}); }).empty());
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.exprs.push_back(Expr{ExprOp::Add, Value::integer(0), {}, ExprId(5000), ExprId(0)}); rs.rules[0].adds[0].fields[0] = ExprId::from_index(rs.exprs.size() - 1); }).empty());
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.rules[0].deletes.push_back(3); }).empty());  // the `not` level (the delay lookup is level 2)
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.init.push_back({Value::symbol(SymbolId(100000))}); }).empty());
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.nodes[1].children.push_back(NodeId(1)); }).empty());
-  CHECK_FALSE(refused([](RuleSet& rs) { rs.rules[0].terminal = NodeId(1); }).empty());
+  CHECK(refused([](CompiledRules& rs) { rs.nodes[1].alpha = AlphaId(999); }).find("alpha") != std::string::npos);
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.nodes[2].tests.push_back(JoinTest{Slot{0, 40}, 0}); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.exprs.push_back(Expr{ExprOp::Add, Value::integer(0), {}, ExprId(5000), ExprId(0)}); rs.rules[0].adds[0].fields[0] = ExprId::from_index(rs.exprs.size() - 1); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.rules[0].deletes.push_back(3); }).empty());  // the `not` level (the delay lookup is level 2)
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.init.push_back({Value::symbol(SymbolId(100000))}); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.nodes[1].children.push_back(NodeId(1)); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.rules[0].terminal = NodeId(1); }).empty());
 }

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "fas/distribution.h"
+#include "detail/distribution.h"
 
 using namespace fas;
 

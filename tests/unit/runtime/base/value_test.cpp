@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "fas/value.h"
+#include "detail/value.h"
 
 using namespace fas;
 

@@ -1,17 +1,17 @@
 #include <doctest/doctest.h>
 
-#include "fas/session.h"
+#include "engine/chain_session.h"
 #include "test_support.h"
 
 using namespace fas;
 
 namespace {
-std::shared_ptr<const RuleSet> compile(const std::string& text) {
+std::shared_ptr<const CompiledRules> compile(const std::string& text) {
   std::string errors;
   auto rs = test::compile_text(text, &errors);
   INFO(errors);
   REQUIRE(rs);
-  return std::make_shared<const RuleSet>(std::move(*rs));
+  return std::make_shared<const CompiledRules>(std::move(*rs));
 }
 
 struct Run {
@@ -20,7 +20,7 @@ struct Run {
 };
 
 Run run(const std::string& text, int max = 100) {
-  Session s(compile(text));
+  ChainSession s(compile(text));
   Run r;
   for (int i = 0; i < max; ++i) {
     auto f = s.step();
@@ -65,7 +65,7 @@ TEST_CASE("an unconditional rule fires at every period for each match that holds
 }
 
 TEST_CASE("a run ends when nothing is enabled and nothing is pending") {
-  Session s(compile("states { (A ?x) } init { (A 1) } rule r { pre (A ?x) delete (A ?x) }"));
+  ChainSession s(compile("states { (A ?x) } init { (A 1) } rule r { pre (A ?x) delete (A ?x) }"));
   CHECK(s.step());
   CHECK_FALSE(s.step());
   CHECK(s.facts().size() == 0);
@@ -81,13 +81,13 @@ TEST_CASE("a delay lookup reads the duration from the matched time table") {
 }
 
 TEST_CASE("a right-hand side that cannot be computed stops the run with the rule's name") {
-  Session s(compile(R"(states { (A ?x) (B ?x) } init { (A x) }
+  ChainSession s(compile(R"(states { (A ?x) (B ?x) } init { (A x) }
     rule bad { pre (A ?v) delete (A ?v) add (B ?v + 1) })"));
   CHECK_THROWS_WITH_AS(s.step(), doctest::Contains("rule bad"), RunError);
 }
 
 TEST_CASE("the goal is watched by the network") {
-  Session s(compile(R"(states { (A ?x) (Done) } init { (A 1) }
+  ChainSession s(compile(R"(states { (A ?x) (Done) } init { (A 1) }
     rule finish { pre (A ?x) delete (A ?x) add (Done) delay 3 }
     goal (Done))"));
   CHECK_FALSE(s.goal_holds());

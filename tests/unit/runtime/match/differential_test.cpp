@@ -146,7 +146,7 @@ struct Generator {
   }
 };
 
-std::string describe(const RuleSet& rs, const Activation& a) {
+std::string describe(const CompiledRules& rs, const Activation& a) {
   std::string out = rs.rule(a.rule).name + "(";
   for (FactId f : a.facts) out += f.valid() ? fmt::format(" {}", f.value) : std::string(" -");
   return out + " )";
@@ -169,7 +169,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     auto compiled = test::compile_text(text, &errors);
     INFO("seed " << seed << "\n" << text << errors);
     REQUIRE(compiled);
-    RuleSet& rs = *compiled;
+    CompiledRules& rs = *compiled;
     for (const BetaNode& n : rs.nodes) shared += n.kind != NodeKind::Terminal && n.children.size() > 1;
     WorkingMemory wm;
     Agenda agenda;

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "fas/working_memory.h"
+#include "detail/working_memory.h"
 
 using namespace fas;
 

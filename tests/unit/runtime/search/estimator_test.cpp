@@ -8,7 +8,7 @@
 #include <set>
 
 #include "compile_rule_set.h"
-#include "fas/search.h"
+#include "detail/search.h"
 #include "engine/environment.h"
 #include "search/estimator.h"
 #include "test_support.h"
@@ -17,7 +17,7 @@ using namespace fas;
 
 namespace {
 
-RuleSet workstation(const std::string& order) {
+CompiledRules workstation(const std::string& order) {
   return test::compile_files({"examples/workstation/workstation.fas", "examples/workstation/orders/" + order + ".fas"});
 }
 
@@ -53,7 +53,7 @@ void decision_states(Environment& env, std::set<std::uint64_t>& seen, std::vecto
 TEST_CASE("the assembly estimate is admissible on every decision state of the workstation") {
   std::size_t states = 0, informative = 0;
   for (const char* order : {"CSRH", "SHRC", "HRSC", "RCHS", "HSCR", "SCRH"}) {
-    RuleSet rs = workstation(order);
+    CompiledRules rs = workstation(order);
     REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
     Environment env(rs, MatchKind::Incremental);
     std::set<std::uint64_t> seen;
@@ -62,7 +62,7 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
     search::Estimator estimator(rs);
     for (const FactSet& facts : found) {
       // The same rules from this state, searched exhaustively with the zero estimate.
-      RuleSet from = rs;
+      CompiledRules from = rs;
       from.init = facts;
       from.heuristic = Heuristic{};
       SearchOptions o;
@@ -83,7 +83,7 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
 }
 
 TEST_CASE("the estimate kept from the environment's deltas equals a recount, through fires, time and undo") {
-  RuleSet rs = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  CompiledRules rs = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
   REQUIRE(rs.heuristic.kind == Heuristic::Kind::Assembly);
   Environment env(rs, MatchKind::Incremental);
   search::Estimator tracked(rs), fresh(rs);

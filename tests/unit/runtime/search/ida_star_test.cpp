@@ -16,7 +16,7 @@
 
 #include "compile_rule_set.h"
 #include "engine/firing.h"
-#include "fas/search.h"
+#include "detail/search.h"
 #include "match/naive_matcher.h"
 #include "test_support.h"
 
@@ -159,7 +159,7 @@ struct State {
 
 // The least makespan, or nothing when no schedule reaches the goal; -1 when more than
 // `max_states` states would be needed to tell.
-std::optional<Time> uniform_cost(const RuleSet& rs, std::size_t max_states = SIZE_MAX) {
+std::optional<Time> uniform_cost(const CompiledRules& rs, std::size_t max_states = SIZE_MAX) {
   NaiveMatcher naive(rs);
   auto load = [&](const State& s, WorkingMemory& wm) {
     for (const auto& f : s.facts) wm.insert(f);
@@ -275,7 +275,7 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
     test::Compilation c(files);
     INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
     REQUIRE(c.result.checked);
-    RuleSet rs = compile_rule_set(*c.result.checked);
+    CompiledRules rs = compile_rule_set(*c.result.checked);
     std::optional<Time> want = uniform_cost(rs, 5000);
     REQUIRE(want);
     if (*want < Time()) continue;  // too large for the reference search
@@ -314,7 +314,7 @@ TEST_CASE("incremental and naive matching give the same schedule and the same no
 }
 
 TEST_CASE("a budget ends the whole search, the first dive included, and leaves its best schedule and bound") {
-  RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  CompiledRules cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
   for (std::uint64_t nodes : {1, 2, 10, 300, 5000}) {
     SearchOptions o;
     o.max_nodes = nodes;
@@ -345,7 +345,7 @@ TEST_CASE("a budget ends the whole search, the first dive included, and leaves i
     CHECK(r.lower_bound <= best.makespan);
     CHECK(r.proven() == (r.makespan == best.makespan && r.lower_bound == r.makespan));
     Time end;
-    for (const ScheduleStep& step : r.schedule) end = std::max(end, step.time + step.duration);
+    for (const PlanStep& step : r.schedule) end = std::max(end, step.time + step.duration);
     CHECK(end <= r.makespan);
   }
   CHECK(found >= 20);
@@ -392,7 +392,7 @@ TEST_CASE("a hash collision never prunes a real path: forced collisions are caug
 }
 
 TEST_CASE("an interrupt stops the search at its next node, with what it has") {
-  RuleSet cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
+  CompiledRules cell = test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"});
   std::atomic<bool> stop{true};
   SearchOptions o;
   o.interrupt = &stop;

@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "fas/environment_state.h"
-#include "fas/rule_set.h"
+#include "detail/environment_state.h"
+#include "detail/compiled_rules.h"
+#include "fas/proof.h"
 #include "fas/time.h"
 
 namespace fas {
@@ -51,7 +52,7 @@ struct SearchOptions {
   std::function<void()> on_progress_end;
 };
 
-struct ScheduleStep {
+struct PlanStep {
   Time time;
   RuleId rule;
   std::vector<std::vector<Value>> actions;
@@ -67,13 +68,6 @@ struct SearchStats {
   double seconds = 0;
 };
 
-// What a plan's makespan is known to be (docs/language.md, "What a plan proves").
-enum class Proof : std::uint8_t {
-  Optimal,          // the least makespan over every schedule, waiting included (--wait)
-  OptimalNondelay,  // the least among schedules that never leave an enabled rule waiting
-  BestFound,        // a budget ended the search: the best schedule it had found
-};
-[[nodiscard]] const char* proof_name(Proof p);
 
 struct SearchResult {
   bool found = false;
@@ -83,12 +77,12 @@ struct SearchResult {
   Time makespan;
   // No schedule (of the space searched) ends before it: the last IDA* bound reached.
   Time lower_bound;
-  std::vector<ScheduleStep> schedule;
+  std::vector<PlanStep> schedule;
   SearchStats stats;
   [[nodiscard]] bool proven() const { return found && proof != Proof::BestFound; }
 };
 
 // Throws RunError when a rule's right-hand side cannot be computed.
-SearchResult plan_schedule(const RuleSet& rs, const SearchOptions& options);
+SearchResult plan_schedule(const CompiledRules& rs, const SearchOptions& options);
 
 }  // namespace fas

@@ -7,7 +7,7 @@
 
 #include <boost/unordered_map.hpp>
 
-#include "fas/id.h"
+#include "detail/id.h"
 
 namespace fas {
 

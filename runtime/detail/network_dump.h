@@ -5,13 +5,13 @@
 #include <span>
 #include <string>
 
-#include "fas/rule_set.h"
+#include "detail/compiled_rules.h"
 
 namespace fas {
 
 std::string expr_text(std::span<const Expr> exprs, const SymbolTable& symbols, ExprId id);
 std::string alpha_text(const AlphaNode& a, const SymbolTable& symbols);
-std::string dump_network(const RuleSet& rs);
-std::string network_dot(const RuleSet& rs);
+std::string dump_network(const CompiledRules& rs);
+std::string network_dot(const CompiledRules& rs);
 
 }  // namespace fas

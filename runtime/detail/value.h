@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "fas/symbol_table.h"
+#include "detail/symbol_table.h"
 
 namespace fas {
 

@@ -12,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "fas/rule_set.h"
+#include "detail/compiled_rules.h"
+#include "fas/error.h"
 #include "fas/time.h"
 
 namespace fas {
@@ -32,16 +33,16 @@ struct Scenario {
 };
 
 // A scenario that cannot be run: where and why (1-based line and column; 0: no place).
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public Error {
  public:
   ScenarioError(int at_line, int at_col, const std::string& message)
-      : std::runtime_error(message), line(at_line), col(at_col) {}
+      : Error(ErrorKind::Scenario, message), line(at_line), col(at_col) {}
   int line, col;
 };
 
 // Reads a scenario file's text (docs/simulation.md) against the rule set's graphs; `seed` draws a
 // random stream that names no seed of its own. Throws ScenarioError.
-Scenario parse_scenario(const std::string& text, const RuleSet& rs, std::uint64_t seed);
+Scenario parse_scenario(const std::string& text, const CompiledRules& rs, std::uint64_t seed);
 
 // --- the simulation ---
 
@@ -105,7 +106,7 @@ struct SimReport {
 
 // Runs the scenario on the rule set. Throws RunError (a rule's right-hand side) or
 // ScenarioError (a scenario the rule set cannot take: no conveyor states, say).
-SimReport simulate(const RuleSet& rs, const Scenario& scenario, const SimulateOptions& options);
+SimReport simulate(const CompiledRules& rs, const Scenario& scenario, const SimulateOptions& options);
 
 // The pictures (docs/simulation.md): a Gantt chart (a lane per robot and for the buffer, the
 // operations as labelled bars, arrivals as ticks) and a report (each robot's busy, blocked and

@@ -1,4 +1,4 @@
-#include "fas/session.h"
+#include "engine/chain_session.h"
 
 #include <deque>
 
@@ -8,18 +8,18 @@ namespace fas {
 
 // Chain mode on the environment core: no trail, refraction, the unconditional firings of a
 // tick handed out one per step.
-struct Session::Impl {
-  std::shared_ptr<const RuleSet> rs;
+struct ChainSession::Impl {
+  std::shared_ptr<const CompiledRules> rs;
   Environment env;
   std::vector<PeriodicFiring> ticked;
-  std::deque<Firing> due;  // the unconditional firings of the last time update, not yet returned
+  std::deque<ChainFiring> due;  // the unconditional firings of the last time update, not yet returned
   EvaluatedFiring scratch;
 
-  explicit Impl(std::shared_ptr<const RuleSet> r) : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off) {}
+  explicit Impl(std::shared_ptr<const CompiledRules> r) : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off) {}
 
-  Firing fire(Agenda::Handle h) {
+  ChainFiring fire(Agenda::Handle h) {
     const Activation& a = env.agenda().get(h);
-    Firing f;
+    ChainFiring f;
     f.time = env.time();
     f.rule = a.rule;
     f.facts.assign(a.facts.begin(), a.facts.end());
@@ -36,30 +36,30 @@ struct Session::Impl {
   }
 };
 
-Session::Session(std::shared_ptr<const RuleSet> rules) : impl_(std::make_unique<Impl>(std::move(rules))) {}
+ChainSession::ChainSession(std::shared_ptr<const CompiledRules> rules) : impl_(std::make_unique<Impl>(std::move(rules))) {}
 
-Session::~Session() = default;
+ChainSession::~ChainSession() = default;
 
-const RuleSet& Session::rules() const { return *impl_->rs; }
-const WorkingMemory& Session::facts() const { return impl_->env.facts(); }
-const Agenda& Session::agenda() const { return impl_->env.agenda(); }
-Time Session::time() const { return impl_->env.time(); }
-bool Session::goal_holds() const { return impl_->env.goal_holds(); }
-std::size_t Session::pending() const {
+const CompiledRules& ChainSession::rules() const { return *impl_->rs; }
+const WorkingMemory& ChainSession::facts() const { return impl_->env.facts(); }
+const Agenda& ChainSession::agenda() const { return impl_->env.agenda(); }
+Time ChainSession::time() const { return impl_->env.time(); }
+bool ChainSession::goal_holds() const { return impl_->env.goal_holds(); }
+std::size_t ChainSession::pending() const {
   std::size_t n = 0;
   for ([[maybe_unused]] auto fields : impl_->env.pending_facts()) ++n;
   return n;
 }
 
-WorkingMemory::Insert Session::assert_fact(std::span<const Value> fields) { return impl_->env.assert_fact(fields); }
-bool Session::retract_fact(FactId id) { return impl_->env.retract_fact(id); }
+WorkingMemory::Insert ChainSession::assert_fact(std::span<const Value> fields) { return impl_->env.assert_fact(fields); }
+bool ChainSession::retract_fact(FactId id) { return impl_->env.retract_fact(id); }
 
-std::optional<Firing> Session::step() {
+std::optional<ChainFiring> ChainSession::step() {
   Impl& s = *impl_;
   for (;;) {
     // The unconditional firings of the last tick go first (done by the time update, in order).
     if (!s.due.empty()) {
-      Firing f = std::move(s.due.front());
+      ChainFiring f = std::move(s.due.front());
       s.due.pop_front();
       return f;
     }
@@ -68,7 +68,7 @@ std::optional<Firing> Session::step() {
     s.ticked.clear();
     if (!s.env.advance(&s.ticked)) return std::nullopt;
     for (PeriodicFiring& p : s.ticked) {
-      Firing f;
+      ChainFiring f;
       f.time = at;
       f.rule = p.activation.rule;
       f.facts.assign(p.activation.facts.begin(), p.activation.facts.end());

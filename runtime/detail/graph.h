@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "fas/part_set.h"
-#include "fas/distribution.h"
-#include "fas/id.h"
+#include "detail/part_set.h"
+#include "detail/distribution.h"
+#include "detail/id.h"
 
 namespace fas::andor {
 

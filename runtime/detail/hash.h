@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include "fas/value.h"
+#include "detail/value.h"
 
 namespace fas {
 

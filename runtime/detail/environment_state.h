@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fas/time.h"
-#include "fas/value.h"
+#include "detail/value.h"
 
 namespace fas {
 

@@ -7,15 +7,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory_resource>
 #include <optional>
 #include <set>
 #include <vector>
 
 #include <boost/container/small_vector.hpp>
-#include <boost/pool/pool_alloc.hpp>
 
-#include "fas/rule_set.h"
-#include "fas/working_memory.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 
 namespace fas {
 
@@ -27,7 +27,7 @@ struct Activation {
 };
 
 // Builds the activation of `rule` for the facts of a match.
-Activation make_activation(const RuleSet& rs, const WorkingMemory& wm, RuleId rule,
+Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
                            std::span<const FactId> facts);
 // True when a fires before b.
 bool fires_before(const Activation& a, const Activation& b);
@@ -35,6 +35,11 @@ bool fires_before(const Activation& a, const Activation& b);
 class Agenda {
  public:
   using Handle = std::uint32_t;
+
+  Agenda() = default;
+  // The orders' comparator points back at this object.
+  Agenda(const Agenda&) = delete;
+  Agenda& operator=(const Agenda&) = delete;
 
   Handle add(Activation a, bool periodic);
   void remove(Handle h);
@@ -72,9 +77,10 @@ class Agenda {
     const Agenda* self;
     bool operator()(const Entry& a, const Entry& b) const;
   };
-  // The orders' tree nodes come from a pool and go back to it, so activations coming and going
-  // at every search node allocate nothing once the pool has grown.
-  using Order = std::set<Entry, Before, boost::fast_pool_allocator<Entry>>;
+  // The orders' tree nodes come from this agenda's own pool and go back to it, so activations
+  // coming and going at every search node allocate nothing once the pool has grown, and two
+  // agendas in two threads share nothing.
+  using Order = std::pmr::set<Entry, Before>;
   struct Slot {
     Activation activation;
     Order::iterator at;  // its entry, erased without a search (valid while in an order)
@@ -84,8 +90,9 @@ class Agenda {
   static std::uint64_t sort_key(const Activation& a);
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
-  Order order_{Before{this}};
-  Order periodic_{Before{this}};
+  std::pmr::unsynchronized_pool_resource pool_;
+  Order order_{Before{this}, &pool_};
+  Order periodic_{Before{this}, &pool_};
 };
 
 }  // namespace fas

@@ -11,7 +11,7 @@
 
 #include <boost/multiprecision/cpp_int.hpp>
 
-#include "fas/graph.h"
+#include "detail/graph.h"
 
 namespace fas::andor {
 

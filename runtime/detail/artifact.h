@@ -9,7 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "fas/rule_set.h"
+#include "detail/compiled_rules.h"
+#include "fas/error.h"
 
 namespace fas {
 
@@ -21,18 +22,18 @@ struct ArtifactInfo {
   std::uint64_t source_hash = 0;
 };
 
-class ArtifactError : public std::runtime_error {
+class ArtifactError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ArtifactError(const std::string& message) : Error(ErrorKind::Load, message) {}
 };
 
-std::string save_rule_set(const RuleSet& rs, const ArtifactInfo& info);
+std::string save_rule_set(const CompiledRules& rs, const ArtifactInfo& info);
 // Throws ArtifactError saying what is wrong with `bytes`.
-RuleSet load_rule_set(std::string_view bytes, ArtifactInfo* info = nullptr);
+CompiledRules load_rule_set(std::string_view bytes, ArtifactInfo* info = nullptr);
 // The same from a file: a regular file of at most kMaxFasbBytes (a FIFO, a device or
 // /dev/zero behind a symlink is refused before anything is read).
 inline constexpr std::size_t kMaxFasbBytes = std::size_t{1} << 30;
-RuleSet load_rule_set_file(const std::string& path, ArtifactInfo* info = nullptr);
+CompiledRules load_rule_set_file(const std::string& path, ArtifactInfo* info = nullptr);
 // Whether `bytes` begin as a .fasb file does.
 bool looks_like_fasb(std::string_view bytes);
 

@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-#include "fas/id.h"
-#include "fas/value.h"
+#include "detail/id.h"
+#include "detail/value.h"
 
 namespace fas {
 

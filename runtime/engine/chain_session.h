@@ -1,0 +1,60 @@
+// A session runs one compiled rule set: its environment (seed 000, Definition 2) is the state
+// list, the system time and the delayed state list. Facts go in and out through it; in chain
+// mode it fires the best activation, one at a time, and advances time when nothing is enabled.
+// Many sessions may share one CompiledRules.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "detail/agenda.h"
+#include "detail/run_error.h"
+#include "detail/compiled_rules.h"
+#include "fas/time.h"
+#include "detail/working_memory.h"
+
+namespace fas {
+
+struct ChainFiring {
+  Time time;
+  RuleId rule;
+  std::vector<FactId> facts;                 // the match, per level (invalid at a `not`)
+  std::vector<std::vector<Value>> matched;   // the matched facts' fields, per level
+  std::vector<std::vector<Value>> actions;   // the actions it emits, evaluated
+  Time delay;                                // when its adds arrive: time + delay
+};
+
+class ChainSession {
+ public:
+  explicit ChainSession(std::shared_ptr<const CompiledRules> rules);
+  ~ChainSession();
+  ChainSession(const ChainSession&) = delete;
+  ChainSession& operator=(const ChainSession&) = delete;
+
+  [[nodiscard]] const CompiledRules& rules() const;
+  [[nodiscard]] const WorkingMemory& facts() const;
+  [[nodiscard]] const Agenda& agenda() const;
+  [[nodiscard]] Time time() const;
+  [[nodiscard]] bool goal_holds() const;
+  [[nodiscard]] std::size_t pending() const;  // facts on the delayed list
+
+  // Adds the rule set's initial facts (done by the constructor) or a host's facts.
+  WorkingMemory::Insert assert_fact(std::span<const Value> fields);
+  // False when the fact is not there.
+  bool retract_fact(FactId id);
+
+  // Fires the best activation; when none is enabled, first advances time to the next delayed
+  // facts and unconditional firings. Nothing when nothing is enabled and nothing can come.
+  std::optional<ChainFiring> step();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fas

@@ -1,0 +1,78 @@
+// fasc serve RULES...: the scheduler as a process in a host's control loop, JSON lines on stdin
+// and stdout (docs/serve.md).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "command.h"
+#include "fas/version.h"
+#include "rule_set_input.h"
+#include "serve_protocol.h"
+
+namespace fas::cli {
+
+namespace {
+
+struct ServeArgs {
+  RuleSetInputs in;
+  std::string completion = "timed";
+};
+
+// One line of stdin, without its newline; false at the end of input. A line longer than `limit`
+// is read to its end and kept only in part (its length tells the protocol to refuse it).
+bool read_line(std::FILE* in, std::string& line, std::size_t limit, std::size_t& length) {
+  line.clear();
+  length = 0;
+  int c;
+  bool any = false;
+  while ((c = std::getc(in)) != EOF) {
+    any = true;
+    if (c == '\n') return true;
+    if (length++ <= limit) line += static_cast<char>(c);
+  }
+  return any;
+}
+
+}  // namespace
+
+Command add_serve(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<ServeArgs>();
+  CLI::App* sub = app.add_subcommand("serve", "run a session for a host: JSON lines on stdin and stdout (docs/serve.md)");
+  sub->add_option("files", args->in.files, "the .fas files (with their imports), or one compiled .fasb")
+      ->required()
+      ->type_name("FILE");
+  args->in.add_options(*sub);
+  sub->add_option("--completion", args->completion,
+                  "timed (default): an operation's adds come at its planned end; reported: when the host says it finished")
+      ->check(CLI::IsMember({"timed", "reported"}))
+      ->type_name("MODE");
+  return {sub, [args, &global] {
+            int status = kExitOk;
+            auto rs = load_rule_set_input(args->in, global, status);
+            if (!rs) return status;
+            SessionOptions options;
+            options.completion = args->completion == "reported" ? Completion::Reported : Completion::Timed;
+            ServeProtocol protocol(RuleSet(rs, std::string("fasc ") + kVersion), options);
+            std::cout << protocol.hello() << std::endl;
+            std::string line;
+            std::size_t length = 0, n = 0;
+            while (read_line(stdin, line, kMaxServeLine, length)) {
+              ++n;
+              if (!line.empty() && line.back() == '\r') line.pop_back();
+              if (line.find_first_not_of(" \t") == std::string::npos && length == line.size()) {
+                std::cout << fmt::format("{{\"line\":{},\"ok\":false,\"error\":\"malformed\",\"message\":\"line {}: an empty line\"}}",
+                                         n, n)
+                          << std::endl;
+                continue;
+              }
+              if (length > kMaxServeLine) line.resize(kMaxServeLine + 1);
+              std::cout << protocol.handle(line, n) << std::endl;
+              if (!std::cout) return kExitOutput;
+            }
+            return kExitOk;
+          }};
+}
+
+}  // namespace fas::cli

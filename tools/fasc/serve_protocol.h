@@ -1,0 +1,32 @@
+// `fasc serve`'s protocol (docs/serve.md): one JSON object a line in, one a line out, on one
+// Session. A line that cannot be done gets an error reply naming the line and the problem, and
+// changes nothing; the session goes on.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fas/session.h"
+
+namespace fas::cli {
+
+inline constexpr int kServeProtocol = 1;
+// The longest request line read (longer ones are refused whole).
+inline constexpr std::size_t kMaxServeLine = std::size_t{1} << 20;
+
+class ServeProtocol {
+ public:
+  ServeProtocol(RuleSet rules, SessionOptions options);
+  // The first line fasc writes: protocol and compiler versions, the rule set.
+  [[nodiscard]] std::string hello() const;
+  // The reply to request line `line_no` (1-based: the hello is not counted), without newline.
+  std::string handle(std::string_view line, std::size_t line_no);
+
+ private:
+  Session session_;
+  std::vector<Firing> fired_;  // what the callback saw during the request being handled
+  Completion completion_;
+};
+
+}  // namespace fas::cli
