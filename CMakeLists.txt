@@ -29,6 +29,7 @@ add_subdirectory(examples/cell-throughput)
 add_subdirectory(examples/waltz)
 add_subdirectory(bench/churn)
 add_subdirectory(bench/workstation)
+include(FascInstall)
 
 if(FASC_TESTS)
   enable_testing()

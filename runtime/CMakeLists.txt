@@ -38,7 +38,7 @@ add_library(fas_runtime STATIC
 target_include_directories(fas_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fas_runtime PRIVATE Boost::headers fmt::fmt fasc_warnings)
+target_link_libraries(fas_runtime PRIVATE $<BUILD_INTERFACE:Boost::headers> fmt::fmt $<BUILD_INTERFACE:fasc_warnings>)
 set_target_properties(fas_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME fas-runtime)
 add_library(fas::runtime ALIAS fas_runtime)
 

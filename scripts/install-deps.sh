@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs what fasc needs to build, test and benchmark (bench/run: python3, GNU time, and clips,
-# the peer it is measured against; tests/fuzz/run: clang and its libFuzzer; the simulator's picture test: rsvg-convert), from Debian 12's packages. Idempotent: a second run installs
-# nothing and takes a second. Run as root (or with sudo available).
+# the peer it is measured against; tests/fuzz/run: clang and its libFuzzer; the simulator's
+# picture test: rsvg-convert; the package test: pkg-config), from Debian 12's packages.
+# Idempotent: a second run installs nothing and takes a second. Run as root (or with sudo available).
 set -euo pipefail
 
 packages=(
   antlr4 libantlr4-runtime-dev libfmt-dev libboost-dev doctest-dev libcli11-dev
   nlohmann-json3-dev cmake ninja-build g++ ccache python3 clips time
-  clang libclang-rt-14-dev librsvg2-bin
+  clang libclang-rt-14-dev librsvg2-bin pkgconf
 )
 
 missing=()

@@ -4,6 +4,7 @@
 add_executable(fasc_unit_tests
   unit/main.cpp
   unit/andor/check_graph_test.cpp
+  unit/api/session_test.cpp
   unit/diag/diagnostic_kinds_test.cpp
   unit/diag/render_test.cpp
   unit/examples/cell_throughput_test.cpp
@@ -151,6 +152,10 @@ endfunction()
 fasc_script_cases(reliability ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py)
 # The simulator: determinism, feasibility, scenario errors, the pictures.
 fasc_script_cases(sim ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py)
+# fasc serve, driven by a Python host through the two-robot cell, checked against fasc simulate.
+fasc_script_cases(serve ${CMAKE_CURRENT_SOURCE_DIR}/serve/run.py)
+# The installed package: examples/embed and a compiling host built on it, pkg-config, the headers.
+fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
 
 # The fuzz targets in this build (tests/fuzz/replay_main.cpp): each runs its seeds (the shipped
 # examples and golden cases) and every regression input found by fuzzing, under this build's

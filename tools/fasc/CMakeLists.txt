@@ -3,5 +3,4 @@ add_executable(fasc main.cpp check_command.cpp compile_command.cpp graph_command
 target_link_libraries(fasc PRIVATE fas_compiler CLI11::CLI11 nlohmann_json::nlohmann_json fasc_warnings)
 target_compile_definitions(fasc PRIVATE FASC_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 set_target_properties(fasc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-install(TARGETS fasc)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/stdlib/ DESTINATION share/fasc/stdlib FILES_MATCHING PATTERN "*.fas")
+add_executable(fas::fasc ALIAS fasc)
