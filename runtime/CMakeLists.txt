@@ -16,6 +16,7 @@ add_library(fas_runtime STATIC
   base/time.cpp
   base/utf8.cpp
   base/value.cpp
+  engine/choice.cpp
   engine/environment.cpp
   engine/firing.cpp
   engine/chain_session.cpp

@@ -160,14 +160,15 @@ fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
 # The fuzz targets in this build (tests/fuzz/replay_main.cpp): each runs its seeds (the shipped
 # examples and golden cases) and every regression input found by fuzzing, under this build's
 # sanitizers. tests/fuzz/run runs them with libFuzzer (clang).
-foreach(t front_end fasb)
+foreach(t front_end fasb serve)
   add_executable(fuzz_replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
   target_link_libraries(fuzz_replay_${t} PRIVATE fas_compiler fasc_warnings)
 endforeach()
+target_link_libraries(fuzz_replay_serve PRIVATE fasc_serve nlohmann_json::nlohmann_json)
 add_test(NAME fuzz/seeds
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run --replay
                  --fasc $<TARGET_FILE:fasc> --front-end $<TARGET_FILE:fuzz_replay_front_end>
-                 --fasb $<TARGET_FILE:fuzz_replay_fasb> --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-seeds)
+                 --fasb $<TARGET_FILE:fuzz_replay_fasb> --serve $<TARGET_FILE:fuzz_replay_serve> --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-seeds)
 # With clang there, the plain suite also runs each target under libFuzzer for 10 seconds (its own
 # clang build, made once by the first test).
 find_program(FASC_CLANGXX clang++)
@@ -175,7 +176,7 @@ if(FASC_CLANGXX AND NOT FASC_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Release
   set(fuzz_build ${CMAKE_CURRENT_BINARY_DIR}/fuzz-build)
   add_test(NAME fuzz/libfuzzer/build COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run --build-only --build ${fuzz_build})
   set_tests_properties(fuzz/libfuzzer/build PROPERTIES FIXTURES_SETUP fuzz_build TIMEOUT 1800)
-  foreach(t front_end fasb)
+  foreach(t front_end fasb serve)
     add_test(NAME fuzz/libfuzzer/${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run ${t} 10 --build ${fuzz_build})
     set_tests_properties(fuzz/libfuzzer/${t} PROPERTIES FIXTURES_REQUIRED fuzz_build)
   endforeach()

@@ -7,6 +7,7 @@
 #include "api/convert.h"
 #include "detail/run_error.h"
 #include "detail/search.h"
+#include "engine/choice.h"
 #include "engine/environment.h"
 
 namespace fas {
@@ -248,22 +249,12 @@ Decision Session::decide(const Budget& budget) {
     if (r.proven()) ++s.stats.proven;
     d.schedule = s.schedule_of(r);
     s.stats.nodes += d.schedule.nodes;
-    if (r.found && !r.schedule.empty()) {
-      const PlanStep& first = r.schedule.front();
-      if (first.time > s.env.time() && next_event().finite()) {  // waiting is better
-        d.next_event = next_event();
-        return d;
-      }
-      for (std::size_t i = 0; i < s.handles.size(); ++i) {
-        const Activation& a = s.env.agenda().get(s.handles[i]);
-        if (a.rule != first.rule) continue;
-        s.env.evaluate(a, s.scratch);
-        if (s.scratch.actions == first.actions) {
-          pick = i;
-          break;
-        }
-      }
+    std::optional<std::size_t> choice = first_step_choice(s.env, s.handles, r, next_event().finite(), s.scratch);
+    if (!choice) {  // waiting is better
+      d.next_event = next_event();
+      return d;
     }
+    pick = *choice;
   }
   d.fired = s.fire(s.handles[pick]);
   d.next_event = next_event();

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/choice.h"
 #include "engine/environment.h"
 #include "detail/search.h"
 #include "engine/chain_session.h"
@@ -175,20 +176,9 @@ class Simulator {
     ++report_.searched;
     if (r.proven()) ++report_.proven;
     report_.nodes += r.stats.expanded + r.stats.dive_expanded;
-    if (!r.found || r.schedule.empty()) return 0;  // nothing to go by: the agenda's choice
-    const PlanStep& first = r.schedule.front();
-    if (first.time > now) {
-      if (!env_->next_event().finite()) return 0;
-      ++report_.waits;
-      return std::nullopt;
-    }
-    for (std::size_t i = 0; i < handles_.size(); ++i) {
-      const Activation& a = env_->agenda().get(handles_[i]);
-      if (a.rule != first.rule) continue;
-      env_->evaluate(a, scratch_);
-      if (scratch_.actions == first.actions) return i;
-    }
-    return 0;
+    std::optional<std::size_t> pick = first_step_choice(*env_, handles_, r, env_->next_event().finite(), scratch_);
+    if (!pick) ++report_.waits;
+    return pick;
   }
 
   // What the scheduler knows at `now`, as an environment to search from.

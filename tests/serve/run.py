@@ -100,7 +100,20 @@ def bad_lines_are_answered_and_change_nothing(d):
     check(c.request("advance", to=5)["time"] == 5, "advance")
     r = c.request("assert", fact=["Open", "u2"], at=4)
     check(not r["ok"] and r["error"] == "input" and "the clock is at 5" in r["message"], f"a fact in the past: {r}")
+    r = c.request("plan", tt_mb=1 << 20)  # a terabyte asked for: capped by --max-tt-mb (256)
+    check(r["ok"], f"a huge table: {r}")
     check(c.close() == 0, "end of input does not end the session with status 0")
+
+
+@case
+def max_nodes_caps_every_search(d):
+    c = ServeClient([CASES.binary, "serve", os.path.join(CELL, "instances", "pump-gearbox.fas"), "--max-nodes", "50"])
+    r = c.ok("plan")  # unbounded as asked: 1.19M nodes to the proof
+    check(not r["schedule"]["found"] or r["schedule"]["proof"] == "best-found", f"plan: {r['schedule']}")
+    check(r["schedule"]["stopped_by"] == "max-nodes" and r["schedule"]["nodes"] <= 60, f"plan: {r['schedule']}")
+    r = c.ok("decide", nodes=1000000)
+    check(r["searched"] and r["nodes"] <= 60 and not r["proven"], f"decide: {r}")
+    check(c.close() == 0, "exit status")
 
 
 @case

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "command.h"
+#include "detail/search.h"
+#include "option_checks.h"
 #include "fas/version.h"
 #include "rule_set_input.h"
 #include "serve_protocol.h"
@@ -18,6 +20,7 @@ namespace {
 struct ServeArgs {
   RuleSetInputs in;
   std::string completion = "timed";
+  ServeLimits limits;
 };
 
 // One line of stdin, without its newline; false at the end of input. A line longer than `limit`
@@ -48,13 +51,19 @@ Command add_serve(CLI::App& app, const GlobalOptions& global) {
                   "timed (default): an operation's adds come at its planned end; reported: when the host says it finished")
       ->check(CLI::IsMember({"timed", "reported"}))
       ->type_name("MODE");
+  sub->add_option("--max-nodes", args->limits.max_nodes, "the most nodes any request's search may expand (default: as it asks)")
+      ->check(integer_in(1, UINT64_MAX))
+      ->type_name("N");
+  sub->add_option("--max-tt-mb", args->limits.max_tt_mb, "the largest transposition table a request may ask for, MiB (default 256)")
+      ->check(integer_in(0, kMaxTranspositionMb))
+      ->type_name("MB");
   return {sub, [args, &global] {
             int status = kExitOk;
             auto rs = load_rule_set_input(args->in, global, status);
             if (!rs) return status;
             SessionOptions options;
             options.completion = args->completion == "reported" ? Completion::Reported : Completion::Timed;
-            ServeProtocol protocol(RuleSet(rs, std::string("fasc ") + kVersion), options);
+            ServeProtocol protocol(RuleSet(rs, std::string("fasc ") + kVersion), options, args->limits);
             std::cout << protocol.hello() << std::endl;
             std::string line;
             std::size_t length = 0, n = 0;

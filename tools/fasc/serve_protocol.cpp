@@ -1,6 +1,8 @@
 #include "serve_protocol.h"
 
+#include <algorithm>
 #include <cmath>
+#include <new>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -118,8 +120,8 @@ bool flag_of(const json& req, const char* name) {
 
 }  // namespace
 
-ServeProtocol::ServeProtocol(RuleSet rules, SessionOptions options)
-    : session_(std::move(rules), options), completion_(options.completion) {
+ServeProtocol::ServeProtocol(RuleSet rules, SessionOptions options, ServeLimits limits)
+    : session_(std::move(rules), options), completion_(options.completion), limits_(limits) {
   session_.on_firing([this](const Firing& f) { fired_.push_back(f); });
 }
 
@@ -170,8 +172,9 @@ std::string ServeProtocol::handle(std::string_view line, std::size_t line_no) {
     } else if (op == "decide") {
       Budget b;
       b.nodes = count_of(req, "nodes", b.nodes);
+      if (limits_.max_nodes && (b.nodes == 0 || b.nodes > limits_.max_nodes)) b.nodes = limits_.max_nodes;
       b.milliseconds = seconds_of(req, "ms");
-      b.tt_mb = count_of(req, "tt_mb", b.tt_mb);
+      b.tt_mb = std::min<std::uint64_t>(count_of(req, "tt_mb", b.tt_mb), limits_.max_tt_mb);
       Decision d = session_.decide(b);
       out["searched"] = d.searched;
       if (d.searched) {
@@ -185,8 +188,9 @@ std::string ServeProtocol::handle(std::string_view line, std::size_t line_no) {
     } else if (op == "plan") {
       PlanOptions o;
       o.max_nodes = count_of(req, "max_nodes", 0);
+      if (limits_.max_nodes && (o.max_nodes == 0 || o.max_nodes > limits_.max_nodes)) o.max_nodes = limits_.max_nodes;
       o.time_limit = seconds_of(req, "time_limit");
-      o.tt_mb = count_of(req, "tt_mb", o.tt_mb);
+      o.tt_mb = std::min<std::uint64_t>(count_of(req, "tt_mb", o.tt_mb), limits_.max_tt_mb);
       o.wait = flag_of(req, "wait");
       out["schedule"] = schedule_json(session_.plan(o));
     } else if (op == "facts") {
@@ -224,6 +228,11 @@ std::string ServeProtocol::handle(std::string_view line, std::size_t line_no) {
     reply["error"] = error_kind_name(e.kind());
     reply["message"] = fmt::format("line {}: {}", line_no, e.what());
     if (!e.rule().empty()) reply["rule"] = e.rule();
+  } catch (const std::bad_alloc&) {
+    reply["ok"] = false;
+    if (!id.is_null()) reply["id"] = id;
+    reply["error"] = "memory";
+    reply["message"] = fmt::format("line {}: out of memory (a smaller tt_mb, or --max-tt-mb)", line_no);
   } catch (const json::exception& e) {
     reply["ok"] = false;
     if (!id.is_null()) reply["id"] = id;
