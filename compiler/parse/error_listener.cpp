@@ -18,7 +18,11 @@ std::string describe(const antlr4::dfa::Vocabulary& vocab, std::size_t type) {
   if (sym == "DECIMAL") return "a decimal";
   if (sym == "STRING") return "a string";
   if (sym == "CALL") return "a function call";
-  return sym;
+  // A keyword with two spellings (PRE: 'pre' | 'precondition') has no literal name: it reads as a
+  // user writes its first spelling.
+  std::string word;
+  for (char c : sym) word += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return "'" + word + "'";
 }
 
 std::string shown(const antlr4::Token* t) {
