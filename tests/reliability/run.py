@@ -54,6 +54,20 @@ def compile_fasb(d, *files):
 RULES = "states { (A ?x) (B ?y) } init { (A 1) }\n"
 
 
+# --- usage ---
+
+@case
+def an_option_of_the_other_mode_is_refused(d):
+    rules = os.path.join(CELL, "instances", "flashlight.fas")
+    for args, words in ((["--final-facts"], "--final-facts applies to --mode chain"),
+                        (["--trace", "matches"], "--trace applies to --mode chain"),
+                        (["--mode", "chain", "--wait"], "--wait applies to --mode plan"),
+                        (["--mode", "chain", "--max-nodes", "5"], "--max-nodes applies to --mode plan")):
+        rc, out, err = fasc("run", rules, *args)
+        clean_exit(rc, err, 2)
+        check(words in err and out == "", f"{args}: {err}")
+
+
 # --- crashes ---
 
 @case

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -255,11 +256,24 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--max-memory", args->search.max_memory_mb, "plan: stop once the process holds this many MiB (exit 6)")
       ->check(integer_in(1, UINT32_MAX))
       ->type_name("MB");
-  return {sub, [args, &global] {
+  return {sub, [args, &global, sub] {
+            // An option of the other mode would be ignored: refuse it rather than say nothing.
+            const bool plan = args->mode == "plan";
+            for (const char* name : {"--trace", "--final-facts", "--max-firings", "--no-sort", "--no-cycle", "--no-trans",
+                                     "--no-commute", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
+                                     "--max-memory"}) {
+              bool chain_only = std::string_view(name) == "--trace" || std::string_view(name) == "--final-facts" ||
+                                std::string_view(name) == "--max-firings";
+              if (sub->get_option(name)->count() > 0 && chain_only == plan) {
+                std::cerr << fmt::format("fasc: error: {} applies to --mode {}, not to --mode {}\n", name,
+                                         chain_only ? "chain" : "plan", args->mode);
+                return kExitUsage;
+              }
+            }
             int status = kExitOk;
             auto rs = load_rule_set_input(args->in, global, status);
             if (!rs) return status;
-            if (args->mode == "plan") {
+            if (plan) {
               try {
                 return run_plan(*rs, *args);
               } catch (const RunError& e) {
