@@ -107,6 +107,7 @@ fasc_golden(cli/unknown-option ${PROJECT_SOURCE_DIR} "check --frobnicate x.fas" 
 fasc_golden(cli/bad-dump ${PROJECT_SOURCE_DIR} "compile --dump=tokens examples/base-cylinder/base_cylinder.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/bad-dump.out)
 fasc_golden(cli/plan-without-goal ${PROJECT_SOURCE_DIR} "run examples/cell-throughput/cell.fas examples/cell-throughput/data/cell_2_3.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/plan-without-goal.out)
 fasc_golden(cli/syntax-keyword-names ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli "check keyword_names.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/syntax-keyword-names.out)
+fasc_golden(cli/check-facts ${PROJECT_SOURCE_DIR} "check examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/check-facts.out)
 fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)
 
 # Runs: each from source and from its compiled .fasb (identical output required), against the

@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 
+#include <fmt/format.h>
+
 namespace fas::andor {
 
 namespace {
@@ -293,14 +295,14 @@ std::string fixed_sequence_problem(const Graph& g, const std::vector<std::string
   for (std::size_t i = 0; i < order.size(); ++i)
     for (OpId o : trees[0].ops)
       if (g.op(o).name == order[i]) made_at[g.op(o).parent.index()] = i;
-  bool in_order = true;
   for (std::size_t i = 0; i < order.size(); ++i)
     for (OpId o : trees[0].ops)
       if (g.op(o).name == order[i])
         for (NodeId c : g.op(o).children)
-          if (auto it = made_at.find(c.index()); it != made_at.end() && it->second > i) in_order = false;
-  if (in_order) return {};
-  return "that order makes an op before the ops that make its parts";
+          if (auto it = made_at.find(c.index()); it != made_at.end() && it->second > i)
+            return fmt::format("{} (making {}) comes before {}, which makes its part {}", order[i], g.node(g.op(o).parent).name,
+                               order[it->second], g.node(c).name);
+  return {};
 }
 
 }  // namespace fas::andor

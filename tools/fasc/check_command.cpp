@@ -5,27 +5,29 @@
 #include <fmt/format.h>
 
 #include "command.h"
-#include "front_end.h"
+#include "rule_set_input.h"
 
 namespace fas::cli {
 
 namespace {
 struct CheckArgs {
-  std::vector<std::string> files;
+  RuleSetInputs in;  // --facts, --graph, --only, --sequence: checked as `fasc run` would take them
 };
 }  // namespace
 
 Command add_check(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "check .fas rule files and .aog graphs; write nothing");
-  sub->add_option("files", args->files, "the .fas and .aog files (their imports follow)")
+  sub->add_option("files", args->in.files, "the .fas and .aog files (their imports follow)")
       ->required()
       ->type_name("FILE");
+  args->in.add_options(*sub);
   return {sub, [args, &global] {
-            SourceManager sources;
-            Diagnostics diags;
-            FrontEnd fe = run_front_end(args->files, global.load_options(), sources, diags);
-            int status = report(diags, sources, global);
+            CompiledInputs c;
+            compile_inputs(args->in, global, c);
+            int status = c.status;
+            const SourceManager& sources = c.sources;
+            const FrontEnd& fe = c.fe;
             if (fe.checked) {
               const sema::Program& p = *fe.checked;
               std::cout << fmt::format("ok: {} file{}, {} states, {} initial facts, {} rules, {} graph{}{}\n",
