@@ -156,6 +156,8 @@ fasc_script_cases(reliability ${CMAKE_CURRENT_SOURCE_DIR}/reliability/run.py)
 fasc_script_cases(sim ${CMAKE_CURRENT_SOURCE_DIR}/sim/run.py)
 # fasc serve, driven by a Python host through the two-robot cell, checked against fasc simulate.
 fasc_script_cases(serve ${CMAKE_CURRENT_SOURCE_DIR}/serve/run.py)
+# The JSON outputs' one shape (docs/json.md).
+fasc_script_cases(json ${CMAKE_CURRENT_SOURCE_DIR}/json/run.py)
 # The installed package: examples/embed and a compiling host built on it, pkg-config, the headers.
 fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
 

@@ -68,6 +68,7 @@ struct SimFiring {
   Time start, duration, planned;
   RuleId rule;
   std::string action;               // its first action, as text ("" for none)
+  std::vector<std::vector<Value>> actions;  // all of them (symbols in SimReport::symbols)
   std::vector<std::string> robots;  // whose Ready it took
   bool productive = false;
 };
@@ -84,6 +85,7 @@ struct UnitResult {
 
 struct SimReport {
   std::string policy;
+  SymbolTable symbols;       // the run's: the rule set's and the scenario's units
   bool completed = false;    // every part arrived and the goal holds
   std::string stopped;       // "", "until", "dead-end", "max-firings", "interrupted"
   Time end;                  // the last instant simulated (the makespan when completed)

@@ -140,6 +140,7 @@ class Simulator {
       f.duration = f.planned = p.delay;
       f.rule = p.activation.rule;
       if (!p.actions.empty()) f.action = action_text(p.actions[0]);
+      f.actions = p.actions;
       report_.firings.push_back(std::move(f));
     }
   }
@@ -249,6 +250,7 @@ class Simulator {
     scratch_.delay = f.duration;
     if (!scratch_.actions.empty()) {
       f.action = action_text(scratch_.actions[0]);
+      f.actions = scratch_.actions;
       f.productive = std::find(productive_.begin(), productive_.end(), scratch_.actions[0][0]) != productive_.end();
     }
     for (FactId d : scratch_.deletes) {
@@ -307,6 +309,7 @@ class Simulator {
   SimReport finish(const char* stopped) { return finish(stopped, env_->time()); }
   SimReport finish(const char* stopped, Time end) {
     report_.stopped = stopped;
+    report_.symbols = world_.symbols;
     report_.end = end;
     report_.buffer_mean = report_.end > Time() ? buffer_area_ / report_.end.units() : 0;
     report_.policy = o_.policy == Policy::Search ? "search" : o_.policy == Policy::Priority ? "priority" : "offline";

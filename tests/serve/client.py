@@ -5,7 +5,7 @@ request, one reply line per request, read in step.
 
 and `replay(client, sim)`: the cell of `fasc simulate --json --trace` (its arrivals, and each
 firing's sampled duration) played through the session, the host reporting each operation finished
-when the simulated robot would; returns the firings the session chose, as (time, rule, action).
+when the simulated robot would; returns the firings the session chose, as (time, rule, actions).
 """
 import json
 import subprocess
@@ -67,7 +67,7 @@ def ticks(t):
 
 
 def replay(client, sim, nodes=1500):
-    """Plays the simulated run through the session; returns [(time, rule, action)] as fired."""
+    """Plays the simulated run through the session; returns [(time, rule, actions)] as fired."""
     trace = sim["trace"]
     # The stream, known from the start (as --policy offline knows it): a unit's Unit and Open come
     # with its first part.
@@ -93,7 +93,7 @@ def replay(client, sim, nodes=1500):
             k = len(fired)
             if k >= len(trace):
                 raise ServeError(f"the session fired more than the simulation's {len(trace)} firings: {f}")
-            fired.append((f["time"], f["rule"], action_text(f["actions"])))
+            fired.append((f["time"], f["rule"], f["actions"]))
             if "operation" in f:
                 running.append([ticks(f["time"]) + ticks(trace[k]["duration"]), f["operation"]])
         if r["fired"]:

@@ -41,7 +41,7 @@ def same_as_simulate(scn, rules):
     trace = sim["trace"]
     check(len(fired) == len(trace), f"{scn}: the session fired {len(fired)} times, the simulation {len(trace)}")
     for k, (f, t) in enumerate(zip(fired, trace)):
-        check(round(f[0] * 1e9) == round(t["start"] * 1e9) and f[1] == t["rule"] and f[2] == t["action"],
+        check(round(f[0] * 1e9) == round(t["start"] * 1e9) and f[1] == t["rule"] and f[2] == t["actions"],
               f"{scn}: firing {k} differs: serve {f}, simulate {t}")
     check(round(final["time"] * 1e9) == round(sim["end"] * 1e9), f"{scn}: serve ends at {final['time']}, simulate at {sim['end']}")
     check(final["goal"], f"{scn}: the goal does not hold at the end")

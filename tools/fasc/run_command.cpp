@@ -12,6 +12,7 @@
 
 #include "command.h"
 #include "interrupt.h"
+#include "json_shape.h"
 #include "option_checks.h"
 #include "detail/search.h"
 #include "engine/chain_session.h"
@@ -38,20 +39,6 @@ std::string tuple_text(const CompiledRules& rs, const std::vector<Value>& t) {
   return out + ")";
 }
 
-nlohmann::json value_json(const CompiledRules& rs, const Value& v) {
-  switch (v.kind()) {
-    case ValueKind::Int: return v.as_int();
-    case ValueKind::Decimal: return v.as_decimal();
-    default: return std::string(rs.symbols.text(v.as_symbol()));
-  }
-}
-
-nlohmann::json tuple_json(const CompiledRules& rs, const std::vector<Value>& t) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Value& v : t) a.push_back(value_json(rs, v));
-  return a;
-}
-
 class Printer {
  public:
   Printer(const CompiledRules& rs, const RunArgs& args) : rs_(rs), args_(args) {}
@@ -62,14 +49,13 @@ class Printer {
     bool matches = args_.trace == "matches";
     if (args_.json) {
       nlohmann::json j{{"time", f.time.units()}, {"rule", rule.name}, {"delay", f.delay.units()}};
-      j["actions"] = nlohmann::json::array();
-      for (const auto& a : f.actions) j["actions"].push_back(tuple_json(rs_, a));
+      j["actions"] = tuples_json(rs_.symbols, f.actions);
       if (matches) {
         j["matches"] = nlohmann::json::array();
-        for (const auto& m : f.matched) j["matches"].push_back(m.empty() ? nlohmann::json() : tuple_json(rs_, m));
+        for (const auto& m : f.matched) j["matches"].push_back(m.empty() ? nlohmann::json() : tuple_json(rs_.symbols, m));
         j["bindings"] = nlohmann::json::object();
         for (const VarInfo& v : rule.vars)
-          if (v.name[0] != '$') j["bindings"][v.name] = value_json(rs_, f.matched[v.slot.level][v.slot.field]);
+          if (v.name[0] != '$') j["bindings"][v.name] = value_json(rs_.symbols, f.matched[v.slot.level][v.slot.field]);
       }
       std::cout << j.dump() << "\n";
       return;
@@ -97,7 +83,8 @@ class Printer {
 
   void end(const ChainSession& s, const std::string& why, long long firings) {
     if (args_.json) {
-      nlohmann::json j{{"end", why}, {"time", s.time().units()}, {"firings", firings}, {"goal", s.goal_holds()}};
+      nlohmann::json j{{"end", why}, {"version", kJsonVersion}, {"time", s.time().units()}, {"firings", firings},
+                       {"goal", s.goal_holds()}};
       if (args_.facts) j["facts"] = facts_json(s);
       std::cout << j.dump() << "\n";
       return;
@@ -119,7 +106,7 @@ class Printer {
     nlohmann::json a = nlohmann::json::array();
     for (FactId f : s.facts().by_tag()) {
       auto fields = s.facts().fields(f);
-      a.push_back(tuple_json(rs_, std::vector<Value>(fields.begin(), fields.end())));
+      a.push_back(tuple_json(rs_.symbols, std::vector<Value>(fields.begin(), fields.end())));
     }
     return a;
   }
@@ -172,17 +159,16 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
   double rate = st.seconds > 0 ? static_cast<double>(st.expanded) / st.seconds : 0;
   if (args.json) {
     nlohmann::json j;
+    j["version"] = kJsonVersion;
     j["makespan"] = r.found ? nlohmann::json(r.makespan.units()) : nlohmann::json();
     j["optimal"] = r.found && r.proof == Proof::Optimal;
     j["proof"] = r.found ? proof_name(r.proof) : "none";
     j["lower_bound"] = r.lower_bound.units();
     if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
     j["schedule"] = nlohmann::json::array();
-    for (const PlanStep& s : r.schedule) {
-      std::string a;
-      for (const auto& t : s.actions) a += (a.empty() ? "" : " ") + tuple_text(rs, t);
-      j["schedule"].push_back({{"time", s.time.units()}, {"rule", rs.rule(s.rule).name}, {"action", a}, {"duration", s.duration.units()}});
-    }
+    for (const PlanStep& s : r.schedule)
+      j["schedule"].push_back({{"time", s.time.units()}, {"rule", rs.rule(s.rule).name}, {"actions", tuples_json(rs.symbols, s.actions)},
+                               {"duration", s.duration.units()}});
     j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
                   {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
                   {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"hash_collisions", st.hash_collisions}, {"seconds", st.seconds},

@@ -14,6 +14,7 @@
 #include "output_file.h"
 #include "engine/chain_session.h"
 #include "detail/simulate.h"
+#include "json_shape.h"
 #include "rule_set_input.h"
 
 namespace fas::cli {
@@ -40,6 +41,7 @@ double share(Time part, Time whole) { return whole > Time() ? part.units() / who
 int print_report(const CompiledRules& rs, const SimReport& r, const SimulateArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j;
+    j["version"] = kJsonVersion;
     j["policy"] = a.policy;
     j["seed"] = a.sim.seed;
     j["completed"] = r.completed;
@@ -75,7 +77,7 @@ int print_report(const CompiledRules& rs, const SimReport& r, const SimulateArgs
         j["arrivals"].push_back({{"at", ar.at.units()}, {"unit", ar.unit}, {"part", ar.part}, {"product", ar.product}});
       j["trace"] = nlohmann::ordered_json::array();
       for (const SimFiring& f : r.firings)
-        j["trace"].push_back({{"start", f.start.units()}, {"rule", rs.rule(f.rule).name}, {"action", f.action},
+        j["trace"].push_back({{"start", f.start.units()}, {"rule", rs.rule(f.rule).name}, {"actions", tuples_json(r.symbols, f.actions)},
                               {"duration", f.duration.units()}, {"planned", f.planned.units()}});
     }
     std::cout << j.dump() << "\n";
