@@ -249,6 +249,19 @@ void Checker::check_graphs(const ast::Program& program) {
   }
 }
 
+// A goal over imported graphs with no heuristic chosen: the search's estimate is zero, and IDA*
+// then expands every schedule shorter than the optimum. `heuristic zero` says it is meant.
+void Checker::warn_no_heuristic(const ast::Program& program) {
+  if (!out_.goal || out_.graphs.empty()) return;
+  bool chosen = false;
+  for_each_fas(program, [&](const ast::FasFile& f) { chosen = chosen || !f.heuristics.empty(); });
+  if (chosen) return;
+  diags_.report(DiagKind::NoHeuristic, out_.goal->loc,
+                "no heuristic is chosen, so the search's estimate is zero and IDA* expands every schedule shorter than "
+                "the best; `heuristic assembly { held (PATTERN ?assembly) }` estimates from the graphs "
+                "(docs/language.md), `heuristic zero` keeps h = 0 and silences this");
+}
+
 void Checker::warn_unused(ShapeIndex& index) {
   for (std::size_t i = 0; i < out_.shapes.size(); ++i) {
     const Shape& s = out_.shapes[i];
@@ -288,6 +301,7 @@ std::optional<Program> Checker::run(const ast::Program& program) {
                                [&](const ast::FasFile& f, const ast::Goal& g) { check_goal(f, g); });
   // With errors, a state may look unused only because the code using it did not check.
   if (diags_.error_count() == errors) warn_unused(*index_);
+  if (diags_.error_count() == errors) warn_no_heuristic(program);
   if (diags_.error_count() > errors) return std::nullopt;
   return std::move(out_);
 }

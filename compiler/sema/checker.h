@@ -39,6 +39,7 @@ class Checker {
   void check_graphs(const ast::Program& program);
   void add_graph_facts();  // graph_facts.cpp
   void check_heuristic(const ast::Program& program);
+  void warn_no_heuristic(const ast::Program& program);
   void warn_unused(ShapeIndex& index);
   Value intern(const ast::Literal& lit);
 
