@@ -51,6 +51,8 @@ std::size_t ChainSession::pending() const {
   return n;
 }
 
+std::uint64_t ChainSession::state_key() const { return impl_->env.relative_hash(); }
+
 WorkingMemory::Insert ChainSession::assert_fact(std::span<const Value> fields) { return impl_->env.assert_fact(fields); }
 bool ChainSession::retract_fact(FactId id) { return impl_->env.retract_fact(id); }
 

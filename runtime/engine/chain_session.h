@@ -42,6 +42,9 @@ class ChainSession {
   [[nodiscard]] Time time() const;
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] std::size_t pending() const;  // facts on the delayed list
+  // The environment's state apart from the clock (Environment::relative_hash): a run whose key
+  // comes back has looped.
+  [[nodiscard]] std::uint64_t state_key() const;
 
   // Adds the rule set's initial facts (done by the constructor) or a host's facts.
   WorkingMemory::Insert assert_fact(std::span<const Value> fields);

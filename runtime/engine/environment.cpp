@@ -91,6 +91,14 @@ void Environment::activations(std::vector<Activation>& out) const {
 
 std::uint64_t Environment::hash() const { return hash_combine(hash_combine(facts_hash_, delayed_hash_), time_bits(now_)); }
 
+std::uint64_t Environment::relative_hash() const {
+  std::uint64_t h = facts_hash_;
+  for (const auto& [key, fields] : delayed_) h += hash_combine(fields_hash({fields.data(), fields.size()}), time_bits(key.first - now_));
+  for (std::size_t r = 0; r < ticks_.size(); ++r)
+    if (ticks_[r].finite()) h = hash_combine(h, hash_combine(r, time_bits(ticks_[r] - now_)));
+  return h;
+}
+
 std::uint64_t Environment::check() const {
   return avalanche((facts_check_ * 0x9FB21C651E98DF25ull) ^ std::rotl(delayed_check_, 23) ^
                    avalanche(time_bits(now_) + 0x13198A2E03707344ull));

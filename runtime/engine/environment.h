@@ -93,6 +93,10 @@ class Environment {
   // A second 64-bit hash of the same, independent of hash(): equal hashes with different
   // checks are a collision, which the search counts and never takes for the same state.
   [[nodiscard]] std::uint64_t check() const;
+  // The state without the clock: the facts, the delayed facts by how long until they are due, and
+  // the unconditional rules' next ticks likewise. Equal in two states of one run when the run
+  // has come back to where it was, later (a chain run that loops).
+  [[nodiscard]] std::uint64_t relative_hash() const;
 
   using Mark = std::size_t;
   [[nodiscard]] Mark mark() const { return trail_.size(); }

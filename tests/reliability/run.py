@@ -68,6 +68,24 @@ def an_option_of_the_other_mode_is_refused(d):
         check(words in err and out == "", f"{args}: {err}")
 
 
+@case
+def a_chain_run_that_loops_stops_and_names_the_loop(d):
+    f = write(d, "loop.fas", "states { (Has ?r ?p) (Robot ?r) (Log ?x) }\n"
+              "init { (Robot A) (Robot B) (Has A part) (Log start) }\n"
+              "rule note { pre (Log ?x) action (print ?x) }\n"  # a firing that changes no fact is no loop
+              "rule give { pre (Has A ?p) delete (Has A ?p) add (Has B ?p) delay 2 }\n"
+              "rule back { pre (Has B ?p) delete (Has B ?p) add (Has A ?p) delay 3 }\n")
+    rc, out, err = fasc("run", f, "--mode", "chain")
+    clean_exit(rc, err, 3)
+    check("the run loops:" in out and "the loop fires give, back (2 firings a turn)" in out, out)
+    rc, out, err = fasc("run", f, "--mode", "chain", "--json", "--trace=none")
+    end = json.loads(out.splitlines()[-1])
+    check(end["end"] == "loop" and "give, back" in end["loop"], end)
+    rc, out, err = fasc("run", f, "--mode", "chain", "--no-loop-check", "--max-firings", "300", "--trace=none")
+    clean_exit(rc, err, 3)
+    check("--max-firings 300 reached; 300 firings" in out, out)
+
+
 # --- crashes ---
 
 @case

@@ -2,6 +2,7 @@
 // or runs the rule set as a production system and prints the trace (--mode chain).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -26,6 +27,7 @@ struct RunArgs {
   RuleSetInputs in;
   std::string mode = "plan";
   long long max_firings = 1000000;
+  bool loop_check = true;
   bool json = false;
   std::string trace = "firings";
   bool facts = false;
@@ -38,6 +40,42 @@ std::string tuple_text(const CompiledRules& rs, const std::vector<Value>& t) {
   for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(rs.symbols);
   return out + ")";
 }
+
+// Brent's cycle detection on a chain run's states (ChainSession::state_key, with the number of
+// activations still to fire, so that a firing that changes no fact is not a loop).
+class LoopCheck {
+ public:
+  explicit LoopCheck(const ChainSession& s) : mark_(key(s)) {}
+  // Empty, or the loop found: its rules and where it started.
+  std::string after(const ChainSession& s, RuleId rule, long long firings) {
+    std::uint64_t k = key(s);
+    since_.push_back(rule);
+    if (k == mark_) {
+      std::vector<std::string> names;
+      for (RuleId r : since_) {
+        const std::string& n = s.rules().rule(r).name;
+        if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+      }
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      return fmt::format("firing {} came back to the state after firing {}; the loop fires {} ({} firing{} a turn)", firings,
+                         mark_at_, list, since_.size(), since_.size() == 1 ? "" : "s");
+    }
+    if (firings - mark_at_ == power_) {
+      mark_ = k;
+      mark_at_ = firings;
+      power_ *= 2;
+      since_.clear();
+    }
+    return {};
+  }
+
+ private:
+  static std::uint64_t key(const ChainSession& s) { return s.state_key() ^ (s.agenda().size() * 0x9E3779B97F4A7C15ull); }
+  std::uint64_t mark_;
+  long long mark_at_ = 0, power_ = 1;
+  std::vector<RuleId> since_;  // the firings since the checkpoint
+};
 
 class Printer {
  public:
@@ -81,16 +119,18 @@ class Printer {
     else std::cout << fmt::format("{:>8}  goal holds\n", t.text());
   }
 
-  void end(const ChainSession& s, const std::string& why, long long firings) {
+  void end(const ChainSession& s, const std::string& why, long long firings, const std::string& loop = {}) {
     if (args_.json) {
       nlohmann::json j{{"end", why}, {"version", kJsonVersion}, {"time", s.time().units()}, {"firings", firings},
                        {"goal", s.goal_holds()}};
+      if (!loop.empty()) j["loop"] = loop;
       if (args_.facts) j["facts"] = facts_json(s);
       std::cout << j.dump() << "\n";
       return;
     }
     std::string text = why == "quiescent" ? "nothing enabled, nothing pending"
                        : why == "max-firings" ? fmt::format("--max-firings {} reached", args_.max_firings)
+                       : why == "loop"        ? "the run loops: " + loop
                                               : why;
     std::cout << fmt::format("end at {}: {}; {} firing{}\n", s.time().text(), text, firings, firings == 1 ? "" : "s");
     if (!args_.facts) return;
@@ -221,6 +261,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({"firings", "matches", "actions", "none"}))
       ->type_name("WHAT");
   sub->add_flag("--final-facts", args->facts, "print the facts at the end");
+  sub->add_flag("!--no-loop-check", args->loop_check,
+                "chain: run on when the state comes back (else the run stops there, exit 3, naming the loop's rules)");
   sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");
   sub->add_flag("!--no-cycle", args->search.cycle, "plan: do not prune states already on the path");
   sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
@@ -245,11 +287,11 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   return {sub, [args, &global, sub] {
             // An option of the other mode would be ignored: refuse it rather than say nothing.
             const bool plan = args->mode == "plan";
-            for (const char* name : {"--trace", "--final-facts", "--max-firings", "--no-sort", "--no-cycle", "--no-trans",
+            for (const char* name : {"--trace", "--final-facts", "--max-firings", "--no-loop-check", "--no-sort", "--no-cycle", "--no-trans",
                                      "--no-commute", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
                                      "--max-memory"}) {
               bool chain_only = std::string_view(name) == "--trace" || std::string_view(name) == "--final-facts" ||
-                                std::string_view(name) == "--max-firings";
+                                std::string_view(name) == "--max-firings" || std::string_view(name) == "--no-loop-check";
               if (sub->get_option(name)->count() > 0 && chain_only == plan) {
                 std::cerr << fmt::format("fasc: error: {} applies to --mode {}, not to --mode {}\n", name,
                                          chain_only ? "chain" : "plan", args->mode);
@@ -273,6 +315,10 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
               ChainSession session(rs);
               long long firings = 0;
               bool goal = session.goal_holds();
+              // A loop: the state (facts, what is pending and when, what is enabled; not the clock)
+              // comes back. Brent's check: compared with a checkpoint that moves at powers of two,
+              // so it costs a hash a firing and finds a loop within twice its length.
+              LoopCheck loops(session);
               if (goal) out.goal(session.time());
               while (firings < args->max_firings) {
                 if (interrupt.requested()) {
@@ -289,6 +335,11 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
                 out.firing(*f);
                 if (!goal && session.goal_holds()) out.goal(session.time());
                 goal = session.goal_holds();
+                if (args->loop_check)
+                  if (std::string loop = loops.after(session, f->rule, firings); !loop.empty()) {
+                    out.end(session, "loop", firings, loop);
+                    return kExitBudget;
+                  }
               }
               out.end(session, "max-firings", firings);
               return kExitBudget;
