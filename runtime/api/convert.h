@@ -11,6 +11,9 @@ namespace fas::api {
 
 Value to_value(const Field& f, SymbolTable& symbols);
 std::vector<Value> to_values(const Fact& fact, SymbolTable& symbols);
+// The same without interning: a symbol or string the table lacks becomes an invalid id, which
+// equals no value there (a lookup or a check that must not grow the table).
+std::vector<Value> peek_values(const Fact& fact, const SymbolTable& symbols);
 Field to_field(const Value& v, const SymbolTable& symbols);
 Fact to_fact(std::span<const Value> fields, const SymbolTable& symbols);
 std::vector<Fact> to_facts(const std::vector<std::vector<Value>>& facts, const SymbolTable& symbols);

@@ -34,6 +34,20 @@ std::vector<Value> to_values(const Fact& fact, SymbolTable& symbols) {
   return out;
 }
 
+std::vector<Value> peek_values(const Fact& fact, const SymbolTable& symbols) {
+  std::vector<Value> out;
+  out.reserve(fact.size());
+  for (const Field& f : fact) {
+    if (f.kind() == Field::Kind::Symbol) out.push_back(Value::symbol(symbols.find(f.text())));
+    else if (f.kind() == Field::Kind::String) out.push_back(Value::string(symbols.find(f.text())));
+    else {
+      SymbolTable none;
+      out.push_back(to_value(f, none));
+    }
+  }
+  return out;
+}
+
 Field to_field(const Value& v, const SymbolTable& symbols) {
   switch (v.kind()) {
     case ValueKind::Symbol: return Field::symbol(std::string(symbols.text(v.as_symbol())));

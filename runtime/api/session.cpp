@@ -57,12 +57,14 @@ struct Session::Impl {
 
   [[nodiscard]] bool timed() const { return options.completion == Completion::Timed; }
 
+  // The fact's values, interned once its shape is known to be declared (a refused fact leaves
+  // no symbol behind).
   std::vector<Value> checked_fact(const Fact& fact) {
-    std::vector<Value> v = api::to_values(fact, world.symbols);
+    std::vector<Value> v = api::peek_values(fact, world.symbols);
     if (v.empty()) throw Error(ErrorKind::Input, "a fact needs at least its name: (Name field...)");
     if (v[0].kind() != ValueKind::Symbol)
       throw Error(ErrorKind::Input, fmt::format("{}: a fact's first field names its state, a symbol", to_string(fact)));
-    if (world.states.empty()) return v;  // nothing declared: any shape
+    if (world.states.empty()) return api::to_values(fact, world.symbols);  // nothing declared: any shape
     bool named = false;
     for (const State& s : world.states) {
       if (s.slots.empty() || !s.slots[0].is_const || !(s.slots[0].constant == v[0])) continue;
@@ -70,7 +72,7 @@ struct Session::Impl {
       if (s.slots.size() != v.size()) continue;
       bool ok = true;
       for (std::size_t i = 1; i < v.size() && ok; ++i) ok = slot_takes(s.slots[i], v[i]);
-      if (ok) return v;
+      if (ok) return api::to_values(fact, world.symbols);
     }
     if (!named)
       throw Error(ErrorKind::Input, fmt::format("{}: the rule set declares no state {}", to_string(fact), fact[0].text()));
@@ -196,7 +198,7 @@ void Session::assert_fact_at(const Fact& fact, Time at) {
 }
 
 void Session::retract_fact(const Fact& fact) {
-  std::vector<Value> v = api::to_values(fact, impl_->world.symbols);
+  std::vector<Value> v = api::peek_values(fact, impl_->world.symbols);  // a fact with an unknown symbol is not there
   FactId id = v.empty() ? FactId() : impl_->env.facts().find(v);
   if (!id.valid()) throw Error(ErrorKind::Input, fmt::format("{}: no such fact in the state list", to_string(fact)));
   impl_->env.retract_fact(id);
