@@ -25,6 +25,7 @@ add_library(fas_runtime STATIC
   match/rete_matcher.cpp
   match/working_memory.cpp
   network/network_dump.cpp
+  network/static_facts.cpp
   sim/sample.cpp
   sim/scenario.cpp
   sim/simulator.cpp

@@ -14,6 +14,7 @@
 #include "command.h"
 #include "interrupt.h"
 #include "json_shape.h"
+#include "network/static_facts.h"
 #include "option_checks.h"
 #include "detail/search.h"
 #include "engine/chain_session.h"
@@ -28,6 +29,7 @@ struct RunArgs {
   std::string mode = "plan";
   long long max_firings = 1000000;
   bool loop_check = true;
+  bool all_facts = false;
   bool json = false;
   std::string trace = "firings";
   bool facts = false;
@@ -124,7 +126,7 @@ class Printer {
       nlohmann::json j{{"end", why}, {"version", kJsonVersion}, {"time", s.time().units()}, {"firings", firings},
                        {"goal", s.goal_holds()}};
       if (!loop.empty()) j["loop"] = loop;
-      if (args_.facts) j["facts"] = facts_json(s);
+      if (args_.facts || args_.all_facts) j["facts"] = facts_json(s);
       std::cout << j.dump() << "\n";
       return;
     }
@@ -133,18 +135,29 @@ class Printer {
                        : why == "loop"        ? "the run loops: " + loop
                                               : why;
     std::cout << fmt::format("end at {}: {}; {} firing{}\n", s.time().text(), text, firings, firings == 1 ? "" : "s");
-    if (!args_.facts) return;
-    std::cout << fmt::format("facts at {} ({}):\n", s.time().text(), s.facts().size());
-    for (FactId f : s.facts().by_tag()) {
+    if (!args_.facts && !args_.all_facts) return;
+    std::vector<FactId> shown = shown_facts(s);
+    std::size_t left_out = s.facts().by_tag().size() - shown.size();
+    std::cout << fmt::format("facts at {} ({}{}):\n", s.time().text(), shown.size(),
+                             left_out ? fmt::format("; {} static left out, --all-facts shows them", left_out) : "");
+    for (FactId f : shown) {
       auto fields = s.facts().fields(f);
       std::cout << "  " << tuple_text(rs_, std::vector<Value>(fields.begin(), fields.end())) << "\n";
     }
   }
 
  private:
+  // The final facts: those a rule can change, or all (--all-facts).
+  std::vector<FactId> shown_facts(const ChainSession& s) const {
+    std::vector<FactId> out;
+    for (FactId f : s.facts().by_tag())
+      if (args_.all_facts || !static_.is_static(s.facts().fields(f))) out.push_back(f);
+    return out;
+  }
+
   nlohmann::json facts_json(const ChainSession& s) {
     nlohmann::json a = nlohmann::json::array();
-    for (FactId f : s.facts().by_tag()) {
+    for (FactId f : shown_facts(s)) {
       auto fields = s.facts().fields(f);
       a.push_back(tuple_json(rs_.symbols, std::vector<Value>(fields.begin(), fields.end())));
     }
@@ -153,6 +166,7 @@ class Printer {
 
   const CompiledRules& rs_;
   const RunArgs& args_;
+  StaticFacts static_{rs_};
 };
 
 std::string stop_text(const std::string& why) {
@@ -260,7 +274,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
                   "actions: only firings with actions; none: only the goal and the end")
       ->check(CLI::IsMember({"firings", "matches", "actions", "none"}))
       ->type_name("WHAT");
-  sub->add_flag("--final-facts", args->facts, "print the facts at the end");
+  sub->add_flag("--final-facts", args->facts, "print the facts at the end that a rule can change");
+  sub->add_flag("--all-facts", args->all_facts, "print every fact at the end, the static ones too (the graphs', constants)");
   sub->add_flag("!--no-loop-check", args->loop_check,
                 "chain: run on when the state comes back (else the run stops there, exit 3, naming the loop's rules)");
   sub->add_flag("!--no-sort", args->search.sort, "plan: do not order children");
@@ -287,11 +302,12 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   return {sub, [args, &global, sub] {
             // An option of the other mode would be ignored: refuse it rather than say nothing.
             const bool plan = args->mode == "plan";
-            for (const char* name : {"--trace", "--final-facts", "--max-firings", "--no-loop-check", "--no-sort", "--no-cycle", "--no-trans",
+            for (const char* name : {"--trace", "--final-facts", "--all-facts", "--max-firings", "--no-loop-check", "--no-sort", "--no-cycle", "--no-trans",
                                      "--no-commute", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
                                      "--max-memory"}) {
               bool chain_only = std::string_view(name) == "--trace" || std::string_view(name) == "--final-facts" ||
-                                std::string_view(name) == "--max-firings" || std::string_view(name) == "--no-loop-check";
+                                std::string_view(name) == "--max-firings" || std::string_view(name) == "--no-loop-check" ||
+                                std::string_view(name) == "--all-facts";
               if (sub->get_option(name)->count() > 0 && chain_only == plan) {
                 std::cerr << fmt::format("fasc: error: {} applies to --mode {}, not to --mode {}\n", name,
                                          chain_only ? "chain" : "plan", args->mode);
