@@ -69,6 +69,26 @@ def an_option_of_the_other_mode_is_refused(d):
 
 
 @case
+def emit_cpp_names_files_not_folders(d):
+    rules = os.path.join(CELL, "instances", "flashlight.fas")
+    for name in (d + "/", os.path.join(d, "."), os.path.join(d, "..")):
+        rc, out, err = fasc("compile", rules, "--emit", "cpp", name)
+        clean_exit(rc, err, 2)
+        check("not a folder" in err, err)
+    check(sorted(os.listdir(d)) == [], f"something was written: {os.listdir(d)}")
+    rc, out, err = fasc("compile", rules, "--emit", "c", os.path.join(d, "x"))
+    clean_exit(rc, err, 2)
+    check("the one language is cpp" in err, err)
+    rc, out, err = fasc("compile", rules, "--emit", "cpp", os.path.join(d, "no-such-folder", "x"))
+    clean_exit(rc, err, 8)
+    rc, out, err = fasc("compile", rules, "--emit", "cpp", os.path.join(d, "flash-light"))
+    clean_exit(rc, err, 0)
+    with open(os.path.join(d, "flash-light.hpp")) as f:
+        check("fas::RuleSet flash_light();" in f.read(), "the function is not named from the file")
+    check(sorted(os.listdir(d)) == ["flash-light.cpp", "flash-light.hpp"], f"files: {os.listdir(d)}")
+
+
+@case
 def a_chain_run_that_loops_stops_and_names_the_loop(d):
     f = write(d, "loop.fas", "states { (Has ?r ?p) (Robot ?r) (Log ?x) }\n"
               "init { (Robot A) (Robot B) (Has A part) (Log start) }\n"

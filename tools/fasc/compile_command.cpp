@@ -60,6 +60,14 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                                        args->emit[1]);
               return kExitUsage;
             }
+            if (!args->emit.empty()) {
+              std::string stem = std::filesystem::path(args->emit[1]).filename().string();
+              if (stem.empty() || stem == "." || stem == "..") {
+                std::cerr << fmt::format("fasc: error: --emit cpp {}: NAME names the files it writes (NAME.hpp, NAME.cpp), "
+                                         "not a folder\n", args->emit[1]);
+                return kExitUsage;
+              }
+            }
             CompiledInputs c;
             compile_inputs(args->in, global, c);
             int status = c.status;
