@@ -8,6 +8,7 @@ The command line is tests/script_cases.py's.
 """
 import json
 import os
+import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -103,6 +104,27 @@ def bad_lines_are_answered_and_change_nothing(d):
     r = c.request("plan", tt_mb=1 << 20)  # a terabyte asked for: capped by --max-tt-mb (256)
     check(r["ok"], f"a huge table: {r}")
     check(c.close() == 0, "end of input does not end the session with status 0")
+
+
+@case
+def a_host_that_stops_reading_ends_the_session_with_exit_8(d):
+    p = subprocess.Popen([CASES.binary, "serve", STREAM], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    check(json.loads(p.stdout.readline())["hello"] == "fasc serve", "no hello")
+    p.stdout.close()
+    try:
+        for _ in range(20000):  # the pipe's buffer fills, then a write fails
+            p.stdin.write('{"op": "facts"}\n')
+            p.stdin.flush()
+    except BrokenPipeError:
+        pass
+    try:
+        p.stdin.close()
+    except BrokenPipeError:
+        pass
+    rc = p.wait(timeout=120)
+    err = p.stderr.read()
+    check(rc == 8 and "cannot write" in err, f"exit {rc}: {err}")
 
 
 @case

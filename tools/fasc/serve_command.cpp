@@ -1,5 +1,6 @@
 // fasc serve RULES...: the scheduler as a process in a host's control loop, JSON lines on stdin
 // and stdout (docs/serve.md).
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -63,8 +64,11 @@ Command add_serve(CLI::App& app, const GlobalOptions& global) {
             if (!rs) return status;
             SessionOptions options;
             options.completion = args->completion == "reported" ? Completion::Reported : Completion::Timed;
+            // A host that stops reading ends the session with exit 8 (a write error), not a signal.
+            std::signal(SIGPIPE, SIG_IGN);
             ServeProtocol protocol(RuleSet(rs, std::string("fasc ") + kVersion), options, args->limits);
             std::cout << protocol.hello() << std::endl;
+            if (!std::cout) return kExitOutput;
             std::string line;
             std::size_t length = 0, n = 0;
             while (read_line(stdin, line, kMaxServeLine, length)) {
