@@ -1,7 +1,8 @@
 // Memory under churn, through the internal chain session (the matcher without the public
 // API's conversions): a host that loads a compiled rule set and asserts and retracts the same
-// facts over and over, as a cell controller does with sensor facts. Each cycle asserts a batch of facts that join with the initial ones (making tokens,
-// activations and a `not` match), then retracts the batch.
+// facts over and over, as a cell controller does with sensor facts. Each cycle asserts a batch
+// of facts that join with the initial ones (making tokens, activations and a `not` match), then
+// retracts the batch.
 // Prints one JSON line: cycles, seconds, peak resident memory (VmHWM) and the resident
 // memory at the end, both in KiB. bench/run compares 10 thousand cycles with 10 million.
 //
