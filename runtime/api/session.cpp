@@ -124,7 +124,7 @@ struct Session::Impl {
   void advance(Time to) {
     for (;;) {
       Time due = env.next_event();
-      Time t = std::min(due, next_timed());
+      Time t = next_timed();  // due, or an operation's end before it
       if (t > to) break;
       if (due == t) {
         ticked.clear();
@@ -158,8 +158,8 @@ struct Session::Impl {
     for (const Op& op : ops)
       for (const auto& add : op.adds) delayed.push_back({std::max(env.time(), op.planned_end), add});
     delayed.insert(delayed.end(), st.delayed.begin(), st.delayed.end());
-    std::stable_sort(delayed.begin(), delayed.end(), [](auto& a, auto& b) { return a.at < b.at; });
     st.delayed = std::move(delayed);
+    order_delayed(st);
     return st;
   }
 

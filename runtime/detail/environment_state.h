@@ -3,6 +3,7 @@
 // not the rule set's initial environment (a decision in the middle of a simulated or real run).
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "fas/time.h"
@@ -23,5 +24,11 @@ struct EnvironmentState {
   // Per rule, the next tick of an unconditional rule; empty: each at its first period.
   std::vector<Time> ticks;
 };
+
+// The delayed list by time, the order of facts due together kept (the order they come in): what
+// a decision's known state needs after joining what it knows from several places.
+inline void order_delayed(EnvironmentState& st) {
+  std::stable_sort(st.delayed.begin(), st.delayed.end(), [](const auto& a, const auto& b) { return a.at < b.at; });
+}
 
 }  // namespace fas

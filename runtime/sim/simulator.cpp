@@ -232,7 +232,7 @@ class Simulator {
 
   // The delayed facts by time (the order they come in at one time kept), and the ticks.
   EnvironmentState ordered(EnvironmentState st) const {
-    std::stable_sort(st.delayed.begin(), st.delayed.end(), [](auto& a, auto& b) { return a.at < b.at; });
+    order_delayed(st);
     st.ticks = env_->ticks();
     return st;
   }

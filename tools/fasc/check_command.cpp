@@ -18,10 +18,7 @@ struct CheckArgs {
 Command add_check(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* sub = app.add_subcommand("check", "check .fas rule files and .aog graphs; write nothing");
-  sub->add_option("files", args->in.files, "the .fas and .aog files (their imports follow)")
-      ->required()
-      ->type_name("FILE");
-  args->in.add_options(*sub);
+  args->in.add_options(*sub, "the .fas and .aog files (their imports follow)");
   return {sub, [args, &global] {
             CompiledInputs c;
             compile_inputs(args->in, global, c);

@@ -34,10 +34,7 @@ struct CompileArgs {
 Command add_compile(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<CompileArgs>();
   CLI::App* sub = app.add_subcommand("compile", "compile .fas rule files (with their .aog graphs)");
-  sub->add_option("files", args->in.files, "the .fas and .aog files (their imports follow)")
-      ->required()
-      ->type_name("FILE");
-  args->in.add_options(*sub);
+  args->in.add_options(*sub, "the .fas and .aog files (their imports follow)");
   sub->add_option("--dump", args->dump,
                   "print an intermediate form to stdout: ast (as parsed), checked (resolved), "
                   "ir (rules as chains of conditions) or rete (the network)")

@@ -26,7 +26,8 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-void RuleSetInputs::add_options(CLI::App& sub) {
+void RuleSetInputs::add_options(CLI::App& sub, const char* files_help) {
+  sub.add_option("files", files, files_help)->required()->type_name("FILE");
   sub.add_option("--facts", facts, "a .fas of init facts joined to the rule file's (repeatable)")->type_name("FILE");
   sub.add_option("--graph", graph, "this .aog in place of the graph the rule file imports")
       ->check(CLI::Validator([](std::string& s) { return s.ends_with(".aog") ? std::string() : "'" + s + "' is not an .aog graph file"; },

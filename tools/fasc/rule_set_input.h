@@ -24,7 +24,8 @@ struct RuleSetInputs {
   std::string only;
   std::string sequence;
 
-  void add_options(CLI::App& sub);
+  // The files (a positional list, required, described by `files_help`) and the options above.
+  void add_options(CLI::App& sub, const char* files_help);
 };
 
 // The rule set, or nothing with the errors printed and `status` set.

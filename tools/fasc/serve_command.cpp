@@ -5,7 +5,6 @@
 #include <iostream>
 #include <memory>
 
-#include <fmt/format.h>
 
 #include "command.h"
 #include "detail/search.h"
@@ -25,16 +24,15 @@ struct ServeArgs {
 };
 
 // One line of stdin, without its newline; false at the end of input. A line longer than `limit`
-// is read to its end and kept only in part (its length tells the protocol to refuse it).
-bool read_line(std::FILE* in, std::string& line, std::size_t limit, std::size_t& length) {
+// is read to its end and kept cut at limit + 1 bytes, which the protocol refuses.
+bool read_line(std::FILE* in, std::string& line, std::size_t limit) {
   line.clear();
-  length = 0;
   int c;
   bool any = false;
   while ((c = std::getc(in)) != EOF) {
     any = true;
     if (c == '\n') return true;
-    if (length++ <= limit) line += static_cast<char>(c);
+    if (line.size() <= limit) line += static_cast<char>(c);
   }
   return any;
 }
@@ -44,10 +42,7 @@ bool read_line(std::FILE* in, std::string& line, std::size_t limit, std::size_t&
 Command add_serve(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<ServeArgs>();
   CLI::App* sub = app.add_subcommand("serve", "run a session for a host: JSON lines on stdin and stdout (docs/serve.md)");
-  sub->add_option("files", args->in.files, "the .fas files (with their imports), or one compiled .fasb")
-      ->required()
-      ->type_name("FILE");
-  args->in.add_options(*sub);
+  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb");
   sub->add_option("--completion", args->completion,
                   "timed (default): an operation's adds come at its planned end; reported: when the host says it finished")
       ->check(CLI::IsMember({"timed", "reported"}))
@@ -70,18 +65,10 @@ Command add_serve(CLI::App& app, const GlobalOptions& global) {
             std::cout << protocol.hello() << std::endl;
             if (!std::cout) return kExitOutput;
             std::string line;
-            std::size_t length = 0, n = 0;
-            while (read_line(stdin, line, kMaxServeLine, length)) {
-              ++n;
+            std::size_t n = 0;
+            while (read_line(stdin, line, kMaxServeLine)) {
               if (!line.empty() && line.back() == '\r') line.pop_back();
-              if (line.find_first_not_of(" \t") == std::string::npos && length == line.size()) {
-                std::cout << fmt::format("{{\"line\":{},\"ok\":false,\"error\":\"malformed\",\"message\":\"line {}: an empty line\"}}",
-                                         n, n)
-                          << std::endl;
-                continue;
-              }
-              if (length > kMaxServeLine) line.resize(kMaxServeLine + 1);
-              std::cout << protocol.handle(line, n) << std::endl;
+              std::cout << protocol.handle(line, ++n) << std::endl;
               if (!std::cout) return kExitOutput;
             }
             return kExitOk;

@@ -141,9 +141,17 @@ std::string ServeProtocol::handle(std::string_view line, std::size_t line_no) {
   fired_.clear();
   json reply{{"line", line_no}};
   json id;
+  // A refused request: the reply says so, the line and why (and echoes the id when it was read).
+  auto fail = [&](const std::string& kind, const std::string& message) {
+    reply["ok"] = false;
+    if (!id.is_null()) reply["id"] = id;
+    reply["error"] = kind;
+    reply["message"] = fmt::format("line {}: {}", line_no, message);
+  };
   try {
     if (line.size() > kMaxServeLine)
-      throw BadRequest{"malformed", fmt::format("the line is {} bytes; a request has at most {}", line.size(), kMaxServeLine)};
+      throw BadRequest{"malformed", fmt::format("the line is longer than {} bytes: a request has at most that", kMaxServeLine)};
+    if (line.find_first_not_of(" \t") == std::string_view::npos) throw BadRequest{"malformed", "an empty line"};
     json req = json::parse(line, nullptr, false);
     if (req.is_discarded()) throw BadRequest{"malformed", "not a JSON object"};
     if (!req.is_object()) throw BadRequest{"malformed", "a request is a JSON object with an \"op\""};
@@ -218,26 +226,14 @@ std::string ServeProtocol::handle(std::string_view line, std::size_t line_no) {
     reply["fired"] = std::move(fired);
     reply.update(out);
   } catch (const BadRequest& e) {
-    reply["ok"] = false;
-    if (!id.is_null()) reply["id"] = id;
-    reply["error"] = e.kind;
-    reply["message"] = fmt::format("line {}: {}", line_no, e.message);
+    fail(e.kind, e.message);
   } catch (const Error& e) {
-    reply["ok"] = false;
-    if (!id.is_null()) reply["id"] = id;
-    reply["error"] = error_kind_name(e.kind());
-    reply["message"] = fmt::format("line {}: {}", line_no, e.what());
+    fail(error_kind_name(e.kind()), e.what());
     if (!e.rule().empty()) reply["rule"] = e.rule();
   } catch (const std::bad_alloc&) {
-    reply["ok"] = false;
-    if (!id.is_null()) reply["id"] = id;
-    reply["error"] = "memory";
-    reply["message"] = fmt::format("line {}: out of memory (a smaller tt_mb, or --max-tt-mb)", line_no);
+    fail("memory", "out of memory (a smaller tt_mb, or --max-tt-mb)");
   } catch (const json::exception& e) {
-    reply["ok"] = false;
-    if (!id.is_null()) reply["id"] = id;
-    reply["error"] = "malformed";
-    reply["message"] = fmt::format("line {}: {}", line_no, e.what());
+    fail("malformed", e.what());
   }
   return reply.dump(-1, ' ', false, json::error_handler_t::replace);
 }

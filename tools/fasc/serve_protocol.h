@@ -28,6 +28,7 @@ class ServeProtocol {
   // The first line fasc writes: protocol and compiler versions, the rule set.
   [[nodiscard]] std::string hello() const;
   // The reply to request line `line_no` (1-based: the hello is not counted), without newline.
+  // A line longer than kMaxServeLine is refused (the reader may pass it cut at kMaxServeLine + 1).
   std::string handle(std::string_view line, std::size_t line_no);
 
  private:
