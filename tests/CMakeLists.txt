@@ -161,6 +161,8 @@ fasc_script_cases(serve ${CMAKE_CURRENT_SOURCE_DIR}/serve/run.py)
 fasc_script_cases(json ${CMAKE_CURRENT_SOURCE_DIR}/json/run.py)
 # The installed package: examples/embed and a compiling host built on it, pkg-config, the headers.
 fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
+# The modeller's tools: editor syntax files, fmt, explain, replay, the slow-model warnings.
+fasc_script_cases(modeller ${CMAKE_CURRENT_SOURCE_DIR}/modeller/run.py)
 
 # The fuzz targets in this build (tests/fuzz/replay_main.cpp): each runs its seeds (the shipped
 # examples and golden cases) and every regression input found by fuzzing, under this build's
