@@ -22,6 +22,7 @@ add_library(fas_compiler STATIC
   sema/check_expr.cpp
   sema/check_rule.cpp
   sema/graph_facts.cpp
+  sema/warn_estimate.cpp
   sema/checked_dump.cpp
   sema/shape_index.cpp
   source/source_manager.cpp

@@ -219,6 +219,7 @@ void Checker::check_heuristic(const ast::Program& program) {
           c.units = std::move(*u);
         }
         c.held = std::move(*p);
+        held_text_ = tuple_text(*h.held);
         if (h.robots) {
           if (*h.robots < 1) {
             diags_.report(DiagKind::InvalidHeuristic, h.robots_loc, "robots: at least one works");
@@ -302,6 +303,7 @@ std::optional<Program> Checker::run(const ast::Program& program) {
   // With errors, a state may look unused only because the code using it did not check.
   if (diags_.error_count() == errors) warn_unused(*index_);
   if (diags_.error_count() == errors) warn_no_heuristic(program);
+  if (diags_.error_count() == errors) warn_held_unmatched();
   if (diags_.error_count() > errors) return std::nullopt;
   return std::move(out_);
 }

@@ -441,6 +441,7 @@ void Checker::check_rule(const ast::FasFile& f, const ast::Rule& r) {
   scope.body = &rule.body;
   check_conditions(r.pre, scope);
   check_delay(r.delay, scope, rule);
+  warn_scaled_delay(r, rule);
   // A fixed delay and a period are times the engine keeps exactly (fas/time.h): they must round
   // to one (and a period to one tick at least), or the run could not use them.
   if (r.delay.kind != ast::DelaySpec::Kind::None && rule.delay.kind == Delay::Kind::Fixed) {

@@ -41,6 +41,10 @@ class Checker {
   void check_heuristic(const ast::Program& program);
   void warn_no_heuristic(const ast::Program& program);
   void warn_unused(ShapeIndex& index);
+  // warn_estimate.cpp
+  void warn_held_unmatched();
+  void warn_scaled_delay(const ast::Rule& r, const Rule& rule);
+  std::string pattern_text(const Pattern& p, const Body& body) const;
   Value intern(const ast::Literal& lit);
 
   // check_rule.cpp
@@ -68,6 +72,7 @@ class Checker {
   Program out_;
   std::optional<ShapeIndex> index_;
   const ast::FasFile* file_ = nullptr;  // the file whose rules are being checked
+  std::string held_text_;               // the heuristic's held pattern as written
   const std::vector<std::string>& only_ops_;
 };
 
