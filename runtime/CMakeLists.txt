@@ -11,6 +11,7 @@ add_library(fas_runtime STATIC
   artifact/validate.cpp
   andor/graph_dump.cpp
   andor/solution_trees.cpp
+  andor/tree_times.cpp
   base/distribution.cpp
   base/symbol_table.cpp
   base/time.cpp

@@ -98,6 +98,8 @@ fasc_golden(graph/flashlight.sequence ${PROJECT_SOURCE_DIR}
             "graph examples/flashlight/flashlight.aog --sequence h13,h7,h4" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.sequence.out)
 fasc_golden(graph/flashlight.precedence ${PROJECT_SOURCE_DIR}
             "graph examples/flashlight/flashlight.aog --only h13,h7,h11,h5,h4 --sequences" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.precedence.out)
+fasc_golden(graph/flashlight.by-path ${PROJECT_SOURCE_DIR}
+            "graph examples/flashlight/flashlight.aog --by path --trees" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/flashlight.by-path.out)
 fasc_golden(graph/bad-sequence ${PROJECT_SOURCE_DIR}
             "graph examples/flashlight/flashlight.aog --sequence h7,h13,h4" ${CMAKE_CURRENT_SOURCE_DIR}/golden/graph/bad-sequence.out)
 

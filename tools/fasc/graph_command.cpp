@@ -12,6 +12,7 @@
 #include "command.h"
 #include "option_checks.h"
 #include "detail/solution_trees.h"
+#include "detail/tree_times.h"
 #include "front_end.h"
 #include "output_file.h"
 #include "rule_set_input.h"
@@ -31,6 +32,7 @@ struct GraphArgs {
   std::string dot, svg;
   std::string only, sequence;
   std::size_t limit = 10000;
+  std::string by = "weight";  // weight (seed 001's cost), time (total) or path (critical path)
 };
 
 std::string ops_text(const Graph& g, const std::vector<OpId>& ops, const char* sep = " ") {
@@ -117,6 +119,21 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
   AoStarResult best = best_solution_trees(*g, g->root, args.limit, filter);
   std::vector<SolutionTree> trees;
   if (args.trees || args.sequences) trees = list_solution_trees(*g, g->root, args.limit, filter);
+  // Ranked by time: the best by that measure replaces AO*'s by weight, and the listed trees are
+  // sorted by it (ties in file order).
+  std::optional<TreeTime> by_time;
+  if (args.by == "time") by_time = TreeTime::Total;
+  if (args.by == "path") by_time = TreeTime::Path;
+  std::optional<Time> best_time;
+  if (by_time) {
+    TimedTrees timed = best_trees_by_time(*g, g->root, *by_time, args.limit, filter);
+    best_time = timed.best;
+    best.best = std::move(timed.trees);
+    std::stable_sort(trees.begin(), trees.end(), [&](const SolutionTree& a, const SolutionTree& b) {
+      return tree_time(*g, a, *by_time) < tree_time(*g, b, *by_time);
+    });
+  }
+  const char* measure = args.by == "path" ? "critical path" : "total time";
 
   if (!fixed.empty())
     if (std::string why = fixed_sequence_problem(*g, fixed); !why.empty()) {
@@ -131,6 +148,10 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
     if (count <= std::numeric_limits<std::uint64_t>::max()) j["solution_trees"] = static_cast<std::uint64_t>(count);
     else j["solution_trees"] = count_text;  // beyond 64 bits: the exact count as a string
     j["best_cost"] = best.cost ? nlohmann::json(*best.cost) : nlohmann::json();
+    if (by_time) {
+      j["by"] = args.by;
+      j["best_time"] = best_time ? nlohmann::json(best_time->units()) : nlohmann::json();
+    }
     j["best"] = nlohmann::json::array();
     for (const SolutionTree& t : best.best) j["best"].push_back(ops_json(*g, t.ops));
     j["ao_star_expansions"] = best.expansions;
@@ -138,6 +159,7 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
       j["trees"] = nlohmann::json::array();
       for (const SolutionTree& t : trees) {
         nlohmann::json e{{"ops", ops_json(*g, t.ops)}, {"cost", t.cost}};
+        if (by_time) e["time"] = tree_time(*g, t, *by_time).units();
         if (args.sequences) {
           e["sequences"] = nlohmann::json::array();
           for (const auto& s : assembly_sequences(*g, t, args.limit)) e["sequences"].push_back(ops_json(*g, s));
@@ -151,7 +173,11 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
                              g->nodes.size() - g->part_count - 1, g->ops.size(),
                              restriction.empty() ? "" : fmt::format(" (restricted to {})", restriction));
     std::cout << fmt::format("solution trees: {}\n", count_text);
-    if (best.cost) {
+    if (by_time && best_time) {
+      std::cout << fmt::format("best {}: {} ({} tree{})\n", measure, best_time->text(), best.best.size(),
+                               best.best.size() == 1 ? "" : "s");
+      for (const SolutionTree& t : best.best) std::cout << fmt::format("  cost {}: {}\n", t.cost, ops_text(*g, t.ops));
+    } else if (best.cost) {
       std::cout << fmt::format("best cost: {} ({} tree{}; AO* expanded {} nodes)\n", *best.cost, best.best.size(),
                                best.best.size() == 1 ? "" : "s", best.expansions);
       for (const SolutionTree& t : best.best) std::cout << "  " << ops_text(*g, t.ops) << "\n";
@@ -162,7 +188,11 @@ int run_graph(const GraphArgs& args, const GlobalOptions& global) {
       std::size_t total = 0;
       std::cout << fmt::format("trees{}:\n", trees.size() < count ? fmt::format(" (the first {})", trees.size()) : "");
       for (const SolutionTree& t : trees) {
-        std::cout << fmt::format("  cost {:>3}: {}\n", t.cost, ops_text(*g, t.ops));
+        if (by_time)
+          std::cout << fmt::format("  {} {:>5}, cost {:>3}: {}\n", args.by, tree_time(*g, t, *by_time).text(), t.cost,
+                                   ops_text(*g, t.ops));
+        else
+          std::cout << fmt::format("  cost {:>3}: {}\n", t.cost, ops_text(*g, t.ops));
         if (!args.sequences) continue;
         for (const auto& s : assembly_sequences(*g, t, args.limit)) {
           std::cout << fmt::format("             {}\n", ops_text(*g, s, " -> "));
@@ -219,6 +249,9 @@ Command add_graph(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("--trees", args->trees, "list the solution trees, each with its cost");
   sub->add_flag("--sequences", args->sequences, "list the assembly sequences each tree allows");
   sub->add_flag("--json", args->json, "print JSON");
+  sub->add_option("--by", args->by, "rank trees by weight (seed 001's cost), time (their ops' total time) or path (their critical path)")
+      ->check(CLI::IsMember({"weight", "time", "path"}))
+      ->type_name("weight|time|path");
   auto* only = sub->add_option("--only", args->only, "restrict the graph to these ops (e.g. a precedence diagram's)")
                    ->type_name("OPS");
   sub->add_option("--sequence", args->sequence, "a fixed sequence: ops that make one tree, in this order")

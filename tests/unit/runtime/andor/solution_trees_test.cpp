@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "detail/tree_times.h"
+
 #include "detail/solution_trees.h"
 #include "test_support.h"
 
@@ -48,7 +50,7 @@ std::uint64_t brute_force_count(const Graph& g) {
 
 // A random graph: random subassemblies of up to `parts` parts, each op splitting a node into
 // 2 or 3 declared pieces, at most `max_ops` ops.
-std::string random_graph(std::mt19937& rng, int parts, int max_ops) {
+std::string random_graph(std::mt19937& rng, int parts, int max_ops, bool times = false) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
   unsigned all = (1u << parts) - 1;
   std::set<unsigned> have;
@@ -98,7 +100,9 @@ std::string random_graph(std::mt19937& rng, int parts, int max_ops) {
     if (!made.insert(key).second) continue;
     out += fmt::format("  op o{} x {} <-", ops, name(parent));
     for (unsigned p : pieces) out += " " + name(p);
-    out += fmt::format(" weight {};\n", 1 + pick(9));
+    out += fmt::format(" weight {}", 1 + pick(9));
+    if (times) out += fmt::format(" time {}.{}", pick(5), pick(10));  // decimal times, 0 among them
+    out += ";\n";
     ++ops;
   }
   return out + "}\n";
@@ -184,4 +188,57 @@ TEST_CASE("counts beyond 64 bits are exact") {
   test::Compilation c(test::Files{{"c.aog", text}});
   const Graph& g = graph_of(c);
   CHECK(count_solution_trees(g, g.root).str() == "590295810358705651712");  // 2^69
+}
+
+TEST_CASE("trees by time: the flashlight's least total time is 9 (4 trees), its least critical path 8 (2 trees)") {
+  CompiledRules rs = test::compile_files({"examples/flashlight/flashlight.aog"});
+  const Graph& g = rs.graphs[0];
+  TimedTrees total = best_trees_by_time(g, g.root, TreeTime::Total, 100);
+  REQUIRE(total.best);
+  CHECK(total.best->text() == "9");
+  CHECK(total.trees.size() == 4);
+  TimedTrees path = best_trees_by_time(g, g.root, TreeTime::Path, 100);
+  REQUIRE(path.best);
+  CHECK(path.best->text() == "8");
+  REQUIRE(path.trees.size() == 2);
+  // h13 (Cap + Receptacle, 4) and h15 (Stick + Handle, 1) at once, then h2 (4): 8, against a total of 9.
+  std::string names;
+  for (OpId o : path.trees[0].ops) names += g.op(o).name + " ";
+  CHECK(names == "h2 h13 h15 ");
+  CHECK(tree_time(g, path.trees[0], TreeTime::Total).text() == "9");
+}
+
+TEST_CASE("trees by time equal brute force over every tree on seeded random graphs with decimal times") {
+  int nontrivial = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    std::mt19937 rng(seed * 7919);
+    int parts = 2 + static_cast<int>(seed % 9);
+    std::string text = random_graph(rng, parts, 16, true);
+    test::Compilation c(test::Files{{"g.aog", text}});
+    INFO("seed " << seed << "\n" << text);
+    const Graph& g = graph_of(c);
+    auto trees = list_solution_trees(g, g.root, 1u << 20);
+    for (TreeTime by : {TreeTime::Total, TreeTime::Path}) {
+      TimedTrees best = best_trees_by_time(g, g.root, by, 1u << 20);
+      if (trees.empty()) {
+        CHECK_FALSE(best.best);
+        continue;
+      }
+      ++nontrivial;
+      Time least = Time::infinity();
+      for (const auto& t : trees) least = std::min(least, tree_time(g, t, by));
+      REQUIRE(best.best);
+      CHECK(*best.best == least);
+      std::set<std::vector<OpId>> want, got;
+      for (const auto& t : trees)
+        if (tree_time(g, t, by) == least) want.insert(t.ops);
+      for (const auto& t : best.trees) {
+        CHECK(tree_time(g, t, by) == least);
+        got.insert(t.ops);
+      }
+      CHECK(got == want);
+      CHECK(best.trees.size() == want.size());  // each once
+    }
+  }
+  CHECK(nontrivial > 60);
 }
