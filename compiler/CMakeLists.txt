@@ -2,6 +2,7 @@
 add_library(fas_compiler STATIC
   andor/check_graph.cpp
   build_info.cpp
+  instance_facts.cpp
   compile.cpp
   ast/ast_dump.cpp
   compile_rule_set.cpp

@@ -44,9 +44,15 @@ class Loader {
   Loader(const LoadOptions& options, SourceManager& sources, Diagnostics& diags)
       : options_(options), sources_(sources), diags_(diags) {}
 
-  void input(const std::string& arg) {
+  void input(const std::string& arg, bool facts_only) {
     fs::path shown = fs::path(arg).lexically_normal();
+    if (facts_only && shown.extension() != ".fas") {
+      diags_.report_file(DiagKind::NotFacts, shown.string(), "a --facts file is a .fas file of init blocks");
+      return;
+    }
+    facts_only_ = facts_only;
     visit(shown.string(), shown, false, std::nullopt);
+    facts_only_ = false;
   }
 
   ast::Program take() { return std::move(program_); }
@@ -145,6 +151,7 @@ class Loader {
       module.content = parse_aog(sources_, id, diags_);
     } else {
       ast::FasFile file = parse_fas(sources_, id, diags_);
+      if (facts_only_ && !from) refuse_non_facts(file);
       for (const ast::Import& imp : file.imports) {
         auto target = resolve(sources_.get(id), imp);
         if (!target) continue;
@@ -158,7 +165,26 @@ class Loader {
     program_.modules.push_back(std::move(module));
   }
 
+  // A --facts file gives instance facts; a declaration in it would change the rule set, which
+  // a compiled rule set cannot take and a source one should not take from a data file.
+  void refuse_non_facts(const ast::FasFile& f) {
+    std::optional<std::pair<Loc, const char*>> first;
+    auto see = [&](Loc loc, const char* what) {
+      if (!first || std::pair(loc.line, loc.col) < std::pair(first->first.line, first->first.col)) first = {loc, what};
+    };
+    for (const auto& x : f.imports) see(x.loc, "an import");
+    for (const auto& x : f.shapes) see(x.loc, "a state declaration");
+    for (const auto& x : f.rules) see(x.loc, "a rule");
+    for (const auto& x : f.goals) see(x.loc, "a goal");
+    for (const auto& x : f.priorities) see(x.loc, "a priorities declaration");
+    for (const auto& x : f.heuristics) see(x.loc, "a heuristic");
+    if (first)
+      diags_.report(DiagKind::NotFacts, first->first,
+                    fmt::format("a --facts file holds init blocks only, and this is {}: put it in a rule file", first->second));
+  }
+
   const LoadOptions& options_;
+  bool facts_only_ = false;
   SourceManager& sources_;
   Diagnostics& diags_;
   ast::Program program_;
@@ -172,7 +198,8 @@ class Loader {
 ast::Program load(std::span<const std::string> inputs, const LoadOptions& options,
                   SourceManager& sources, Diagnostics& diags) {
   Loader loader(options, sources, diags);
-  for (const std::string& in : inputs) loader.input(in);
+  std::size_t facts_from = inputs.size() - std::min(inputs.size(), options.facts_inputs);
+  for (std::size_t i = 0; i < inputs.size(); ++i) loader.input(inputs[i], i >= facts_from);
   return loader.take();
 }
 

@@ -24,6 +24,9 @@ struct LoadOptions {
   std::vector<std::string> only_ops;
   // `--max-input SIZE`: the largest source file read, in bytes (parse/source_check.h).
   std::size_t max_source_bytes = std::size_t{256} << 20;
+  // `--facts FILE`: the last this many inputs are instance facts, .fas files of init blocks
+  // only (anything else in one is a `not-facts` error).
+  std::size_t facts_inputs = 0;
 };
 
 // A regular file's bytes: nothing when it cannot be read; `too_large` set when it is larger than

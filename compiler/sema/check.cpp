@@ -116,12 +116,6 @@ void Checker::check_init(const ast::FasFile& f) {
 }
 
 namespace {
-template <class F>
-void for_each_fas(const ast::Program& program, F&& f) {
-  for (const ast::Module& m : program.modules)
-    if (const auto* fas = std::get_if<ast::FasFile>(&m.content)) f(*fas);
-}
-
 // A declaration a rule set makes once (`priorities`, `heuristic`, `goal`): `check` gets the
 // first, each later one is a duplicate-declaration pointing back at it.
 template <class Decl, class Member, class Check>
@@ -306,6 +300,24 @@ std::optional<Program> Checker::run(const ast::Program& program) {
   if (diags_.error_count() == errors) warn_held_unmatched();
   if (diags_.error_count() > errors) return std::nullopt;
   return std::move(out_);
+}
+
+std::optional<std::vector<Fact>> Checker::run_facts(const ast::Program& program, std::vector<Shape> shapes,
+                                                    SymbolTable& symbols) {
+  int errors = diags_.error_count();
+  out_.shapes = std::move(shapes);
+  out_.symbols = std::move(symbols);
+  index_.emplace(out_.shapes, out_.symbols);
+  for_each_fas(program, [&](const ast::FasFile& f) { check_init(f); });
+  symbols = std::move(out_.symbols);
+  if (diags_.error_count() > errors) return std::nullopt;
+  return std::move(out_.init);
+}
+
+std::optional<std::vector<Fact>> check_facts(const ast::Program& program, std::vector<Shape> shapes,
+                                             SymbolTable& symbols, const SourceManager& sources, Diagnostics& diags) {
+  const std::vector<std::string> no_ops;
+  return Checker(sources, diags, no_ops).run_facts(program, std::move(shapes), symbols);
 }
 
 std::optional<Program> check(const ast::Program& program, const SourceManager& sources,

@@ -14,4 +14,10 @@ namespace fas::sema {
 std::optional<Program> check(const ast::Program& program, const SourceManager& sources,
                              Diagnostics& diags, const std::vector<std::string>& only_ops = {});
 
+// Instance facts for a rule set checked already (a .fasb's, issue 16): the init blocks of
+// `program` checked against `shapes` with the diagnostics a whole compilation gives them. New
+// symbols are interned in `symbols`, which holds the rule set's. Nothing when there is an error.
+std::optional<std::vector<Fact>> check_facts(const ast::Program& program, std::vector<Shape> shapes,
+                                             SymbolTable& symbols, const SourceManager& sources, Diagnostics& diags);
+
 }  // namespace fas::sema

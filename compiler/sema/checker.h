@@ -20,6 +20,13 @@ struct Scope {
   [[nodiscard]] std::optional<VarId> find(const std::string& name) const;
 };
 
+// Each .fas file of a loaded program, in load order.
+template <class F>
+void for_each_fas(const ast::Program& program, F&& f) {
+  for (const ast::Module& m : program.modules)
+    if (const auto* fas = std::get_if<ast::FasFile>(&m.content)) f(*fas);
+}
+
 struct Builtin;  // a math function of expressions (check_expr.cpp)
 
 // Where an expression stands: it decides what may appear in it.
@@ -30,6 +37,7 @@ class Checker {
   Checker(const SourceManager& sources, Diagnostics& diags, const std::vector<std::string>& only_ops)
       : sources_(sources), diags_(diags), only_ops_(only_ops) {}
   std::optional<Program> run(const ast::Program& program);
+  std::optional<std::vector<Fact>> run_facts(const ast::Program& program, std::vector<Shape> shapes, SymbolTable& symbols);
 
  private:
   // check.cpp

@@ -70,5 +70,59 @@ def editor_keywords(_d):
         check(vim == want, f"Vim {scope}: missing {sorted(want - vim)}, extra {sorted(vim - want)}")
 
 
+WORKSTATION = os.path.join(ROOT, "examples", "workstation")
+
+
+def without_timing(text):
+    return "\n".join(l for l in text.splitlines() if not l.startswith("seconds "))
+
+
+@case
+def fasb_takes_facts(d):
+    """One .fasb, many instances: the same runs as the sources with the same --facts."""
+    fasb = os.path.join(d, "ws.fasb")
+    rc, _, err = CASES.fasc("compile", os.path.join(WORKSTATION, "workstation.fas"), "-o", fasb)
+    check(rc == 0, f"compile: {rc} {err}")
+    for order in ("SHRC", "CSHR", "RHSC"):
+        facts = os.path.join(WORKSTATION, "orders", f"{order}.fas")
+        for extra in ([], ["--json"], ["--mode", "chain", "--final-facts"]):
+            rc1, a, e1 = CASES.fasc("run", fasb, "--facts", facts, *extra)
+            rc2, b, e2 = CASES.fasc("run", os.path.join(WORKSTATION, "workstation.fas"), "--facts", facts, *extra)
+            check(rc1 == rc2 and rc1 in (0, 3) and e1 == e2, f"{order} {extra}: exits {rc1} {rc2}: {e1} {e2}")
+            if "--json" in extra:
+                a, b = json.loads(a), json.loads(b)
+                for j in (a, b):
+                    j.get("stats", {}).pop("seconds", None)
+                    j.get("stats", {}).pop("nodes_per_second", None)
+            else:
+                a, b = without_timing(a), without_timing(b)
+            check(a == b, f"{order} {extra}: the .fasb run differs from the sources'")
+    # Two orders give two schedules: the facts reach the run.
+    outs = [without_timing(CASES.fasc("run", fasb, "--facts", os.path.join(WORKSTATION, "orders", f"{o}.fas"))[1])
+            for o in ("SHRC", "CSHR")]
+    check(outs[0] != outs[1], "two arrival orders gave one schedule")
+
+
+@case
+def fasb_facts_errors(d):
+    fasb = os.path.join(d, "ws.fasb")
+    CASES.fasc("compile", os.path.join(WORKSTATION, "workstation.fas"), "-o", fasb)
+    bad = os.path.join(d, "bad.fas")
+    with open(bad, "w") as f:
+        f.write("init {\n  (Arrival 1 Cap)\n  (Arrival 2 Cap 7)\n}\n")
+    rc, out, err = CASES.fasc("run", fasb, "--facts", bad)
+    check(rc == 1 and out == "", f"exit {rc}, stdout {out!r}")
+    check(f"{bad}:3:3: error:" in err and "[arity-mismatch]" in err, err)
+    rule = os.path.join(d, "rule.fas")
+    with open(rule, "w") as f:
+        f.write("init { (Arrival 1 Cap) }\nrule r { pre (Arrival 1 Cap) delete (Arrival 1 Cap) }\n")
+    rc, _, err = CASES.fasc("run", fasb, "--facts", rule)
+    check(rc == 1 and f"{rule}:2:6: error:" in err and "[not-facts]" in err, f"{rc} {err}")
+    rc, _, err = CASES.fasc("run", fasb, "--facts", os.path.join(d, "missing.fas"))
+    check(rc == 1 and "[file-not-found]" in err, f"{rc} {err}")
+    rc, _, err = CASES.fasc("run", fasb, "--graph", os.path.join(ROOT, "examples", "flashlight", "flashlight.aog"))
+    check(rc == 2 and "apply to sources" in err, f"{rc} {err}")
+
+
 if __name__ == "__main__":
     sys.exit(CASES.main())

@@ -9,6 +9,7 @@
 #include "build_info.h"
 #include "compile_rule_set.h"
 #include "front_end.h"
+#include "instance_facts.h"
 
 namespace fas::cli {
 
@@ -44,6 +45,7 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   LoadOptions options = global.load_options();
   options.graph_override = in.graph;
   options.only_ops = split_list(in.sequence.empty() ? in.only : in.sequence);
+  options.facts_inputs = in.facts.size();
   std::vector<std::string> files = in.files;
   files.insert(files.end(), in.facts.begin(), in.facts.end());
   Diagnostics diags;
@@ -63,18 +65,27 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
 std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
   const auto& files = in.files;
   if (files.size() == 1 && files[0].ends_with(".fasb")) {
-    if (!in.facts.empty() || !in.graph.empty() || !in.only.empty() || !in.sequence.empty()) {
-      std::cerr << "fasc: error: --facts, --graph, --only and --sequence apply to sources; a .fasb is compiled already\n";
+    if (!in.graph.empty() || !in.only.empty() || !in.sequence.empty()) {
+      std::cerr << "fasc: error: --graph, --only and --sequence apply to sources; a .fasb is compiled already\n";
       status = kExitUsage;
       return nullptr;
     }
+    std::shared_ptr<const CompiledRules> rules;
     try {
-      return std::make_shared<const CompiledRules>(load_rule_set_file(files[0]));
+      rules = std::make_shared<const CompiledRules>(load_rule_set_file(files[0]));
     } catch (const ArtifactError& e) {
       std::cerr << fmt::format("{}: error: {}\n", files[0], e.what());
       status = kExitInputError;
       return nullptr;
     }
+    if (in.facts.empty()) return rules;
+    // Instance facts, checked against the compiled rule set's states as a compilation would.
+    SourceManager sources;
+    Diagnostics diags;
+    auto with = with_instance_facts(*rules, in.facts, global.load_options(), sources, diags);
+    status = report(diags, sources, global);
+    if (!with) return nullptr;
+    return std::make_shared<const CompiledRules>(std::move(*with));
   }
   for (const std::string& f : files)
     if (f.ends_with(".fasb")) {
