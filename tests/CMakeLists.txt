@@ -20,6 +20,7 @@ add_executable(fasc_unit_tests
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
   unit/runtime/andor/solution_trees_test.cpp
+  unit/runtime/explain/explain_test.cpp
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
@@ -112,6 +113,17 @@ fasc_golden(cli/syntax-keyword-names ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli "che
 fasc_golden(cli/check-facts ${PROJECT_SOURCE_DIR} "check examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/check-facts.out)
 fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)
 
+# Explain (issue 16): why rules are or are not enabled, on the shipped examples and on a case
+# with each reason; and what a plan that finds no schedule says (below, with the runs).
+set(explain ${CMAKE_CURRENT_SOURCE_DIR}/golden/explain)
+fasc_golden(explain/base-cylinder ${PROJECT_SOURCE_DIR} "explain examples/base-cylinder/base_cylinder.fas" ${explain}/base-cylinder.out)
+fasc_golden(explain/base-cylinder-after-2 ${PROJECT_SOURCE_DIR} "explain examples/base-cylinder/base_cylinder.fas --after 2" ${explain}/base-cylinder-after-2.out)
+fasc_golden(explain/two-robot-cell ${PROJECT_SOURCE_DIR} "explain examples/two-robot-cell/instances/flashlight.fas" ${explain}/two-robot-cell.out)
+fasc_golden(explain/workstation-at-2 ${PROJECT_SOURCE_DIR} "explain examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas --at 2" ${explain}/workstation-at-2.out)
+fasc_golden(explain/closest ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas" ${explain}/closest.out)
+fasc_golden(explain/closest.json ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --json --rule take" ${explain}/closest.json.out)
+fasc_golden(explain/unknown-rule ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --rule nosuch" ${explain}/unknown-rule.out)
+
 # Runs: each from source and from its compiled .fasb (identical output required), against the
 # expected trace in golden/runs/.
 set(runs ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs)
@@ -128,6 +140,10 @@ fasc_golden_run(base-cylinder.json examples/base-cylinder/base_cylinder.fas "--m
 fasc_golden_run(language-tour tests/golden/dumps/language_tour.fas "--mode chain --max-firings 12 --final-facts")
 fasc_golden_run(manners-8 "examples/manners/manners.fas examples/manners/data/manners_8.fas" "--mode chain --final-facts")
 fasc_golden_run(base-cylinder.plan examples/base-cylinder/base_cylinder.fas "--mode plan")
+# No schedule (exit 5), explained: nothing enabled at the start (the arrivals not given), a
+# rule lacking its delay lookup at the deepest state (the JSON: tests/modeller).
+fasc_golden_run(no-schedule-no-facts examples/workstation/workstation.fas "")
+fasc_golden_run(no-schedule-missing-time tests/golden/explain/missing_time.fas "")
 fasc_golden_run(workstation-SHRC "examples/workstation/workstation.fas examples/workstation/orders/SHRC.fas" "--mode plan")
 fasc_golden_run(two-robot-cell-flashlight examples/two-robot-cell/instances/flashlight.fas "")
 fasc_golden_run(waltz-1 "examples/waltz/waltz.fas examples/waltz/data/waltz_1.fas" "--mode chain --final-facts")

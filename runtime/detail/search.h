@@ -69,8 +69,17 @@ struct SearchStats {
 };
 
 
+// The deepest state a search entered within its bound, by firings and time updates from the
+// start: where a search that finds no schedule got to (what `fasc run` explains on exit 5).
+struct DeepestState {
+  std::size_t depth = 0;  // steps from the start (firings and time updates)
+  Time time;
+  std::vector<std::vector<Value>> facts;  // its state list, in time-tag order
+};
+
 struct SearchResult {
   bool found = false;
+  DeepestState deepest;
   Proof proof = Proof::BestFound;
   // "", "max-nodes", "time-limit", "max-memory" or "interrupted"
   std::string stopped_by;

@@ -51,6 +51,8 @@ std::size_t ChainSession::pending() const {
   return n;
 }
 
+Time ChainSession::next_event() const { return impl_->env.next_event(); }
+
 std::uint64_t ChainSession::state_key() const { return impl_->env.relative_hash(); }
 
 WorkingMemory::Insert ChainSession::assert_fact(std::span<const Value> fields) { return impl_->env.assert_fact(fields); }

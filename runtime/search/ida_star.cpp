@@ -82,6 +82,7 @@ class IdaStar {
     if (o_.on_progress_end) o_.on_progress_end();
     stats_.seconds = budget_.seconds();
     r.stats = stats_;
+    r.deepest = std::move(deepest_);
     return r;
   }
 
@@ -202,6 +203,7 @@ class IdaStar {
     Frame& fr = frame();  // a deque: deeper frames never move this one
     fr.entry_f = f;
     if (f > bound) return f;
+    if (depth_ > deepest_.depth || deepest_.facts.empty()) keep_deepest();
     if (env_.goal_holds()) {
       found_ = true;
       best_time_ = g;
@@ -310,6 +312,22 @@ class IdaStar {
     }
   }
 
+  // A copy of the state at a new greatest depth. The copies cost the depth times the state's
+  // size at most; past a budget of values copied the last copy stays (its depth is told).
+  void keep_deepest() {
+    const WorkingMemory& wm = env_.facts();
+    if (deepest_copied_ + wm.size() > kDeepestCopyBudget && !deepest_.facts.empty()) return;
+    deepest_.depth = depth_;
+    deepest_.time = env_.time();
+    deepest_.facts.clear();
+    for (FactId id : wm.by_tag()) {
+      auto fields = wm.fields(id);
+      deepest_.facts.emplace_back(fields.begin(), fields.end());
+    }
+    deepest_copied_ += wm.size();
+  }
+  static constexpr std::size_t kDeepestCopyBudget = std::size_t{1} << 24;
+
   // Back to the root, undoing the path (after the goal or the budget's end).
   void unwind() {
     while (depth_ > 0) {
@@ -355,6 +373,8 @@ class IdaStar {
   Time bound_;
   double next_progress_ = 1;
   bool found_ = false, stop_ = false;
+  DeepestState deepest_;
+  std::size_t deepest_copied_ = 0;
 };
 
 }  // namespace

@@ -109,5 +109,47 @@ def the_same_actions_from_plan_and_serve(d):
         tuples(x["actions"], "serve actions")
 
 
+EXPLAIN = os.path.join(ROOT, "tests", "golden", "explain", "closest.fas")
+RULE_MEMBERS = {"name", "conditions", "matches", "complete", "unconditional", "on_agenda", "enabled"}
+NOT_MET = {"held", "bindings", "partial", "failing", "why", "closest", "closest_total"}
+
+
+def explanation(e, where, goal=False):
+    want = {"name", "conditions", "matches", "complete"} | ({"met"} if goal else RULE_MEMBERS - {"name", "conditions", "matches", "complete"})
+    check(want <= set(e), f"{where}: members {sorted(e)}")
+    check(all(isinstance(c, str) for c in e["conditions"]), f"{where}: conditions {e['conditions']}")
+    if e["matches"] == 0:
+        check(NOT_MET <= set(e), f"{where}: members {sorted(e)}")
+        tuples(e["partial"], f"{where} partial")
+        for v in e["bindings"].values():
+            field(v, f"{where} binding")
+        for c in e["closest"]:
+            check(set(c) == {"fact", "reason"}, f"{where}: closest {c}")
+            tuples([c["fact"]], f"{where} closest")
+
+
+@case
+def explain_json(d):
+    j = json.loads(run_json("explain", EXPLAIN, "--json"))
+    check(j["version"] == 1 and set(j) == {"version", "time", "firings", "facts", "pending", "rules", "goal"}, f"members {sorted(j)}")
+    check([r["name"] for r in j["rules"]] == ["stow", "take", "idle", "pass", "fix"], "rules")
+    for r in j["rules"]:
+        explanation(r, r["name"])
+    explanation(j["goal"], "goal", goal=True)
+    check(j["rules"][3]["bindings"] == {"?r": "R1"} and j["rules"][1]["closest"][0]["fact"] == ["Sites", "R1", 0],
+          "fields are not the one shape's")
+
+
+@case
+def no_schedule_json(d):
+    j = json.loads(run_json("run", EXPLAIN, "--json", ok=(5,)))
+    n = j["no_schedule"]
+    check(set(n) == {"depth", "time", "facts", "rules", "goal"} and n["depth"] == 0, f"no_schedule: {sorted(n)}")
+    check([r["name"] for r in n["rules"]] == ["stow", "idle", "pass"], f"nearest: {[r['name'] for r in n['rules']]}")
+    for r in n["rules"]:
+        explanation(r, r["name"])
+    explanation(n["goal"], "goal", goal=True)
+
+
 if __name__ == "__main__":
     sys.exit(CASES.main())

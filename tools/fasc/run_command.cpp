@@ -13,6 +13,7 @@
 
 #include "command.h"
 #include "interrupt.h"
+#include "explain_text.h"
 #include "json_shape.h"
 #include "network/static_facts.h"
 #include "option_checks.h"
@@ -219,6 +220,7 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
     j["proof"] = r.found ? proof_name(r.proof) : "none";
     j["lower_bound"] = r.lower_bound.units();
     if (!r.stopped_by.empty()) j["stopped_by"] = r.stopped_by;
+    if (!r.found && r.stopped_by.empty()) j["no_schedule"] = no_schedule_json(rs, r.deepest);
     j["schedule"] = nlohmann::json::array();
     for (const PlanStep& s : r.schedule)
       j["schedule"].push_back({{"time", s.time.units()}, {"rule", rs.rule(s.rule).name}, {"actions", tuples_json(rs.symbols, s.actions)},
@@ -239,6 +241,7 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
       std::cout << (r.stopped_by.empty() ? std::string("no schedule reaches the goal\n")
                                          : fmt::format("no schedule found before {}; lower bound {}\n",
                                                        stop_text(r.stopped_by), r.lower_bound.text()));
+      if (r.stopped_by.empty()) std::cout << no_schedule_text(rs, r.deepest);
     }
     std::cout << fmt::format(
         "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}{}\n",
