@@ -21,6 +21,7 @@ add_library(fas_runtime STATIC
   engine/environment.cpp
   engine/firing.cpp
   engine/chain_session.cpp
+  engine/replay.cpp
   explain/explain.cpp
   match/eval.cpp
   match/naive_matcher.cpp

@@ -124,6 +124,13 @@ fasc_golden(explain/closest ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/
 fasc_golden(explain/closest.json ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --json --rule take" ${explain}/closest.json.out)
 fasc_golden(explain/unknown-rule ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --rule nosuch" ${explain}/unknown-rule.out)
 
+# Replay (issue 16): a plan's own JSON replayed, and schedules that fail each way.
+foreach(c flashlight-plan forgot-retrieve wrong-action time-goes-back goal-unmet not-json unknown-rule)
+  fasc_golden(replay/${c} ${PROJECT_SOURCE_DIR}
+              "replay examples/two-robot-cell/instances/flashlight.fas --schedule tests/golden/replay/${c}.json"
+              ${CMAKE_CURRENT_SOURCE_DIR}/golden/replay/${c}.out)
+endforeach()
+
 # Runs: each from source and from its compiled .fasb (identical output required), against the
 # expected trace in golden/runs/.
 set(runs ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs)

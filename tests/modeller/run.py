@@ -124,5 +124,68 @@ def fasb_facts_errors(d):
     check(rc == 2 and "apply to sources" in err, f"{rc} {err}")
 
 
+PLANNED = [
+    [os.path.join(ROOT, "examples", "base-cylinder", "base_cylinder.fas")],
+    [os.path.join(WORKSTATION, "workstation.fas"), "--facts", os.path.join(WORKSTATION, "orders", "CSHR.fas")],
+    [os.path.join(ROOT, "examples", "two-robot-cell", "instances", "flashlight.fas")],
+    [os.path.join(ROOT, "examples", "two-robot-cell", "instances", "pump-flashlight.fas")],
+]
+
+
+@case
+def replay_round_trip(d):
+    """Every shipped example's plan replays as valid, with its makespan and its actions."""
+    for args in PLANNED:
+        rc, out, err = CASES.fasc("run", *args, "--json", timeout=300)
+        check(rc == 0, f"{args}: run exit {rc}: {err}")
+        plan = json.loads(out)
+        path = os.path.join(d, "plan.json")
+        with open(path, "w") as f:
+            f.write(out)
+        rc, out, err = CASES.fasc("replay", *args, "--schedule", path, "--json")
+        check(rc == 0, f"{args}: replay exit {rc}: {out} {err}")
+        r = json.loads(out)
+        check(r["valid"] and r["makespan"] == plan["makespan"], f"{args}: replay {r['makespan']} against {plan['makespan']}")
+        check([[s["time"], s["rule"], s["actions"]] for s in r["steps"]] ==
+              [[s["time"], s["rule"], s["actions"]] for s in plan["schedule"]], f"{args}: the steps differ")
+        # Each step's time moved earlier than the one before breaks it; a step left out too.
+        if len(plan["schedule"]) > 2:
+            broken = dict(plan, schedule=plan["schedule"][1:])
+            with open(path, "w") as f:
+                json.dump(broken, f)
+            rc, out, err = CASES.fasc("replay", *args, "--schedule", path, "--json")
+            r = json.loads(out)
+            check(rc == 5 and not r["valid"] and r["failure"]["kind"] in ("not-enabled", "no-such-action", "goal-unmet"),
+                  f"{args}: a schedule without its first step: exit {rc}, {r.get('failure')}")
+
+
+@case
+def replay_against_fasb(d):
+    """A .fasb's plan replays against the sources, and a changed rule set rejects it."""
+    src = os.path.join(ROOT, "examples", "two-robot-cell", "instances", "flashlight.fas")
+    fasb = os.path.join(d, "f.fasb")
+    check(CASES.fasc("compile", src, "-o", fasb)[0] == 0, "compile")
+    rc, out, _ = CASES.fasc("run", fasb, "--json")
+    path = os.path.join(d, "plan.json")
+    with open(path, "w") as f:
+        f.write(out)
+    rc, out, err = CASES.fasc("replay", src, "--schedule", path)
+    check(rc == 0 and "valid: 10 steps" in out, f"exit {rc}: {out} {err}")
+    # The same rules with a slower stow: the plan's retrieve at 1 finds nothing buffered yet.
+    cell_dir = os.path.dirname(os.path.dirname(src))
+    cell = open(os.path.join(cell_dir, "cell.fas")).read()
+    check("(Takes stow 1)" in cell, "the cell's stow time moved")
+    with open(os.path.join(d, "cell.fas"), "w") as f:
+        f.write(cell.replace("(Takes stow 1)", "(Takes stow 3)"))
+    instance = open(src).read().replace('import "../cell.fas";', 'import "cell.fas";').replace(
+        'import "../products/', f'import "{cell_dir}/products/')
+    changed = os.path.join(d, "changed.fas")
+    with open(changed, "w") as f:
+        f.write(instance)
+    rc, out, err = CASES.fasc("replay", changed, "--schedule", path)
+    check(rc == 5 and "step 2 at time 1: rule retrieve is not enabled" in out and "there is no Buffered fact" in out,
+          f"exit {rc}: {out} {err}")
+
+
 if __name__ == "__main__":
     sys.exit(CASES.main())

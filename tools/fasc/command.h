@@ -14,7 +14,7 @@ namespace fas::cli {
 
 // Exit statuses (README): 0 done, 1 errors in the input, 2 a usage error, 3 a budget ended the
 // run (--max-firings, --max-nodes, --time-limit), 4 a rule's right-hand side could not be
-// computed, 5 the search found no schedule at all.
+// computed, 5 the search found no schedule at all (or `fasc replay`'s schedule fails).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitInputError = 1;
 inline constexpr int kExitUsage = 2;
@@ -45,6 +45,7 @@ Command add_graph(CLI::App& app, const GlobalOptions& global);
 Command add_simulate(CLI::App& app, const GlobalOptions& global);
 Command add_serve(CLI::App& app, const GlobalOptions& global);
 Command add_explain(CLI::App& app, const GlobalOptions& global);
+Command add_replay(CLI::App& app, const GlobalOptions& global);
 
 // Prints every diagnostic (and the count) to stderr; returns kExitInputError if any is an error.
 int report(const Diagnostics& diags, const SourceManager& sources, const GlobalOptions& global);

@@ -4,6 +4,7 @@
 // the shape's version.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -18,5 +19,9 @@ inline constexpr int kJsonVersion = 1;
 nlohmann::json value_json(const SymbolTable& symbols, const Value& v);
 nlohmann::json tuple_json(const SymbolTable& symbols, std::span<const Value> t);
 nlohmann::json tuples_json(const SymbolTable& symbols, const std::vector<std::vector<Value>>& ts);
+
+// The other way: a field of the shape as a Value, its symbol or string interned in `symbols`;
+// nothing for JSON that is not a field (`true`, an object other than {"string": text}, ...).
+std::optional<Value> json_value(SymbolTable& symbols, const nlohmann::json& j);
 
 }  // namespace fas::cli

@@ -1,0 +1,260 @@
+// fasc replay RULES... --schedule FILE.json: checks a schedule someone else made against the
+// rules (runtime/engine/replay.h): each step enabled at its time, the goal holding at the end;
+// the makespan, or the step that fails and why (the explanation of runtime/explain).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "detail/run_error.h"
+#include "engine/replay.h"
+#include "explain/explain.h"
+#include "explain_text.h"
+#include "json_shape.h"
+#include "load/load.h"
+#include "option_checks.h"
+#include "rule_set_input.h"
+
+namespace fas::cli {
+
+namespace {
+
+struct ReplayArgs {
+  RuleSetInputs in;
+  std::string schedule;
+  bool json = false;
+};
+
+struct BadSchedule {
+  std::string message;
+};
+
+std::string tuple_text(const SymbolTable& symbols, const std::vector<Value>& t) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(symbols);
+  return out + ")";
+}
+
+std::string actions_text(const SymbolTable& symbols, const std::vector<std::vector<Value>>& as) {
+  std::string out;
+  for (const auto& a : as) out += (out.empty() ? "" : " ") + tuple_text(symbols, a);
+  return out.empty() ? "-" : out;
+}
+
+// The steps of a schedule file: a plan's JSON (`{"schedule": [...]}`) or a list of steps, each
+// {"time", "rule", "actions"?} or [time, rule, action?]. Symbols are interned in `symbols`.
+struct ParsedStep {
+  ReplayStep step;
+  std::optional<Time> duration;  // what the schedule says, to compare
+};
+std::vector<ParsedStep> parse_steps(const nlohmann::json& doc, const CompiledRules& rs, SymbolTable& symbols) {
+  const nlohmann::json* list = &doc;
+  if (doc.is_object()) {
+    if (!doc.contains("schedule") || !doc["schedule"].is_array())
+      throw BadSchedule{"an object holds its steps in \"schedule\" (the JSON of fasc run --json)"};
+    list = &doc["schedule"];
+  }
+  if (!list->is_array()) throw BadSchedule{"a schedule is a list of steps, or the JSON of fasc run --json"};
+  std::vector<ParsedStep> out;
+  std::size_t k = 0;
+  for (const nlohmann::json& s : *list) {
+    ++k;
+    auto bad = [&](const std::string& why) { return BadSchedule{fmt::format("step {}: {}", k, why)}; };
+    nlohmann::json time, rule, actions;
+    std::optional<Time> duration;
+    if (s.is_object()) {
+      time = s.value("time", nlohmann::json());
+      rule = s.value("rule", nlohmann::json());
+      if (s.contains("actions")) actions = s["actions"];
+      if (s.contains("duration")) {
+        if (!s["duration"].is_number()) throw bad("\"duration\" is a number of time units");
+        duration = Time::from_units(s["duration"].get<double>());
+      }
+    } else if (s.is_array() && (s.size() == 2 || s.size() == 3)) {
+      time = s[0];
+      rule = s[1];
+      if (s.size() == 3) actions = nlohmann::json::array({s[2]});
+    } else {
+      throw bad("a step is {\"time\": T, \"rule\": NAME, \"actions\": [[...]]} or [T, NAME, [action...]]");
+    }
+    if (!time.is_number()) throw bad("its time is a number of time units");
+    auto t = Time::from_units(time.get<double>());
+    if (!t || time.get<double>() < 0) throw bad(fmt::format("time {} is not a time of at least 0", time.dump()));
+    if (!rule.is_string()) throw bad("its rule is a rule's name, a string");
+    ParsedStep p;
+    p.step.time = *t;
+    p.duration = duration;
+    for (std::size_t r = 0; r < rs.rules.size() && !p.step.rule.valid(); ++r)
+      if (rs.rules[r].name == rule.get<std::string>()) p.step.rule = RuleId::from_index(r);
+    if (!p.step.rule.valid()) throw bad(fmt::format("the rule set has no rule '{}'", rule.get<std::string>()));
+    if (!actions.is_null()) {
+      if (!actions.is_array()) throw bad("\"actions\" is a list of actions, each a list of fields");
+      std::vector<std::vector<Value>> as;
+      for (const nlohmann::json& a : actions) {
+        if (!a.is_array() || a.empty()) throw bad(fmt::format("action {} is not a list of fields, its name first", a.dump()));
+        std::vector<Value> vs;
+        for (const nlohmann::json& f : a) {
+          auto v = json_value(symbols, f);
+          if (!v) throw bad(fmt::format("{} is not a field (a symbol, a number or {{\"string\": text}})", f.dump()));
+          vs.push_back(*v);
+        }
+        as.push_back(std::move(vs));
+      }
+      p.step.actions = std::move(as);
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// line:col of byte `at` of `text`.
+std::string line_col(const std::string& text, std::size_t at) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return fmt::format("{}:{}", line, col);
+}
+
+const char* failure_name(ReplayResult::Failure f) {
+  switch (f) {
+    case ReplayResult::Failure::None: return "none";
+    case ReplayResult::Failure::TimeGoesBack: return "time-goes-back";
+    case ReplayResult::Failure::NotEnabled: return "not-enabled";
+    case ReplayResult::Failure::NoSuchAction: return "no-such-action";
+    case ReplayResult::Failure::GoalUnmet: return "goal-unmet";
+  }
+  return "none";
+}
+
+int run_replay(const ReplayArgs& a, const GlobalOptions& global) {
+  int status = kExitOk;
+  auto rs = load_rule_set_input(a.in, global, status);
+  if (!rs) return status;
+  std::uintmax_t too_large = 0;
+  std::optional<std::string> text = read_file(a.schedule, global.max_input, too_large);
+  if (!text) {
+    std::cerr << fmt::format("{}: error: {}\n", a.schedule,
+                             too_large ? fmt::format("{} bytes: more than --max-input", too_large) : "cannot read this file");
+    return kExitInputError;
+  }
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::cerr << fmt::format("{}:{}: error: not JSON: {}\n", a.schedule, line_col(*text, e.byte > 0 ? e.byte - 1 : 0), e.what());
+    return kExitInputError;
+  }
+  SymbolTable symbols = rs->symbols;  // a schedule's unknown symbols match nothing
+  std::vector<ParsedStep> parsed;
+  try {
+    parsed = parse_steps(doc, *rs, symbols);
+  } catch (const BadSchedule& e) {
+    std::cerr << fmt::format("{}: error: {}\n", a.schedule, e.message);
+    return kExitInputError;
+  }
+  std::vector<ReplayStep> steps;
+  for (const ParsedStep& p : parsed) steps.push_back(p.step);
+  ReplayResult r;
+  try {
+    r = replay_schedule(*rs, steps);
+  } catch (const RunError& e) {
+    std::cerr << fmt::format("fasc: error: {}\n", e.what());
+    return kExitRunError;
+  }
+
+  // The explanation of a failure: the failing rule's, or the goal's.
+  std::vector<Explanation> why;
+  if (r.failure == ReplayResult::Failure::NotEnabled || r.failure == ReplayResult::Failure::GoalUnmet) {
+    WorkingMemory wm;
+    for (const auto& f : r.facts) wm.insert(f);
+    if (r.failure == ReplayResult::Failure::GoalUnmet) why = explain_goal(*rs, wm);
+    else
+      for (Explanation& e : explain_rules(*rs, wm))
+        if (e.name == rs->rule(steps[r.failed].rule).name) why.push_back(std::move(e));
+  }
+  const SymbolTable& syms = symbols;
+  if (a.json) {
+    nlohmann::json j;
+    j["version"] = kJsonVersion;
+    j["valid"] = r.ok();
+    j["makespan"] = r.ok() ? nlohmann::json(r.makespan.units()) : nlohmann::json();
+    j["steps"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.fired.size(); ++i)
+      j["steps"].push_back({{"time", r.fired[i].time.units()}, {"rule", rs->rule(steps[i].rule).name},
+                            {"actions", tuples_json(syms, r.fired[i].actions)}, {"duration", r.fired[i].duration.units()}});
+    if (!r.ok()) {
+      nlohmann::json f{{"kind", failure_name(r.failure)}, {"time", r.makespan.units()}};
+      if (r.failure != ReplayResult::Failure::GoalUnmet) f["step"] = r.failed + 1;
+      if (r.failure == ReplayResult::Failure::NoSuchAction) {
+        f["offered"] = nlohmann::json::array();
+        for (const auto& as : r.offered) f["offered"].push_back(tuples_json(syms, as));
+      }
+      if (!why.empty()) f["explanation"] = explanations_json(*rs, {r.makespan, 0, r.facts.size(), 0}, why, {})["rules"];
+      if (r.failure == ReplayResult::Failure::GoalUnmet && !why.empty())
+        f["explanation"] = explanations_json(*rs, {r.makespan, 0, r.facts.size(), 0}, why, {})["goal"];
+      j["failure"] = std::move(f);
+    }
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << fmt::format("{:>4}  {:>8}  {:<14} {:<40} {}\n", "step", "time", "rule", "action", "duration");
+    for (std::size_t i = 0; i < r.fired.size(); ++i) {
+      std::string note;
+      if (parsed[i].duration && *parsed[i].duration != r.fired[i].duration)
+        note = fmt::format("  (the schedule says {})", parsed[i].duration->text());
+      std::cout << fmt::format("{:>4}  {:>8}  {:<14} {:<40} {}{}\n", i + 1, r.fired[i].time.text(), rs->rule(steps[i].rule).name,
+                               actions_text(syms, r.fired[i].actions), r.fired[i].duration.text(), note);
+    }
+    std::string rule = r.failure == ReplayResult::Failure::GoalUnmet ? "" : rs->rule(steps[r.failed].rule).name;
+    switch (r.failure) {
+      case ReplayResult::Failure::None:
+        std::cout << fmt::format("valid: {} steps; the goal holds at {}: makespan {}\n", steps.size(), r.makespan.text(),
+                                 r.makespan.text());
+        break;
+      case ReplayResult::Failure::TimeGoesBack:
+        std::cout << fmt::format("step {} at time {} comes before the time already reached, {}: steps are in time order\n",
+                                 r.failed + 1, steps[r.failed].time.text(), r.makespan.text());
+        break;
+      case ReplayResult::Failure::NotEnabled:
+        std::cout << fmt::format("step {} at time {}: rule {} is not enabled\n", r.failed + 1, r.makespan.text(), rule);
+        for (const Explanation& e : why) std::cout << explanation_brief(*rs, e, "  ");
+        break;
+      case ReplayResult::Failure::NoSuchAction: {
+        std::cout << fmt::format("step {} at time {}: rule {} is enabled, but none of its matches emits {}; they emit:\n",
+                                 r.failed + 1, r.makespan.text(), rule, actions_text(syms, *steps[r.failed].actions));
+        for (const auto& as : r.offered) std::cout << "  " << actions_text(syms, as) << "\n";
+        break;
+      }
+      case ReplayResult::Failure::GoalUnmet:
+        std::cout << fmt::format("the steps are done and their facts in at time {}, but the goal does not hold:\n",
+                                 r.makespan.text());
+        for (const Explanation& e : why) std::cout << explanation_brief(*rs, e, "  ");
+        break;
+    }
+  }
+  return r.ok() ? kExitOk : kExitNoSchedule;
+}
+
+}  // namespace
+
+Command add_replay(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* sub = app.add_subcommand("replay", "check a schedule against the rules: each step enabled, the goal reached");
+  args->in.add_options(*sub, "the .fas and .aog files, or one .fasb");
+  sub->add_option("--schedule", args->schedule, "the schedule: fasc run --json's output, or a JSON list of steps")
+      ->required()
+      ->check(non_empty_path())
+      ->type_name("FILE");
+  sub->add_flag("--json", args->json, "print JSON (docs/json.md)");
+  return {sub, [args, &global] { return run_replay(*args, global); }};
+}
+
+}  // namespace fas::cli
