@@ -120,6 +120,7 @@ fasc_golden(explain/base-cylinder ${PROJECT_SOURCE_DIR} "explain examples/base-c
 fasc_golden(explain/base-cylinder-after-2 ${PROJECT_SOURCE_DIR} "explain examples/base-cylinder/base_cylinder.fas --after 2" ${explain}/base-cylinder-after-2.out)
 fasc_golden(explain/two-robot-cell ${PROJECT_SOURCE_DIR} "explain examples/two-robot-cell/instances/flashlight.fas" ${explain}/two-robot-cell.out)
 fasc_golden(explain/workstation-at-2 ${PROJECT_SOURCE_DIR} "explain examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas --at 2" ${explain}/workstation-at-2.out)
+fasc_golden(explain/plan-after-4 ${PROJECT_SOURCE_DIR} "explain examples/two-robot-cell/instances/flashlight.fas --schedule tests/golden/replay/flashlight-plan.json --after 4 --rule assemble --rule load" ${explain}/plan-after-4.out)
 fasc_golden(explain/closest ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas" ${explain}/closest.out)
 fasc_golden(explain/closest.json ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --json --rule take" ${explain}/closest.json.out)
 fasc_golden(explain/unknown-rule ${PROJECT_SOURCE_DIR} "explain tests/golden/explain/closest.fas --rule nosuch" ${explain}/unknown-rule.out)

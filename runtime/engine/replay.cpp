@@ -13,6 +13,7 @@ void keep_facts(const Environment& env, ReplayResult& r) {
     auto f = wm.fields(id);
     r.facts.emplace_back(f.begin(), f.end());
   }
+  for ([[maybe_unused]] auto fields : env.pending_facts()) ++r.pending;
 }
 
 // Time moves on to `t`: every delayed fact and unconditional firing due by then comes in.
@@ -24,7 +25,7 @@ void move_to(Environment& env, Time t) {
 
 }  // namespace
 
-ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep> steps) {
+ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep> steps, bool settle) {
   ReplayResult r;
   Environment env(rs, MatchKind::Incremental, Trail::Off);
   std::vector<Activation> acts;
@@ -68,13 +69,11 @@ ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep
   }
   r.offered.clear();
   // The last steps' facts arrive; the goal holds then, or never.
-  while (!env.goal_holds())
+  while (settle && !env.goal_holds())
     if (!env.advance()) break;
   r.makespan = env.time();
-  if (!env.goal_holds()) {
-    r.failure = ReplayResult::Failure::GoalUnmet;
-    keep_facts(env, r);
-  }
+  if (!env.goal_holds()) r.failure = ReplayResult::Failure::GoalUnmet;
+  keep_facts(env, r);
   return r;
 }
 

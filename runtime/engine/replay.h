@@ -35,14 +35,17 @@ struct ReplayResult {
   std::vector<Fired> fired;
   // NoSuchAction: the actions the rule's matches emit at that time.
   std::vector<std::vector<std::vector<Value>>> offered;
-  Time makespan;  // when the goal came to hold (GoalUnmet: where the replay ended)
-  // The state list where the replay stopped (at the failed step, or at the end), for explain.
+  Time makespan;  // when the goal came to hold (else: where the replay stopped)
+  std::size_t pending = 0;  // facts still on the delayed list there
+  // The state list where the replay stopped (at the failed step, or once the steps are done and
+  // their facts in), for explain.
   std::vector<std::vector<Value>> facts;
 
   [[nodiscard]] bool ok() const { return failure == Failure::None; }
 };
 
-// Throws RunError when a rule's right-hand side cannot be computed.
-ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep> steps);
+// Throws RunError when a rule's right-hand side cannot be computed. `settle`: once the steps are
+// done, let time run until the goal holds or nothing is due (else stop at the last step).
+ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep> steps, bool settle = true);
 
 }  // namespace fas

@@ -30,6 +30,8 @@ std::string status_text(const CompiledRules& rs, const Explanation& e, const std
     return fmt::format("unconditional, fires every {} whatever else holds ({} match{}{})", Time::from_units(rs.rules[i].period_value()).value_or(Time()).text(),
                        e.matches, e.matches == 1 ? "" : "es", more);
   if (!e.enabled()) return "not enabled";
+  if (on_agenda.empty())  // a plan's point: no refraction, every match is enabled
+    return fmt::format("enabled ({}{} match{})", e.matches, more, e.matches == 1 ? "" : "es");
   if (queued == 0)
     return fmt::format("matched ({}{} match{}), but each has fired already (a match fires once while it holds)", e.matches,
                        more, e.matches == 1 ? "" : "es");
@@ -107,7 +109,7 @@ nlohmann::json explanations_json(const CompiledRules& rs, const StateSummary& wh
     if (!e.is_goal) {
       std::size_t i = rule_index(rs, e);
       r["unconditional"] = e.unconditional;
-      r["on_agenda"] = i < on_agenda.size() ? on_agenda[i] : 0;
+      r["on_agenda"] = on_agenda.empty() ? e.matches : i < on_agenda.size() ? on_agenda[i] : 0;
       r["enabled"] = r["on_agenda"].get<std::size_t>() > 0;
     } else {
       r["met"] = e.enabled();

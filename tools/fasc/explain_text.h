@@ -25,6 +25,7 @@ struct StateSummary {
 };
 
 // Per rule: its activations on the agenda (after refraction; unconditional rules' included).
+// Explained with none (a plan's point, where nothing is refracted), every match is enabled.
 std::vector<std::size_t> agenda_counts(const CompiledRules& rs, const Agenda& agenda);
 
 std::string explanations_text(const CompiledRules& rs, const StateSummary& where, const std::vector<Explanation>& es,
