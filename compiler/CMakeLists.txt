@@ -18,6 +18,8 @@ add_library(fas_compiler STATIC
   parse/source_check.cpp
   parse/parse_aog.cpp
   parse/parse_fas.cpp
+  parse/lex.cpp
+  format/format.cpp
   rete/build_network.cpp
   sema/check.cpp
   sema/check_expr.cpp
@@ -38,7 +40,7 @@ add_library(fas::compiler ALIAS fas_compiler)
 target_link_libraries(fas_compiler PUBLIC fas_runtime $<BUILD_INTERFACE:fas_runtime_internal>
                                     PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:fasc_warnings> antlr4_shared)
 # Only parse/ sees the generated parser and the ANTLR headers.
-set_source_files_properties(parse/error_listener.cpp parse/parse_aog.cpp parse/parse_fas.cpp
+set_source_files_properties(parse/error_listener.cpp parse/parse_aog.cpp parse/parse_fas.cpp parse/lex.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-char8_t")
 target_include_directories(fas_compiler SYSTEM PRIVATE
   $<TARGET_PROPERTY:fasc_grammar_fas,INTERFACE_INCLUDE_DIRECTORIES>

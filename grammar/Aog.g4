@@ -32,5 +32,6 @@ ID      : [A-Za-z_] [A-Za-z0-9_]* ;
 DECIMAL : [0-9]+ '.' [0-9]+ ([eE] [+-]? [0-9]+)? ;
 INT     : [0-9]+ ;
 
-LINE_COMMENT : '//' ~[\r\n]* -> skip ;
+// Kept on the hidden channel for `fasc fmt`; the parser never sees them.
+LINE_COMMENT : '//' ~[\r\n]* -> channel(HIDDEN) ;
 WS           : [ \t\r\n]+ -> skip ;

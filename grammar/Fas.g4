@@ -130,6 +130,7 @@ DECIMAL : '-'? [0-9]+ '.' [0-9]+ ([eE] [+-]? [0-9]+)? ;
 INT     : '-'? [0-9]+ ;
 STRING  : '"' (~["\\\r\n] | '\\' ["\\nt])* '"' ;
 
-LINE_COMMENT  : '//' ~[\r\n]* -> skip ;
-BLOCK_COMMENT : '/*' .*? '*/' -> skip ;
+// Comments are kept on the hidden channel: the parser never sees them, `fasc fmt` does.
+LINE_COMMENT  : '//' ~[\r\n]* -> channel(HIDDEN) ;
+BLOCK_COMMENT : '/*' .*? '*/' -> channel(HIDDEN) ;
 WS            : [ \t\r\n]+ -> skip ;

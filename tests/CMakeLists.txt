@@ -21,6 +21,7 @@ add_executable(fasc_unit_tests
   unit/rete/build_network_test.cpp
   unit/runtime/andor/solution_trees_test.cpp
   unit/runtime/explain/explain_test.cpp
+  unit/format/format_test.cpp
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp

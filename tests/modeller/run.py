@@ -7,6 +7,7 @@ The command line is tests/script_cases.py's.
 import json
 import os
 import re
+import shutil
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -185,6 +186,56 @@ def replay_against_fasb(d):
     rc, out, err = CASES.fasc("replay", changed, "--schedule", path)
     check(rc == 5 and "step 2 at time 1: rule retrieve is not enabled" in out and "there is no Buffered fact" in out,
           f"exit {rc}: {out} {err}")
+
+
+MESSY = """import "cell";   // the states
+states {(A ?x:int)   (B ?y)}
+rule r {pre (A ?x) ?x>0 // needs an A
+  delete (A ?x) add (B ( ?x + 1 )) delay   uniform( 1 ,3 )
+}
+goal (B ?_)
+"""
+
+
+@case
+def fmt_rewrites_checks_and_refuses(d):
+    path = os.path.join(d, "messy.fas")
+    with open(path, "w") as f:
+        f.write(MESSY)
+    rc, out, _ = CASES.fasc("fmt", "--check", path)
+    check(rc == 1 and out == f"{path}: not formatted\n" and open(path).read() == MESSY, f"--check: {rc} {out!r}")
+    rc, printed, _ = CASES.fasc("fmt", "--stdout", path)
+    check(rc == 0 and open(path).read() == MESSY and printed != MESSY, f"--stdout: {rc}")
+    rc, out, _ = CASES.fasc("fmt", path)
+    check(rc == 0 and out == f"formatted {path}\n" and open(path).read() == printed, f"fmt: {rc} {out!r}")
+    rc, out, _ = CASES.fasc("fmt", "--check", path)
+    check(rc == 0 and out == "", f"--check after fmt: {rc} {out!r}")
+    rc, _, _ = CASES.fasc("fmt", path)
+    check(rc == 0 and open(path).read() == printed, "a second fmt changed the file")
+    bad = os.path.join(d, "bad.fas")
+    with open(bad, "w") as f:
+        f.write("rule r { pre (A ?x) delete }\nrule {\n")
+    rc, out, err = CASES.fasc("fmt", bad)
+    check(rc == 1 and f"{bad}:2:6: error:" in err and open(bad).read().startswith("rule r"), f"syntax error: {rc} {err}")
+    rc, _, err = CASES.fasc("fmt", os.path.join(d, "x.txt"))
+    check(rc == 1 and "not a .fas rule file" in err, err)
+
+
+@case
+def fmt_keeps_the_rule_set(d):
+    """Formatted copies of the shipped examples compile to the same network and run the same."""
+    for rel in ("examples/two-robot-cell/instances/flashlight.fas", "examples/base-cylinder/base_cylinder.fas"):
+        src = os.path.join(ROOT, rel)
+        copy_dir = os.path.join(d, os.path.basename(os.path.dirname(src)))
+        shutil.copytree(os.path.dirname(os.path.dirname(src)) if "instances" in rel else os.path.dirname(src), copy_dir)
+        files = [os.path.join(r, f) for r, _, fs in os.walk(copy_dir) for f in fs if f.endswith((".fas", ".aog"))]
+        rc, _, err = CASES.fasc("fmt", *files)
+        check(rc == 0, f"fmt: {err}")
+        copy = os.path.join(copy_dir, os.path.relpath(src, os.path.dirname(os.path.dirname(src)) if "instances" in rel else os.path.dirname(src)))
+        for args in (["compile", "--dump=rete"], ["run"]):
+            a = CASES.fasc(*args, src)[1]
+            b = CASES.fasc(*args, copy)[1]
+            check(without_timing(a) == without_timing(b), f"{rel} {args}: the formatted copy differs")
 
 
 if __name__ == "__main__":

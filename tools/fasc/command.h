@@ -46,6 +46,7 @@ Command add_simulate(CLI::App& app, const GlobalOptions& global);
 Command add_serve(CLI::App& app, const GlobalOptions& global);
 Command add_explain(CLI::App& app, const GlobalOptions& global);
 Command add_replay(CLI::App& app, const GlobalOptions& global);
+Command add_fmt(CLI::App& app, const GlobalOptions& global);
 
 // Prints every diagnostic (and the count) to stderr; returns kExitInputError if any is an error.
 int report(const Diagnostics& diags, const SourceManager& sources, const GlobalOptions& global);

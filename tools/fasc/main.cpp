@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       ->type_name("N");
 
   std::vector<Command> commands{add_check(app, global), add_compile(app, global), add_run(app, global), add_graph(app, global),
-                                add_simulate(app, global), add_serve(app, global), add_explain(app, global), add_replay(app, global)};
+                                add_simulate(app, global), add_serve(app, global), add_explain(app, global), add_replay(app, global), add_fmt(app, global)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
