@@ -188,6 +188,8 @@ fasc_script_cases(serve ${CMAKE_CURRENT_SOURCE_DIR}/serve/run.py)
 fasc_script_cases(json ${CMAKE_CURRENT_SOURCE_DIR}/json/run.py)
 # The installed package: examples/embed and a compiling host built on it, pkg-config, the headers.
 fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
+# The search at scale: examples/identical-robots against brute force (the status words, --wait).
+fasc_script_cases(scale ${CMAKE_CURRENT_SOURCE_DIR}/scale/run.py)
 # The modeller's tools: editor syntax files, fmt, explain, replay, the slow-model warnings.
 fasc_script_cases(modeller ${CMAKE_CURRENT_SOURCE_DIR}/modeller/run.py)
 
