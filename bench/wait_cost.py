@@ -3,7 +3,7 @@
 two-robot-cell instances, planned with and without --wait, interleaved (A B A B). Reports the
 makespans, the proof labels, the nodes (deterministic) and the seconds (median of the runs).
 
-  bench/wait_cost.py --fasc build-bench/fasc [--runs 3] [--limit 60]
+  bench/wait_cost.py --fasc build-bench/fasc [--runs 3] [--limit 60]   (--limit: seconds a run may take)
 """
 import argparse
 import json
@@ -39,10 +39,15 @@ def instances():
 
 
 def run(fasc, args, wait, limit):
-    cmd = [fasc, "run", *args, "--json", "--time-limit", str(limit)] + (["--wait"] if wait else [])
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    """One plan with no budget of the search's own (a budget would add the first dive's nodes), so
+    that node counts compare; the process is stopped after `limit` seconds."""
+    cmd = [fasc, "run", *args, "--json"] + (["--wait"] if wait else [])
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return "-", f"not within {limit:g} s", None, limit
     j = json.loads(p.stdout)
-    return j["makespan"], j["proof"], j["stats"]["expanded"] + j["stats"]["dive_expanded"], j["stats"]["seconds"]
+    return j["makespan"], j["proof"], j["stats"]["expanded"], j["stats"]["seconds"]
 
 
 def main():
@@ -62,9 +67,10 @@ def main():
         for wait in (False, True):
             m, proof, nodes, _ = res[wait][0]
             secs = [r[3] for r in res[wait]]
-            row += [str(m), proof, f"{nodes:,}", f"{statistics.median(secs):.3f} ({min(secs):.3f}-{max(secs):.3f})"]
-        ratio = res[True][0][2] / max(1, res[False][0][2])
-        row.append(f"{ratio:.1f}x")
+            row += [str(m), proof, "-" if nodes is None else f"{nodes:,}",
+                    f"{statistics.median(secs):.3f} ({min(secs):.3f}-{max(secs):.3f})"]
+        a_nodes, b_nodes = res[False][0][2], res[True][0][2]
+        row.append(f"{b_nodes / max(1, a_nodes):.2f}x" if a_nodes is not None and b_nodes is not None else "-")
         print("| " + " | ".join(row) + " |", flush=True)
 
 

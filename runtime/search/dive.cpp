@@ -101,7 +101,10 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
         r.schedule = path;
         break;
       }
-      if (!on_probe.insert(env.hash()).second) break;
+      // A state seen before on this probe, the clock aside, is a loop (a part buffered and
+      // retrieved for ever, each time later): a probe on it would never end, and reaching the
+      // same state later is never better.
+      if (!on_probe.insert(env.relative_hash()).second) break;
       ++r.expanded;
       children(acts, order);
       if (acts.empty() || (o.wait && rng() % 4 == 0)) {

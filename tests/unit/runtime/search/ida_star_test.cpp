@@ -369,6 +369,18 @@ TEST_CASE("under a budget the search stops as soon as its bound reaches the dive
   CHECK(r.stats.expanded <= free.stats.expanded);
 }
 
+TEST_CASE("the first dive's probes stop at a loop the clock hides: the workstation under a budget") {
+  // Buffer and retrieve the same part for ever: each state is new only by its time. A probe that
+  // took it for progress ran 12,500 steps and spent the dive's whole quarter of the budget.
+  CompiledRules rs = test::compile_files({"examples/workstation/workstation.fas", "examples/workstation/orders/CSHR.fas"});
+  SearchOptions o;
+  o.max_nodes = 1000000;
+  SearchResult r = plan_schedule(rs, o);
+  CHECK(r.proven());
+  CHECK(r.makespan == test::units(9));
+  CHECK(r.stats.dive_expanded < 50000);  // 2,000 probes of about nine steps, not 250,000 nodes
+}
+
 TEST_CASE("a hash collision never prunes a real path: forced collisions are caught, makespans kept") {
   // The state hash cut to 3 bits: nearly every Cycle and Trans probe meets another state with
   // its key; only the second hash tells them apart.
