@@ -55,10 +55,13 @@ def main():
     ap.add_argument("--fasc", required=True)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--limit", type=float, default=60)
+    ap.add_argument("--only", default="", help="only the instances whose name contains this")
     a = ap.parse_args()
     print("| instance | makespan | proof | nodes | seconds | makespan --wait | proof --wait | nodes --wait | seconds --wait | nodes ratio |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name, args in instances():
+        if a.only not in name:
+            continue
         res = {False: [], True: []}
         for _ in range(a.runs):
             for wait in (False, True):

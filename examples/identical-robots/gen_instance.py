@@ -2,11 +2,12 @@
 """Random instances for robots.fas: an AND/OR graph of two-child ops over N parts (g.aog), and the
 rule file for R identical robots with every part at hand (rules.fas).
 
-  gen_instance.py --parts 6 --robots 2 --seed 7 --out DIR [--decimals 1] [--max-ops 40]
+  gen_instance.py --parts 6 --robots 2 --seed 7 --out DIR [--decimals 1] [--max-ops 40] [--subassemblies K]
 
-The graph: random subassemblies (sets of at least two parts), each op splitting one into two
-declared pieces, times 1-5 (with --decimals, that many decimal places). The root is always
-solvable: a chain of ops adding one part at a time is there first. `graph(...)` returns the same
+The graph: a chain of ops adding one part at a time (so the root is always solvable), then ops
+that split a node into two pieces that can be made, or join two such pieces into their union (a
+new subassembly while there is room for one: --subassemblies, default 3 a part); times 1-5 (with --decimals, that many
+decimal places). Only what the root can use is kept. `graph(...)` returns the same
 graph as data, for the tests' brute force.
 """
 import argparse
@@ -14,17 +15,13 @@ import os
 import random
 
 
-def graph(parts, seed, max_ops=40, decimals=0):
+def graph(parts, seed, max_ops=40, decimals=0, subassemblies=None):
     rng = random.Random(seed)
     full = (1 << parts) - 1
     nodes = {1 << i for i in range(parts)} | {full}
     # A solvable chain: {p0,p1}, {p0,p1,p2}, ... so that the root has a tree.
     chain = [(1 << (k + 1)) - 1 for k in range(1, parts)]
     nodes.update(chain)
-    for _ in range(parts * 3):
-        s = rng.randrange(1, full + 1)
-        if bin(s).count("1") >= 2:
-            nodes.add(s)
 
     def t():
         v = rng.randint(1, 5) if decimals == 0 else round(rng.uniform(0.5, 5), decimals)
@@ -40,18 +37,28 @@ def graph(parts, seed, max_ops=40, decimals=0):
     if parts >= 2:
         ops.insert(0, (chain[0], 1, 2, t()))
         seen.add((chain[0], 1))
-    listed = sorted(nodes)
-    for _ in range(max_ops * 20):
+    # Ops bottom-up: two disjoint pieces that can be made join into their union, so that every
+    # op's children can be made; the union is a new subassembly while there is room for one.
+    made = sorted({1 << i for i in range(parts)} | set(chain))
+    room = parts * 3 if subassemblies is None else subassemblies
+    for _ in range(max_ops * 50):
         if len(ops) >= max_ops:
             break
-        parent = rng.choice(listed)
-        if bin(parent).count("1") < 2:
-            continue
-        a = rng.choice(listed)
-        b = parent & ~a
-        if a & ~parent or a == parent or b not in nodes or (parent, min(a, b)) in seen:
+        a = rng.choice(made)
+        if rng.random() < 0.5:  # a new way to make a node there is: split it into made pieces
+            parent = rng.choice(made)
+            b = parent & ~a
+            if a & ~parent or not b or b not in nodes:
+                continue
+        else:  # a join of two made pieces into their union
+            b = rng.choice(made)
+            parent = a | b
+        if a & b or (parent, min(a, b)) in seen or (parent not in nodes and len(nodes) >= parts + room):
             continue
         seen.add((parent, min(a, b)))
+        if parent not in nodes:
+            nodes.add(parent)
+            made.append(parent)
         ops.append((parent, a, b, t()))
     # Only what the root can use: nodes made from parts by ops, and reached from the root.
     made = {1 << i for i in range(parts)}
@@ -110,9 +117,10 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--max-ops", type=int, default=40)
     ap.add_argument("--decimals", type=int, default=0)
+    ap.add_argument("--subassemblies", type=int, help="random subassemblies tried (default 3 a part)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    g = graph(a.parts, a.seed, a.max_ops, a.decimals)
+    g = graph(a.parts, a.seed, a.max_ops, a.decimals, a.subassemblies)
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, "g.aog"), "w") as f:
         f.write(aog_text(g))
