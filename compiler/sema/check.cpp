@@ -162,7 +162,9 @@ void Checker::check_heuristic(const ast::Program& program) {
         HeuristicChoice c;
         c.assembly = true;
         if (out_.graphs.empty()) {
-          diags_.report(DiagKind::InvalidHeuristic, h.loc, "the assembly heuristic estimates from a graph; import one");
+          // A graph that was imported but has errors of its own is reported there, not again.
+          if (!graph_imported_)
+            diags_.report(DiagKind::InvalidHeuristic, h.loc, "the assembly heuristic estimates from a graph; import one");
           return;
         }
         if (!h.held) {
@@ -234,6 +236,7 @@ void Checker::check_graphs(const ast::Program& program) {
   for (const ast::Module& m : program.modules) {
     const auto* g = std::get_if<ast::AogFile>(&m.content);
     if (!g || g->graph.text.empty()) continue;
+    graph_imported_ = true;
     auto [it, fresh] = names.emplace(g->graph.text, g->graph.loc);
     if (!fresh) {
       Diagnostic& d = diags_.report(DiagKind::DuplicateName, g->graph.loc,

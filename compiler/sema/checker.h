@@ -81,6 +81,7 @@ class Checker {
   std::optional<ShapeIndex> index_;
   const ast::FasFile* file_ = nullptr;  // the file whose rules are being checked
   std::string held_text_;               // the heuristic's held pattern as written
+  bool graph_imported_ = false;         // an .aog was imported (checked or not)
   const std::vector<std::string>& only_ops_;
 };
 

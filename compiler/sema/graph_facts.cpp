@@ -26,7 +26,9 @@ const GraphState kStates[] = {
 }  // namespace
 
 void Checker::add_graph_facts() {
-  if (out_.graphs.empty()) return;
+  // The graph states are declared when a graph is imported, even one with errors of its own, so
+  // that the rules over them check (and do not add "no declared state admits (Joins ...)").
+  if (!graph_imported_) return;
   std::vector<ShapeId> shape(std::size(kStates));
   for (std::size_t k = 0; k < std::size(kStates); ++k) {
     Shape s;
