@@ -51,6 +51,12 @@ std::size_t ChainSession::pending() const {
   return n;
 }
 
+std::vector<std::pair<Time, std::vector<Value>>> ChainSession::pending_facts() const {
+  std::vector<std::pair<Time, std::vector<Value>>> out;
+  impl_->env.for_each_pending([&](Time t, std::span<const Value> f) { out.emplace_back(t, std::vector<Value>(f.begin(), f.end())); });
+  return out;
+}
+
 Time ChainSession::next_event() const { return impl_->env.next_event(); }
 
 std::uint64_t ChainSession::state_key() const { return impl_->env.relative_hash(); }

@@ -42,6 +42,8 @@ class ChainSession {
   [[nodiscard]] Time time() const;
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] std::size_t pending() const;  // facts on the delayed list
+  // The delayed list: each fact with when it arrives, by due time.
+  [[nodiscard]] std::vector<std::pair<Time, std::vector<Value>>> pending_facts() const;
   // When the next delayed facts arrive or an unconditional rule fires (infinity: never).
   [[nodiscard]] Time next_event() const;
   // The environment's state apart from the clock (Environment::relative_hash): a run whose key

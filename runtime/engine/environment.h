@@ -80,6 +80,11 @@ class Environment {
     [[nodiscard]] It end() const { return {m.end()}; }
   };
   [[nodiscard]] PendingFacts pending_facts() const { return {delayed_}; }
+  // f(due time, fields) for each fact on the delayed list, by due time.
+  template <class F>
+  void for_each_pending(F&& f) const {
+    for (const auto& [key, fields] : delayed_) f(key.first, std::span<const Value>(fields.data(), fields.size()));
+  }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
   // The agenda (incremental matching only).

@@ -13,7 +13,7 @@ void keep_facts(const Environment& env, ReplayResult& r) {
     auto f = wm.fields(id);
     r.facts.emplace_back(f.begin(), f.end());
   }
-  for ([[maybe_unused]] auto fields : env.pending_facts()) ++r.pending;
+  env.for_each_pending([&](Time t, std::span<const Value> f) { r.pending.emplace_back(t, std::vector<Value>(f.begin(), f.end())); });
 }
 
 // Time moves on to `t`: every delayed fact and unconditional firing due by then comes in.

@@ -36,7 +36,7 @@ struct ReplayResult {
   // NoSuchAction: the actions the rule's matches emit at that time.
   std::vector<std::vector<std::vector<Value>>> offered;
   Time makespan;  // when the goal came to hold (else: where the replay stopped)
-  std::size_t pending = 0;  // facts still on the delayed list there
+  std::vector<std::pair<Time, std::vector<Value>>> pending;  // the delayed list there, by due time
   // The state list where the replay stopped (at the failed step, or once the steps are done and
   // their facts in), for explain.
   std::vector<std::vector<Value>> facts;

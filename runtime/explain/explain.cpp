@@ -22,9 +22,9 @@ constexpr std::array kOpText = {
 // One rule's (or the goal's) conditions and the names of its variables by where they are bound.
 class Explainer {
  public:
-  Explainer(const CompiledRules& rs, const WorkingMemory& wm, const ExplainLimits& limits, NodeId terminal,
-            const std::vector<VarInfo>* vars)
-      : rs_(rs), wm_(wm), limits_(limits) {
+  Explainer(const CompiledRules& rs, const WorkingMemory& wm, const PendingList& pending, const ExplainLimits& limits,
+            NodeId terminal, const std::vector<VarInfo>* vars)
+      : rs_(rs), wm_(wm), pending_(pending), limits_(limits) {
     for (NodeId n = rs.node(terminal).parent; n.valid() && rs.node(n).kind != NodeKind::Root; n = rs.node(n).parent)
       chain_.push_back(n);
     std::reverse(chain_.begin(), chain_.end());
@@ -218,6 +218,17 @@ class Explainer {
       }
       e.closest.push_back({std::vector<Value>(fields.begin(), fields.end()), std::move(text)});
     }
+    if (!negative) {
+      // What is on its way: a delayed fact with the pattern's constants that joins the match.
+      for (const auto& [at, fields] : pending_) {
+        if (fields.size() != a.arity || e.coming.size() >= limits_.max_closest) continue;
+        bool ok = true;
+        for (const ConstTest& t : a.consts) ok = ok && fields[t.field] == t.value;
+        for (const SameTest& t : a.sames) ok = ok && fields[t.a] == fields[t.b];
+        for (const JoinTest& t : n.tests) ok = ok && wm_.fields(facts_[t.left.level])[t.left.field] == fields[t.right_field];
+        if (ok) e.coming.push_back({fields, at});
+      }
+    }
     if (negative) e.why = fmt::format("the `not` sees {} fact{}", e.closest_total, e.closest_total == 1 ? "" : "s");
     else if (of_state == 0) e.why = named(a) ? "no fact has this pattern's constants" : fmt::format("there is no {} fact", head(a));
     else e.why = fmt::format("{} fact{} with this pattern's name and constants, none meeting its joins and tests", of_state,
@@ -226,6 +237,7 @@ class Explainer {
 
   const CompiledRules& rs_;
   const WorkingMemory& wm_;
+  const PendingList& pending_;
   const ExplainLimits& limits_;
   std::vector<NodeId> chain_;
   struct Name {
@@ -241,7 +253,8 @@ class Explainer {
 
 }  // namespace
 
-std::vector<Explanation> explain_rules(const CompiledRules& rs, const WorkingMemory& wm, const ExplainLimits& limits) {
+std::vector<Explanation> explain_rules(const CompiledRules& rs, const WorkingMemory& wm, const PendingList& pending,
+                                       const ExplainLimits& limits) {
   std::vector<Explanation> out;
   for (const Rule& r : rs.rules) {
     Explanation e;
@@ -252,18 +265,19 @@ std::vector<Explanation> explain_rules(const CompiledRules& rs, const WorkingMem
       out.push_back(std::move(e));
       continue;
     }
-    out.push_back(Explainer(rs, wm, limits, r.terminal, &r.vars).run(std::move(e)));
+    out.push_back(Explainer(rs, wm, pending, limits, r.terminal, &r.vars).run(std::move(e)));
   }
   return out;
 }
 
-std::vector<Explanation> explain_goal(const CompiledRules& rs, const WorkingMemory& wm, const ExplainLimits& limits) {
+std::vector<Explanation> explain_goal(const CompiledRules& rs, const WorkingMemory& wm, const PendingList& pending,
+                                      const ExplainLimits& limits) {
   if (!rs.goal) return {};
   Explanation e;
   e.name = "goal";
   e.is_goal = true;
   std::vector<Explanation> out;
-  out.push_back(Explainer(rs, wm, limits, *rs.goal, nullptr).run(std::move(e)));
+  out.push_back(Explainer(rs, wm, pending, limits, *rs.goal, nullptr).run(std::move(e)));
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
+#include "fas/time.h"
 
 namespace fas {
 
@@ -39,15 +40,28 @@ struct Explanation {
     std::string reason;  // the test it fails (empty for a fact a `not` sees)
   };
   std::vector<Near> closest;          // facts of its state that came closest
+  // Facts on the delayed list that would meet the failing condition's pattern and joins once
+  // they arrive (its tests aside), with when: why a rule is not enabled yet.
+  struct Coming {
+    std::vector<Value> fact;
+    Time at;
+  };
+  std::vector<Coming> coming;
   std::string failing_plain;          // the failing condition as written
   std::size_t closest_total = 0;      // how many such facts there are
 
   [[nodiscard]] bool enabled() const { return matches > 0; }
 };
 
-// Every rule of `rs` in declaration order, over the facts of `wm`.
-std::vector<Explanation> explain_rules(const CompiledRules& rs, const WorkingMemory& wm, const ExplainLimits& limits = {});
+// The delayed list, for `Explanation::coming`: each fact with when it arrives.
+using PendingList = std::vector<std::pair<Time, std::vector<Value>>>;
+
+// Every rule of `rs` in declaration order, over the facts of `wm` (and those of `pending` on
+// their way).
+std::vector<Explanation> explain_rules(const CompiledRules& rs, const WorkingMemory& wm, const PendingList& pending = {},
+                                       const ExplainLimits& limits = {});
 // The goal (nothing when the rule set has none).
-std::vector<Explanation> explain_goal(const CompiledRules& rs, const WorkingMemory& wm, const ExplainLimits& limits = {});
+std::vector<Explanation> explain_goal(const CompiledRules& rs, const WorkingMemory& wm, const PendingList& pending = {},
+                                      const ExplainLimits& limits = {});
 
 }  // namespace fas

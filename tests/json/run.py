@@ -111,7 +111,7 @@ def the_same_actions_from_plan_and_serve(d):
 
 EXPLAIN = os.path.join(ROOT, "tests", "golden", "explain", "closest.fas")
 RULE_MEMBERS = {"name", "conditions", "matches", "complete", "unconditional", "on_agenda", "enabled"}
-NOT_MET = {"held", "bindings", "partial", "failing", "why", "closest", "closest_total"}
+NOT_MET = {"held", "bindings", "partial", "failing", "why", "closest", "closest_total", "coming"}
 
 
 def explanation(e, where, goal=False):

@@ -70,6 +70,7 @@ int run_explain(const ExplainArgs& a, const GlobalOptions& global) {
   std::optional<ChainSession> session;
   StateSummary where;
   std::vector<std::size_t> on_agenda;
+  PendingList pending;
   if (!a.schedule.empty()) {
     SymbolTable symbols = rs->symbols;
     auto parsed = read_schedule(a.schedule, *rs, symbols, global, status);
@@ -90,7 +91,8 @@ int run_explain(const ExplainArgs& a, const GlobalOptions& global) {
       return kExitNoSchedule;
     }
     for (const auto& f : r.facts) plan_facts.insert(f);
-    where = {r.makespan, r.fired.size(), plan_facts.size(), r.pending};
+    pending = std::move(r.pending);
+    where = {r.makespan, r.fired.size(), plan_facts.size(), pending.size()};
   } else {
     session.emplace(rs);
     std::uint64_t fired = 0;
@@ -101,14 +103,15 @@ int run_explain(const ExplainArgs& a, const GlobalOptions& global) {
       return kExitRunError;
     }
     on_agenda = agenda_counts(*rs, session->agenda());
+    pending = session->pending_facts();
     where = {session->time(), fired, session->facts().size(), session->pending()};
   }
   const WorkingMemory& facts = session ? session->facts() : plan_facts;
-  std::vector<Explanation> all = explain_rules(*rs, facts);
+  std::vector<Explanation> all = explain_rules(*rs, facts, pending);
   std::vector<Explanation> shown;
   for (Explanation& e : all)
     if (a.rules.empty() || std::find(a.rules.begin(), a.rules.end(), e.name) != a.rules.end()) shown.push_back(std::move(e));
-  for (Explanation& g : explain_goal(*rs, facts)) shown.push_back(std::move(g));
+  for (Explanation& g : explain_goal(*rs, facts, pending)) shown.push_back(std::move(g));
   if (a.json) {
     nlohmann::json j = explanations_json(*rs, where, shown, on_agenda);
     std::cout << j.dump() << "\n";

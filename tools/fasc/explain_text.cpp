@@ -67,6 +67,7 @@ std::string explanation_brief(const CompiledRules& rs, const Explanation& e, con
     for (const auto& c : e.closest)
       out += fmt::format("{}    {}{}\n", indent, fact_text(rs, c.fact), c.reason.empty() ? "" : ": " + c.reason);
     if (e.closest_total > e.closest.size()) out += fmt::format("{}    and {} more\n", indent, e.closest_total - e.closest.size());
+    for (const auto& c : e.coming) out += fmt::format("{}  on its way: {} at {}\n", indent, fact_text(rs, c.fact), c.at.text());
   } else if (!e.why.empty()) {
     out += fmt::format("{}{}\n", indent, e.why);
   }
@@ -127,6 +128,9 @@ nlohmann::json explanations_json(const CompiledRules& rs, const StateSummary& wh
         for (const auto& n : e.closest) c.push_back({{"fact", tuple_json(rs.symbols, n.fact)}, {"reason", n.reason}});
         r["closest"] = c;
         r["closest_total"] = e.closest_total;
+        nlohmann::json coming = nlohmann::json::array();
+        for (const auto& k : e.coming) coming.push_back({{"fact", tuple_json(rs.symbols, k.fact)}, {"at", k.at.units()}});
+        r["coming"] = coming;
       }
     }
     if (e.is_goal) goal = std::move(r);

@@ -73,9 +73,9 @@ int run_replay(const ReplayArgs& a, const GlobalOptions& global) {
   if (r.failure == ReplayResult::Failure::NotEnabled || r.failure == ReplayResult::Failure::GoalUnmet) {
     WorkingMemory wm;
     for (const auto& f : r.facts) wm.insert(f);
-    if (r.failure == ReplayResult::Failure::GoalUnmet) why = explain_goal(*rs, wm);
+    if (r.failure == ReplayResult::Failure::GoalUnmet) why = explain_goal(*rs, wm, r.pending);
     else
-      for (Explanation& e : explain_rules(*rs, wm))
+      for (Explanation& e : explain_rules(*rs, wm, r.pending))
         if (e.name == rs->rule(steps[r.failed].rule).name) why.push_back(std::move(e));
   }
   const SymbolTable& syms = symbols;

@@ -61,6 +61,24 @@ TEST_CASE("explain agrees with the naive matcher along the workstation's and the
   check_run({"examples/two-robot-cell/instances/flashlight.fas"}, 60, 10);
 }
 
+TEST_CASE("explain names the delayed facts that will meet a failing pattern, with when") {
+  auto rs = std::make_shared<const CompiledRules>(
+      test::compile_files({"examples/workstation/workstation.fas", "examples/workstation/orders/SHRC.fas"}));
+  ChainSession s(rs);
+  while (s.time() < test::units(2) && s.step()) {
+  }
+  REQUIRE(s.pending() > 0);
+  std::vector<Explanation> es = explain_rules(*rs, s.facts(), s.pending_facts());
+  // acquire waits for the controller: (Controller Free) arrives when the running action ends.
+  REQUIRE(es[0].name == "acquire");
+  CHECK_FALSE(es[0].enabled());
+  REQUIRE(es[0].coming.size() == 1);
+  CHECK(es[0].coming[0].fact[0].to_string(rs->symbols) == "Controller");
+  CHECK(es[0].coming[0].at > s.time());
+  // Without the delayed list, nothing is said to be coming.
+  CHECK(explain_rules(*rs, s.facts())[0].coming.empty());
+}
+
 TEST_CASE("explain names the failing test, the join and the blocking fact") {
   auto rs = test::compile_text(R"(
     states { (Ready ?r) (Sites ?r ?k:int) (Busy ?r) }
