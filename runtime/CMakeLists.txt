@@ -35,6 +35,7 @@ add_library(fas_runtime STATIC
   sim/svg.cpp
   search/budget.cpp
   search/commute.cpp
+  search/symmetry.cpp
   search/dive.cpp
   search/estimator.cpp
   search/ida_star.cpp)

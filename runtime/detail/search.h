@@ -34,6 +34,9 @@ struct SearchOptions {
   bool cycle = true;    // Cycle: prune a state already on the path
   bool trans = true;    // Trans: a transposition table of searched states
   bool commute = true;  // firings at one instant that commute: one order only
+  // Interchangeable constants (search/symmetry.h): a child mirroring an earlier sibling under a
+  // swap that leaves the node's environment unchanged is skipped. Turns `commute` off.
+  bool symmetry = false;
   std::size_t tt_mb = 64;  // 0: none; at most kMaxTranspositionMb
   bool wait = false;    // also wait for the next event when something is enabled
   bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
@@ -65,6 +68,7 @@ struct SearchStats {
   std::uint64_t dive_expanded = 0;  // the first dive's nodes (not in `expanded`)
   // States whose hashes matched while their second hashes did not (Cycle and Trans).
   std::uint64_t hash_collisions = 0;
+  std::uint64_t symmetry_prunes = 0;  // children skipped as a sibling's mirror image
   double seconds = 0;
 };
 

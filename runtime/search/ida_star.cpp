@@ -11,6 +11,7 @@
 #include "search/dive.h"
 #include "engine/environment.h"
 #include "search/estimator.h"
+#include "search/symmetry.h"
 #include "search/transposition_table.h"
 
 namespace fas {
@@ -33,7 +34,9 @@ class IdaStar {
  public:
   IdaStar(const CompiledRules& rs, const SearchOptions& o)
       : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
-        estimator_(rs), tt_(o.trans ? o.tt_mb : 0), budget_(o_) {}
+        estimator_(rs), tt_(o.trans ? o.tt_mb : 0), budget_(o_), commute_(o.commute && !o.symmetry) {
+    if (o.symmetry) symmetry_.emplace(rs);
+  }
 
   SearchResult run() {
     SearchResult r;
@@ -224,11 +227,12 @@ class IdaStar {
     fr.order.clear();
     for (std::size_t i = 0; i < fr.acts.size(); ++i) fr.order.emplace_back(kNotComputed, i);
     fr.skip.assign(fr.acts.size(), 0);
+    if (symmetry_) stats_.symmetry_prunes += symmetry_->prune(env_, fr.acts, fr.skip);
     fr.done.clear();
     bool sort = o_.sort && !estimator_.zero() && fr.acts.size() > 1;
     if (sort)
       for (auto& [f_child, i] : fr.order) f_child = child_f(fr.acts[i], fr.fired);
-    if (o_.commute) wake_or_skip(fr, bound);
+    if (commute_) wake_or_skip(fr, bound);
     if (sort)
       // Sort: the children by f, the least first (ties keep the agenda's order).
       std::stable_sort(fr.order.begin(), fr.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
@@ -243,9 +247,9 @@ class IdaStar {
       const Activation& a = fr.acts[i];
       fr.rule = a.rule;
       fr.mark = env_.mark();
-      if (o_.commute) fr.fp.assign(rs_, env_.facts(), a);
+      if (commute_) fr.fp.assign(rs_, env_.facts(), a);
       env_.fire(a, fr.fired);
-      if (o_.commute) {
+      if (commute_) {
         fr.fp.set_adds(fr.fired);
         Frame& next = frame_at(depth_ + 1);
         next.sleep.clear();
@@ -271,7 +275,7 @@ class IdaStar {
     fr.least = std::min(fr.least, t);
     // A sibling searched from within the bound puts to sleep, in the later siblings' subtrees,
     // the orders that would reach its states again.
-    if (o_.commute && fr.rule.valid() && frame_at(depth_ + 1).entry_f <= bound) fr.done.push_back(fr.fp);
+    if (commute_ && fr.rule.valid() && frame_at(depth_ + 1).entry_f <= bound) fr.done.push_back(fr.fp);
   }
 
   // One IDA* iteration: the least f beyond `bound` (kInf: none), or the goal's f when found.
@@ -373,6 +377,8 @@ class IdaStar {
   Time bound_;
   double next_progress_ = 1;
   bool found_ = false, stop_ = false;
+  bool commute_;  // the commuting reduction, off with the symmetry reduction (search/symmetry.h)
+  std::optional<search::Symmetry> symmetry_;
   DeepestState deepest_;
   std::size_t deepest_copied_ = 0;
 };

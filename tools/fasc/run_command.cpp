@@ -227,7 +227,8 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
                                {"duration", s.duration.units()}});
     j["stats"] = {{"iterations", st.iterations}, {"expanded", st.expanded}, {"generated", st.generated},
                   {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
-                  {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"hash_collisions", st.hash_collisions}, {"seconds", st.seconds},
+                  {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"hash_collisions", st.hash_collisions},
+                  {"symmetry_prunes", st.symmetry_prunes}, {"seconds", st.seconds},
                   {"nodes_per_second", rate}};
     std::cout << j.dump() << "\n";
   } else {
@@ -244,8 +245,9 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
       if (r.stopped_by.empty()) std::cout << no_schedule_text(rs, r.deepest);
     }
     std::cout << fmt::format(
-        "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}{}\n",
+        "iterations {}, expanded {}, generated {}, transposition hits {}, cycle prunes {}, commute prunes {}{}{}\n",
         st.iterations, st.expanded, st.generated, st.tt_hits, st.cycle_prunes, st.commute_prunes,
+        args.search.symmetry ? fmt::format(", symmetry prunes {}", st.symmetry_prunes) : "",
         st.hash_collisions ? fmt::format(", hash collisions caught {}", st.hash_collisions) : "");
     std::cout << fmt::format("seconds {:.3f}, {:.0f} nodes/s\n", st.seconds, rate);
   }
@@ -283,6 +285,8 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("!--no-trans", args->search.trans, "plan: no transposition table");
   sub->add_flag("!--no-commute", args->search.commute,
                 "plan: search every order of firings at one instant that commute");
+  sub->add_flag("--symmetry", args->search.symmetry,
+                "plan: skip a child that mirrors a sibling under a swap of interchangeable constants (turns --no-commute on)");
   sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB (0: none; default 64)")
       ->check(integer_in(0, kMaxTranspositionMb))
       ->type_name("MB");
@@ -303,7 +307,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             // An option of the other mode would be ignored: refuse it rather than say nothing.
             const bool plan = args->mode == "plan";
             for (const char* name : {"--trace", "--final-facts", "--all-facts", "--max-firings", "--no-loop-check", "--no-sort", "--no-cycle", "--no-trans",
-                                     "--no-commute", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
+                                     "--no-commute", "--symmetry", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
                                      "--max-memory"}) {
               bool chain_only = std::string_view(name) == "--trace" || std::string_view(name) == "--final-facts" ||
                                 std::string_view(name) == "--max-firings" || std::string_view(name) == "--no-loop-check" ||

@@ -18,6 +18,7 @@
 #include "engine/firing.h"
 #include "detail/search.h"
 #include "match/naive_matcher.h"
+#include "search/symmetry.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -27,15 +28,18 @@ namespace {
 // Robots with their own speed per job kind, jobs with durations and precedences: the optimal
 // schedule is an unrelated-machines problem that a greedy agenda order does not solve. With
 // `decimals`, job durations have that many decimals (1.4, 2.35), whose sums floating point misses.
-std::string random_cell(std::mt19937& rng, int decimals = 0) {
+// `identical`: every robot has the same speeds (interchangeable robots, search/symmetry.h).
+std::string random_cell(std::mt19937& rng, int decimals = 0, bool identical = false) {
   auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
   int robots = 1 + pick(3), jobs = 2 + pick(3);
+  if (identical) robots = 2 + pick(3);
+  int speeds[2] = {1 + pick(3), 1 + pick(3)};
   std::string out = R"(states { (Robot ?r Ready) (Job ?j ?kind ?d:num) (Speed ?r ?kind ?s:int)
   (After ?j ?before) (Done ?j) (Started ?j) }
 init {)";
   for (int r = 0; r < robots; ++r) {
     out += fmt::format(" (Robot r{} Ready)", r);
-    for (int k = 0; k < 2; ++k) out += fmt::format(" (Speed r{} k{} {})", r, k, 1 + pick(3));
+    for (int k = 0; k < 2; ++k) out += fmt::format(" (Speed r{} k{} {})", r, k, identical ? speeds[k] : 1 + pick(3));
   }
   for (int j = 0; j < jobs; ++j) {
     if (decimals == 0) out += fmt::format(" (Job j{} k{} {})", j, pick(2), 1 + pick(4));
@@ -435,4 +439,81 @@ TEST_CASE("an unconditional tick fires on the facts that arrive at its instant, 
   SearchResult r = plan_schedule(*rs, SearchOptions{});
   REQUIRE(r.found);
   CHECK(r.makespan == test::units(5));  // B arrives at 5 and the tick at 5 sees it
+}
+
+TEST_CASE("interchangeable constants: robots the rules never name, with mirrored static facts") {
+  auto pairs = [](const std::string& text) {
+    auto rs = test::compile_text(text);
+    REQUIRE(rs);
+    return search::Symmetry(*rs).pairs().size();
+  };
+  std::string rules = R"(
+    states { (Ready ?r) (Speed ?r ?s:int) (Job ?j) (Done ?j) }
+    rule go { pre (Ready ?r) (Speed ?r ?s) (Job ?j) delete (Job ?j) add (Done ?j) delay ?s }
+    goal not (Job ?_)
+  )";
+  CHECK(pairs(rules + "init { (Ready a) (Ready b) (Speed a 2) (Speed b 2) (Job j1) }") == 1);
+  // Different speeds: not interchangeable.
+  CHECK(pairs(rules + "init { (Ready a) (Ready b) (Speed a 2) (Speed b 3) (Job j1) }") == 0);
+  // A rule that names one of them: not interchangeable.
+  CHECK(pairs(rules + "init { (Ready a) (Ready b) (Speed a 2) (Speed b 2) (Job j1) }\n"
+                      "rule fix { pre (Ready a) (Job ?j) delete (Job ?j) delay 1 }") == 0);
+}
+
+TEST_CASE("the symmetry reduction keeps every makespan: random cells of identical robots, and the cell with 3 robots") {
+  int pruned_cells = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    std::mt19937 rng(seed);
+    auto rs = test::compile_text(random_cell(rng, seed % 3 == 0 ? 1 : 0, true));
+    REQUIRE(rs);
+    INFO("seed " << seed);
+    std::optional<Time> want = uniform_cost(*rs);
+    for (bool wait : {false, true}) {
+      SearchOptions plain = test::enhancements(0b0111), sym = plain;
+      plain.wait = sym.wait = wait;
+      sym.symmetry = true;
+      SearchResult a = plan_schedule(*rs, plain), b = plan_schedule(*rs, sym);
+      REQUIRE(a.found == b.found);
+      CHECK(a.makespan == b.makespan);
+      if (wait && want) CHECK(b.makespan == *want);
+      pruned_cells += b.stats.symmetry_prunes > 0;
+    }
+  }
+  CHECK(pruned_cells > 20);
+  // The two-robot cell's flashlight with a third robot, R3, as Adept and CRS are: the same
+  // makespan. (Fewer nodes is not promised: a skipped child's states are not in the
+  // transposition table for later siblings, and the count can rise.)
+  auto read = [](const std::string& rel) {
+    std::ifstream in(std::filesystem::path(FASC_SOURCE_DIR) / rel);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  std::string cell = read("examples/two-robot-cell/cell.fas");
+  auto at = cell.find("  (Ready CRS)");
+  REQUIRE(at != std::string::npos);
+  cell.insert(at, "  (Ready R3) (Sites R3 4) (SiteCount R3 4)\n");
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / fmt::format("fasc-symmetry-{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  std::string instance = read("examples/two-robot-cell/instances/flashlight.fas");
+  instance.replace(instance.find("import \"../cell.fas\";"), 21, "import \"cell3.fas\";");
+  instance.replace(instance.find("import \"../products/"), 20,
+                   "import \"" + (std::filesystem::path(FASC_SOURCE_DIR) / "examples/two-robot-cell/products/").string());
+  std::ofstream(dir / "cell3.fas") << cell;
+  std::ofstream(dir / "main.fas") << instance;
+  CompiledRules three = test::compile_files({(dir / "main.fas").string()});
+  std::filesystem::remove_all(dir);
+  // Adept and R3 only: CRS is also the name of one of the flashlight's subassemblies, which the
+  // estimate reads, so it is never taken for interchangeable.
+  search::Symmetry found(three);
+  REQUIRE(found.pairs().size() == 1);
+  CHECK(three.symbols.text(found.pairs()[0].first) == "Adept");
+  CHECK(three.symbols.text(found.pairs()[0].second) == "R3");
+  SearchOptions plain = test::enhancements(0b0111), sym = plain;
+  sym.symmetry = true;
+  SearchResult a = plan_schedule(three, plain), b = plan_schedule(three, sym);
+  REQUIRE(a.proven());
+  REQUIRE(b.proven());
+  CHECK(a.makespan == b.makespan);
+  CHECK(b.stats.symmetry_prunes > 0);
 }
