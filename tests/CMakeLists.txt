@@ -113,6 +113,7 @@ fasc_golden(cli/plan-without-goal ${PROJECT_SOURCE_DIR} "run examples/cell-throu
 fasc_golden(cli/syntax-keyword-names ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli "check keyword_names.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/syntax-keyword-names.out)
 fasc_golden(cli/check-facts ${PROJECT_SOURCE_DIR} "check examples/workstation/workstation.fas --facts examples/workstation/orders/SHRC.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/check-facts.out)
 fasc_golden(cli/graph-error-no-follow-on ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli "check bad_graph_rules.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/graph-error-no-follow-on.out)
+fasc_golden(cli/no-heuristic-suggested ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli "check no_heuristic_suggested.fas" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/no-heuristic-suggested.out)
 fasc_golden(cli/version ${PROJECT_SOURCE_DIR} "--version" ${CMAKE_CURRENT_SOURCE_DIR}/golden/cli/version.out)
 
 # Explain (issue 16): why rules are or are not enabled, on the shipped examples and on a case

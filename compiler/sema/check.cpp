@@ -254,10 +254,13 @@ void Checker::warn_no_heuristic(const ast::Program& program) {
   bool chosen = false;
   for_each_fas(program, [&](const ast::FasFile& f) { chosen = chosen || !f.heuristics.empty(); });
   if (chosen) return;
+  // The line to add, with the held pattern the rules suggest when they add graph assemblies.
+  std::string held = suggested_held().value_or("(PATTERN ?assembly)");
   diags_.report(DiagKind::NoHeuristic, out_.goal->loc,
-                "no heuristic is chosen, so the search's estimate is zero and IDA* expands every schedule shorter than "
-                "the best; `heuristic assembly { held (PATTERN ?assembly) }` estimates from the graphs "
-                "(docs/language.md), `heuristic zero` keeps h = 0 and silences this");
+                fmt::format("no heuristic is chosen, so the search's estimate is zero and IDA* expands every schedule shorter "
+                            "than the best; `heuristic assembly {{ held {} }}` estimates from the graphs "
+                            "(docs/language.md), `heuristic zero` keeps h = 0 and silences this",
+                            held));
 }
 
 void Checker::warn_unused(ShapeIndex& index) {

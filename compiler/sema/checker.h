@@ -53,6 +53,7 @@ class Checker {
   void warn_held_unmatched();
   void warn_scaled_delay(const ast::Rule& r, const Rule& rule);
   std::string pattern_text(const Pattern& p, const Body& body) const;
+  std::optional<std::string> suggested_held() const;
   Value intern(const ast::Literal& lit);
 
   // check_rule.cpp

@@ -2,6 +2,7 @@
 // search is orders of magnitude slower than it needs to be, or whose estimate assumes more than
 // the rules give. They never change what is compiled.
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -28,6 +29,49 @@ void collect_vars(const Program& p, ExprId id, std::vector<VarId>& out) {
   if (e.rhs.valid()) collect_vars(p, e.rhs, out);
 }
 }  // namespace
+
+// The held pattern a rule set over graphs most likely means: a fact a rule adds with, in one
+// field, an assembly its graph patterns bound (`add (Avail ?made)` after `(Joins ?g ?op ?made ?a
+// ?b)`), that field named ?assembly and the others ?_ (constants kept). Nothing when no rule
+// adds one.
+std::optional<std::string> Checker::suggested_held() const {
+  // Where the graph facts name an assembly: (Joins G o parent a b), (Op G o kind parent w t),
+  // (Child G o c), (Root G n), (Part G p), (Assembly G n k), (Contains G n p).
+  const std::pair<const char*, std::vector<std::size_t>> kAssemblyFields[] = {
+      {"Joins", {3, 4, 5}}, {"Op", {4}}, {"Child", {3}}, {"Root", {2}}, {"Part", {2}}, {"Assembly", {2}}, {"Contains", {2, 3}}};
+  const std::size_t kArity[] = {6, 7, 4, 3, 3, 4, 4};
+  // First an assembly an op makes (Joins' and Op's parent), then any the graph patterns name.
+  for (bool made_only : {true, false}) {
+    for (const Rule& r : out_.rules) {
+      std::vector<VarId> assemblies;
+      for (const Pattern& p : r.body.patterns) {
+        if (p.negated || p.terms.empty() || p.terms[0].kind != Term::Kind::Const) continue;
+        for (std::size_t k = 0; k < std::size(kAssemblyFields); ++k) {
+          SymbolId head = out_.symbols.find(kAssemblyFields[k].first);
+          if (!head.valid() || !(p.terms[0].value == Value::symbol(head)) || p.terms.size() != kArity[k]) continue;
+          if (made_only && k > 1) continue;
+          for (std::size_t f : kAssemblyFields[k].second)
+            if (p.terms[f].kind == Term::Kind::Var && (!made_only || f == kAssemblyFields[k].second.front()))
+              assemblies.push_back(p.terms[f].var);
+        }
+      }
+      for (const Tuple& t : r.adds) {
+        for (std::size_t f = 1; f < t.fields.size(); ++f) {
+          const Expr& e = out_.expr(t.fields[f]);
+          if (e.op != ExprOp::Var || std::find(assemblies.begin(), assemblies.end(), e.var) == assemblies.end()) continue;
+          std::string text = "(";
+          for (std::size_t i = 0; i < t.fields.size(); ++i) {
+            const Expr& x = out_.expr(t.fields[i]);
+            text += i ? " " : "";
+            text += i == f ? "?assembly" : x.op == ExprOp::Const ? x.value.to_string(out_.symbols) : "?_";
+          }
+          return text + ")";
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 std::string Checker::pattern_text(const Pattern& p, const Body& body) const {
   std::string out = "(";
