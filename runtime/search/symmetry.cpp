@@ -119,21 +119,26 @@ std::uint64_t Symmetry::prune(const Environment& env, const std::vector<Activati
     }
     if (!invariant) continue;
     if (!pending_read) {
-      pending_.clear();
+      // The delayed facts naming any interchangeable symbol, into buffers kept from node to node.
+      pending_n_ = 0;
       env.for_each_pending([&](Time t, std::span<const Value> fields) {
         for (const Value& v : fields)
           if (v.kind() == ValueKind::Symbol && v.as_symbol().index() < symmetric_.size() && symmetric_[v.as_symbol().index()]) {
-            pending_.emplace_back(t, std::vector<Value>(fields.begin(), fields.end()));
+            if (pending_n_ == pending_.size()) pending_.emplace_back();
+            pending_[pending_n_].first = t;
+            pending_[pending_n_].second.assign(fields.begin(), fields.end());
+            ++pending_n_;
             break;
           }
       });
       pending_read = true;
     }
-    for (const auto& [t, fields] : pending_) {
+    for (std::size_t k = 0; k < pending_n_; ++k) {
+      const auto& [t, fields] = pending_[k];
       if (!mentions(fields, a, b)) continue;
       swapped(fields, a, b, scratch_);
       bool found = false;
-      for (const auto& [u, g] : pending_) found = found || (u == t && g == scratch_);
+      for (std::size_t m = 0; m < pending_n_ && !found; ++m) found = pending_[m].first == t && pending_[m].second == scratch_;
       if (!found) {
         invariant = false;
         break;

@@ -39,7 +39,8 @@ class Symmetry {
   std::vector<std::pair<SymbolId, SymbolId>> pairs_;
   std::vector<char> symmetric_;  // per symbol: in some pair
   std::vector<Value> scratch_;
-  std::vector<std::pair<Time, std::vector<Value>>> pending_;
+  std::vector<std::pair<Time, std::vector<Value>>> pending_;  // the first pending_n_ are this node's
+  std::size_t pending_n_ = 0;
   std::vector<FactId> facts_, mirror_;
 };
 

@@ -2,17 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "fact_text.h"
 #include "json_shape.h"
 
 namespace fas::cli {
 
 namespace {
-
-std::string fact_text(const CompiledRules& rs, const std::vector<Value>& f) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < f.size(); ++i) out += (i ? " " : "") + f[i].to_string(rs.symbols);
-  return out + ")";
-}
 
 std::size_t rule_index(const CompiledRules& rs, const Explanation& e) {
   for (std::size_t i = 0; i < rs.rules.size(); ++i)
@@ -56,7 +51,7 @@ std::string explanation_brief(const CompiledRules& rs, const Explanation& e, con
     for (const auto& [name, value] : e.bindings)
       bound += fmt::format("{}{} = {}", bound.empty() ? "" : ", ", name, value.to_string(rs.symbols));
     std::string on;
-    for (const auto& f : e.partial) on += (on.empty() ? "" : " ") + fact_text(rs, f);
+    for (const auto& f : e.partial) on += (on.empty() ? "" : " ") + tuple_text(rs.symbols, f);
     out += fmt::format("{}condition{} 1{} of {} hold{} on {}{}\n", indent, e.held == 1 ? "" : "s",
                        e.held == 1 ? "" : fmt::format("-{}", e.held), n, e.held == 1 ? "s" : "", on.empty() ? "no fact" : on,
                        bound.empty() ? "" : ", with " + bound);
@@ -65,9 +60,9 @@ std::string explanation_brief(const CompiledRules& rs, const Explanation& e, con
     out += fmt::format("{}condition {} fails: {}\n", indent, e.held + 1, e.failing);
     out += fmt::format("{}  {}{}\n", indent, e.why, e.closest.empty() ? "" : ":");
     for (const auto& c : e.closest)
-      out += fmt::format("{}    {}{}\n", indent, fact_text(rs, c.fact), c.reason.empty() ? "" : ": " + c.reason);
+      out += fmt::format("{}    {}{}\n", indent, tuple_text(rs.symbols, c.fact), c.reason.empty() ? "" : ": " + c.reason);
     if (e.closest_total > e.closest.size()) out += fmt::format("{}    and {} more\n", indent, e.closest_total - e.closest.size());
-    for (const auto& c : e.coming) out += fmt::format("{}  on its way: {} at {}\n", indent, fact_text(rs, c.fact), c.at.text());
+    for (const auto& c : e.coming) out += fmt::format("{}  on its way: {} at {}\n", indent, tuple_text(rs.symbols, c.fact), c.at.text());
   } else if (!e.why.empty()) {
     out += fmt::format("{}{}\n", indent, e.why);
   }

@@ -12,6 +12,7 @@
 #include "engine/replay.h"
 #include "explain/explain.h"
 #include "explain_text.h"
+#include "fact_text.h"
 #include "json_shape.h"
 #include "option_checks.h"
 #include "rule_set_input.h"
@@ -26,18 +27,6 @@ struct ReplayArgs {
   std::string schedule;
   bool json = false;
 };
-
-std::string tuple_text(const SymbolTable& symbols, const std::vector<Value>& t) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(symbols);
-  return out + ")";
-}
-
-std::string actions_text(const SymbolTable& symbols, const std::vector<std::vector<Value>>& as) {
-  std::string out;
-  for (const auto& a : as) out += (out.empty() ? "" : " ") + tuple_text(symbols, a);
-  return out.empty() ? "-" : out;
-}
 
 const char* failure_name(ReplayResult::Failure f) {
   switch (f) {

@@ -14,6 +14,7 @@
 #include "command.h"
 #include "interrupt.h"
 #include "explain_text.h"
+#include "fact_text.h"
 #include "json_shape.h"
 #include "network/static_facts.h"
 #include "option_checks.h"
@@ -37,12 +38,6 @@ struct RunArgs {
   SearchOptions search;
   std::string match = "incremental";
 };
-
-std::string tuple_text(const CompiledRules& rs, const std::vector<Value>& t) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(rs.symbols);
-  return out + ")";
-}
 
 // Brent's cycle detection on a chain run's states (ChainSession::state_key, with the number of
 // activations still to fire, so that a firing that changes no fact is not a loop).
@@ -101,15 +96,13 @@ class Printer {
       std::cout << j.dump() << "\n";
       return;
     }
-    std::string actions;
-    for (const auto& a : f.actions) actions += (actions.empty() ? "" : " ") + tuple_text(rs_, a);
-    if (actions.empty()) actions = "-";
+    std::string actions = actions_text(rs_.symbols, f.actions);
     std::cout << fmt::format("{:>8}  {:<14} {}{}\n", f.time.text(), rule.name, actions,
                              f.delay != Time() ? "  delay " + f.delay.text() : "");
     if (!matches) return;
     for (std::size_t l = 0; l < f.matched.size(); ++l)
       std::cout << fmt::format("{:>10}L{} {}\n", "", l,
-                               f.matched[l].empty() ? "not: nothing matches" : tuple_text(rs_, f.matched[l]));
+                               f.matched[l].empty() ? "not: nothing matches" : tuple_text(rs_.symbols, f.matched[l]));
     std::string bindings;
     for (const VarInfo& v : rule.vars)
       if (v.name[0] != '$')
@@ -143,7 +136,7 @@ class Printer {
                              left_out ? fmt::format("; {} static left out, --all-facts shows them", left_out) : "");
     for (FactId f : shown) {
       auto fields = s.facts().fields(f);
-      std::cout << "  " << tuple_text(rs_, std::vector<Value>(fields.begin(), fields.end())) << "\n";
+      std::cout << "  " << tuple_text(rs_.symbols, fields) << "\n";
     }
   }
 
@@ -205,11 +198,6 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
     o.on_progress_end = [] { std::fprintf(stderr, "\r\33[K"); };
   }
   SearchResult r = plan_schedule(rs, o);
-  auto actions_text = [&](const PlanStep& s) {
-    std::string out;
-    for (const auto& a : s.actions) out += (out.empty() ? "" : " ") + tuple_text(rs, a);
-    return out.empty() ? std::string("-") : out;
-  };
   const SearchStats& st = r.stats;
   double rate = st.seconds > 0 ? static_cast<double>(st.expanded) / st.seconds : 0;
   if (args.json) {
@@ -235,7 +223,7 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
     if (r.found) {
       std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", "time", "rule", "action", "duration");
       for (const PlanStep& s : r.schedule)
-        std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", s.time.text(), rs.rule(s.rule).name, actions_text(s),
+        std::cout << fmt::format("{:>8}  {:<14} {:<40} {}\n", s.time.text(), rs.rule(s.rule).name, actions_text(rs.symbols, s.actions),
                                  s.duration.text());
       std::cout << fmt::format("makespan {} ({})\n", r.makespan.text(), proof_text(r));
     } else {
