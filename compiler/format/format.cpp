@@ -45,8 +45,8 @@ class Formatter {
       } else if (is(tok, "{") || is(tok, ";") || is(tok, ",")) {
         brk = false;
       } else if (closes_block(i)) {
-        brk = !block_of(i).one_line;
-      } else if (prev_code != kNone && opens_block(prev_code) && !block_of_open(prev_code).one_line) {
+        brk = !one_line_[open_of_[i]];
+      } else if (prev_code != kNone && opens_block(prev_code) && !one_line_[prev_code]) {
         brk = true;
       } else if (starts_line(i)) {
         brk = true;
@@ -110,23 +110,18 @@ class Formatter {
         stack.pop_back();
       }
     }
+    // A block written on one line with no comment inside stays so.
+    one_line_.assign(t_.size(), 0);
+    for (std::size_t open = 0; open < t_.size(); ++open) {
+      std::size_t close = close_of_[open];
+      if (close == kNone || t_[open].line != t_[close].line) continue;
+      bool comment = false;
+      for (std::size_t j = open; j < close && !comment; ++j) comment = is_comment(t_[j]);
+      one_line_[open] = !comment;
+    }
   }
   [[nodiscard]] bool opens_block(std::size_t i) const { return close_of_[i] != kNone; }
   [[nodiscard]] bool closes_block(std::size_t i) const { return open_of_[i] != kNone; }
-  // Written on one line with no comment inside: it stays so.
-  [[nodiscard]] bool one_line(std::size_t open) const {
-    std::size_t close = close_of_[open];
-    if (t_[open].line != t_[close].line) return false;
-    for (std::size_t j = open; j < close; ++j)
-      if (is_comment(t_[j])) return false;
-    return true;
-  }
-  struct OpenInfo {
-    bool one_line;
-  };
-  [[nodiscard]] OpenInfo block_of_open(std::size_t open) const { return {one_line(open)}; }
-  [[nodiscard]] OpenInfo block_of(std::size_t close) const { return {one_line(open_of_[close])}; }
-
   // Tracks nesting once token i is emitted.
   void note_code(std::size_t i) {
     const SourceToken& tok = t_[i];
@@ -141,7 +136,7 @@ class Formatter {
         else if (item_ == "heuristic") c = Context::Heuristic;
         else if (item_ == "graph") c = Context::Graph;
       }
-      blocks_.push_back({one_line(i), c});
+      blocks_.push_back({one_line_[i] != 0, c});
       ++depth_;
     }
     statement_open_ = !(tok.kind == K::Punct && (is(tok, ";") || is(tok, "{") || is(tok, "}")));
@@ -215,6 +210,7 @@ class Formatter {
   std::vector<SourceToken> t_;
   SourceKind kind_;
   std::vector<std::size_t> close_of_, open_of_;
+  std::vector<char> one_line_;  // per '{': its block stays on one line
   std::vector<Open> blocks_;
   std::size_t depth_ = 0, paren_ = 0, indent_ = 0;
   std::string item_;            // the keyword of the declaration at depth 0

@@ -36,10 +36,16 @@ void collect_vars(const Program& p, ExprId id, std::vector<VarId>& out) {
 // adds one.
 std::optional<std::string> Checker::suggested_held() const {
   // Where the graph facts name an assembly: (Joins G o parent a b), (Op G o kind parent w t),
-  // (Child G o c), (Root G n), (Part G p), (Assembly G n k), (Contains G n p).
-  const std::pair<const char*, std::vector<std::size_t>> kAssemblyFields[] = {
-      {"Joins", {3, 4, 5}}, {"Op", {4}}, {"Child", {3}}, {"Root", {2}}, {"Part", {2}}, {"Assembly", {2}}, {"Contains", {2, 3}}};
-  const std::size_t kArity[] = {6, 7, 4, 3, 3, 4, 4};
+  // (Child G o c), (Root G n), (Part G p), (Assembly G n k), (Contains G n p). The first two's
+  // first field is the assembly the op makes.
+  struct GraphFields {
+    const char* head;
+    std::size_t arity;
+    std::vector<std::size_t> fields;
+  };
+  const GraphFields kAssemblyFields[] = {{"Joins", 6, {3, 4, 5}}, {"Op", 7, {4}},       {"Child", 4, {3}},
+                                         {"Root", 3, {2}},        {"Part", 3, {2}},     {"Assembly", 4, {2}},
+                                         {"Contains", 4, {2, 3}}};
   // First an assembly an op makes (Joins' and Op's parent), then any the graph patterns name.
   for (bool made_only : {true, false}) {
     for (const Rule& r : out_.rules) {
@@ -47,11 +53,11 @@ std::optional<std::string> Checker::suggested_held() const {
       for (const Pattern& p : r.body.patterns) {
         if (p.negated || p.terms.empty() || p.terms[0].kind != Term::Kind::Const) continue;
         for (std::size_t k = 0; k < std::size(kAssemblyFields); ++k) {
-          SymbolId head = out_.symbols.find(kAssemblyFields[k].first);
-          if (!head.valid() || !(p.terms[0].value == Value::symbol(head)) || p.terms.size() != kArity[k]) continue;
+          SymbolId head = out_.symbols.find(kAssemblyFields[k].head);
+          if (!head.valid() || !(p.terms[0].value == Value::symbol(head)) || p.terms.size() != kAssemblyFields[k].arity) continue;
           if (made_only && k > 1) continue;
-          for (std::size_t f : kAssemblyFields[k].second)
-            if (p.terms[f].kind == Term::Kind::Var && (!made_only || f == kAssemblyFields[k].second.front()))
+          for (std::size_t f : kAssemblyFields[k].fields)
+            if (p.terms[f].kind == Term::Kind::Var && (!made_only || f == kAssemblyFields[k].fields.front()))
               assemblies.push_back(p.terms[f].var);
         }
       }

@@ -160,7 +160,7 @@ class Explainer {
   }
 
   void reached(std::size_t level) {
-    if (level <= best_ && !(level == 0 && best_facts_.empty())) return;
+    if (level <= best_) return;  // level 0: nothing matched, best_facts_ stays empty
     best_ = level;
     best_facts_.assign(facts_.begin(), facts_.begin() + static_cast<std::ptrdiff_t>(level));
   }
@@ -189,7 +189,6 @@ class Explainer {
     const BetaNode& n = rs_.node(chain_[l]);
     const AlphaNode& a = rs_.alpha(n.alpha);
     e.failing = condition_text(l, true);
-    e.failing_plain = condition_text(l, false);
     bool negative = n.kind == NodeKind::Negative;
     std::size_t of_state = 0;
     for (std::size_t id = 0; id < wm_.id_bound(); ++id) {

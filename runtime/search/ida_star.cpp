@@ -206,7 +206,7 @@ class IdaStar {
     Frame& fr = frame();  // a deque: deeper frames never move this one
     fr.entry_f = f;
     if (f > bound) return f;
-    if (depth_ > deepest_.depth || deepest_.facts.empty()) keep_deepest();
+    if (depth_ > deepest_.depth || !deepest_kept_) keep_deepest();
     if (env_.goal_holds()) {
       found_ = true;
       best_time_ = g;
@@ -320,7 +320,8 @@ class IdaStar {
   // size at most; past a budget of values copied the last copy stays (its depth is told).
   void keep_deepest() {
     const WorkingMemory& wm = env_.facts();
-    if (deepest_copied_ + wm.size() > kDeepestCopyBudget && !deepest_.facts.empty()) return;
+    if (deepest_copied_ + wm.size() > kDeepestCopyBudget && deepest_kept_) return;
+    deepest_kept_ = true;
     deepest_.depth = depth_;
     deepest_.time = env_.time();
     deepest_.facts.clear();
@@ -381,6 +382,7 @@ class IdaStar {
   std::optional<search::Symmetry> symmetry_;
   DeepestState deepest_;
   std::size_t deepest_copied_ = 0;
+  bool deepest_kept_ = false;  // the root's copy is made (an empty state list is a copy too)
 };
 
 }  // namespace

@@ -8,9 +8,9 @@
 
 #include "command.h"
 #include "format/format.h"
-#include "load/load.h"
 #include "output_file.h"
 #include "parse/parse.h"
+#include "rule_set_input.h"
 #include "source/source_manager.h"
 
 namespace fas::cli {
@@ -32,11 +32,8 @@ int run_fmt(const FmtArgs& a, const GlobalOptions& global) {
       status = kExitInputError;
       continue;
     }
-    std::uintmax_t too_large = 0;
-    std::optional<std::string> text = read_file(path, global.max_input, too_large);
+    std::optional<std::string> text = read_input_file(path, global);
     if (!text) {
-      std::cerr << fmt::format("{}: error: {}\n", path,
-                               too_large ? fmt::format("{} bytes: more than --max-input", too_large) : "cannot read this file");
       status = kExitInputError;
       continue;
     }

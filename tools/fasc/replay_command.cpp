@@ -84,9 +84,9 @@ int run_replay(const ReplayArgs& a, const GlobalOptions& global) {
         f["offered"] = nlohmann::json::array();
         for (const auto& as : r.offered) f["offered"].push_back(tuples_json(syms, as));
       }
-      if (!why.empty()) f["explanation"] = explanations_json(*rs, {r.makespan, 0, r.facts.size(), 0}, why, {})["rules"];
-      if (r.failure == ReplayResult::Failure::GoalUnmet && !why.empty())
-        f["explanation"] = explanations_json(*rs, {r.makespan, 0, r.facts.size(), 0}, why, {})["goal"];
+      if (!why.empty())
+        f["explanation"] = explanations_json(*rs, {r.makespan, 0, r.facts.size(), 0}, why,
+                                             {})[r.failure == ReplayResult::Failure::GoalUnmet ? "goal" : "rules"];
       j["failure"] = std::move(f);
     }
     std::cout << j.dump() << "\n";

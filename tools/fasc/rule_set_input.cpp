@@ -62,6 +62,15 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   }
 }
 
+std::optional<std::string> read_input_file(const std::string& path, const GlobalOptions& global) {
+  std::uintmax_t too_large = 0;
+  std::optional<std::string> text = read_file(path, global.max_input, too_large);
+  if (!text)
+    std::cerr << fmt::format("{}: error: {}\n", path,
+                             too_large ? fmt::format("{} bytes: more than --max-input", too_large) : "cannot read this file");
+  return text;
+}
+
 std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
   const auto& files = in.files;
   if (files.size() == 1 && files[0].ends_with(".fasb")) {

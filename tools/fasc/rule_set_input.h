@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct CompiledInputs {
   int status = 0;
 };
 void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out);
+
+// A file fasc reads besides the rule set (a schedule, a file to format): its bytes, or nothing
+// with `PATH: error: cannot read this file` (or its size past --max-input) printed.
+std::optional<std::string> read_input_file(const std::string& path, const GlobalOptions& global);
 
 // "a,b c" -> {a, b, c}
 std::vector<std::string> split_list(const std::string& s);

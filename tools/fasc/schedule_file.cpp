@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_shape.h"
-#include "load/load.h"
+#include "rule_set_input.h"
 
 namespace fas::cli {
 
@@ -95,13 +95,8 @@ std::string line_col(const std::string& text, std::size_t at) {
 std::optional<std::vector<ParsedStep>> read_schedule(const std::string& path, const CompiledRules& rs, SymbolTable& symbols,
                                                      const GlobalOptions& global, int& status) {
   status = kExitInputError;
-  std::uintmax_t too_large = 0;
-  std::optional<std::string> text = read_file(path, global.max_input, too_large);
-  if (!text) {
-    std::cerr << fmt::format("{}: error: {}\n", path,
-                             too_large ? fmt::format("{} bytes: more than --max-input", too_large) : "cannot read this file");
-    return std::nullopt;
-  }
+  std::optional<std::string> text = read_input_file(path, global);
+  if (!text) return std::nullopt;
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(*text);
