@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The symmetry reduction (issue 13, runtime/search/symmetry.h) on the scaling workload's cells:
 the two-robot cell's instances with 2 to 4 robots R1..Rn (bench/run's scaled_cell), planned with
-all enhancements (Commute on) and with --symmetry (Commute off), each stopped at --limit seconds,
-interleaved. Nodes repeat exactly; seconds are one machine's.
+all enhancements (Commute on), with --symmetry (canonical states, Commute on) and with
+--symmetry --no-commute (canonical states and mirrored siblings skipped), each stopped at
+--limit seconds, interleaved. Nodes repeat exactly; seconds are one machine's.
 
   bench/symmetry.py --fasc build-bench/fasc [--limit 10] [--instances flashlight,pump-gearbox]
 """
@@ -34,7 +35,8 @@ def main():
     for inst in a.instances.split(","):
         for robots in (2, 3, 4):
             path = bench["scaled_cell"](tmp, inst, robots)
-            for label, flags in (("all on", []), ("--symmetry", ["--symmetry"])):
+            for label, flags in (("all on", []), ("--symmetry", ["--symmetry"]),
+                                 ("--symmetry --no-commute", ["--symmetry", "--no-commute"])):
                 p = subprocess.run([a.fasc, "run", path, "--json", "--time-limit", str(a.limit), *flags],
                                    stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
                 j = json.loads(p.stdout)

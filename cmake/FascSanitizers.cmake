@@ -9,6 +9,20 @@ if(FASC_SANITIZE)
   endif()
 endif()
 
+# FASC_TSAN=ON: ThreadSanitizer (the parallel search and sessions in threads; scripts/test.sh
+# with FASC_SANITIZE=thread runs the tests whose names say "threads").
+option(FASC_TSAN "Build with ThreadSanitizer" OFF)
+if(FASC_TSAN)
+  if(FASC_SANITIZE)
+    message(FATAL_ERROR "FASC_TSAN and FASC_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized -Wno-tsan)
+  endif()
+endif()
+
 # FASC_FUZZ=ON (clang only; tests/fuzz/run sets it): everything is instrumented for libFuzzer's
 # coverage and the sanitizers, and tests/fuzz/ adds the libFuzzer targets.
 option(FASC_FUZZ "Build the libFuzzer targets (clang)" OFF)

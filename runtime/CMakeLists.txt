@@ -38,13 +38,15 @@ add_library(fas_runtime STATIC
   search/symmetry.cpp
   search/dive.cpp
   search/estimator.cpp
-  search/ida_star.cpp)
+  search/ida_star.cpp
+  search/parallel.cpp)
 # The public headers (fas/, installed) are all a host sees; the runtime's own headers (detail/,
 # engine/, ...) reach only the targets in this tree that link fas_runtime_internal.
 target_include_directories(fas_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fas_runtime PRIVATE $<BUILD_INTERFACE:Boost::headers> fmt::fmt $<BUILD_INTERFACE:fasc_warnings>)
+find_package(Threads REQUIRED)
+target_link_libraries(fas_runtime PRIVATE $<BUILD_INTERFACE:Boost::headers> fmt::fmt Threads::Threads $<BUILD_INTERFACE:fasc_warnings>)
 set_target_properties(fas_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME fas-runtime)
 add_library(fas::runtime ALIAS fas_runtime)
 

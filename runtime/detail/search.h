@@ -34,12 +34,19 @@ struct SearchOptions {
   bool cycle = true;    // Cycle: prune a state already on the path
   bool trans = true;    // Trans: a transposition table of searched states
   bool commute = true;  // firings at one instant that commute: one order only
-  // Interchangeable constants (search/symmetry.h): a child mirroring an earlier sibling under a
-  // swap that leaves the node's environment unchanged is skipped. Turns `commute` off.
+  // Interchangeable constants (search/symmetry.h): Cycle and Trans know a state by its canonical
+  // image under their permutations; with `commute` off, a child mirroring an earlier sibling
+  // under a swap that leaves the node's environment unchanged is skipped too.
   bool symmetry = false;
   std::size_t tt_mb = 64;  // 0: none; at most kMaxTranspositionMb
   bool wait = false;    // also wait for the next event when something is enabled
   bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
+  // Threads searching (search/parallel.h): 1 is the serial search. The makespan does not depend
+  // on it; the schedule of a large search may be another of the same makespan.
+  unsigned threads = 1;
+  // With threads: iterations run on one thread until one expands this many nodes (tests: 0, to
+  // split every iteration).
+  std::uint64_t parallel_from = 50'000;
   // Budgets, each for the whole search (the first dive included); 0: no limit. A budget that
   // ends the search leaves the best schedule found so far, not proven.
   std::uint64_t max_nodes = 0;
@@ -70,6 +77,11 @@ struct SearchStats {
   std::uint64_t hash_collisions = 0;
   std::uint64_t symmetry_prunes = 0;  // children skipped as a sibling's mirror image
   double seconds = 0;
+  // A parallel search's: the threads, the nodes each expanded in the split iterations, and the
+  // share of their time they waited (for the split, or for the last subtree of an iteration).
+  unsigned threads = 1;
+  std::vector<std::uint64_t> thread_expanded;
+  double idle_share = 0;
 };
 
 

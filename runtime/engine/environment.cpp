@@ -14,7 +14,24 @@ std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); 
 
 // The environment's hash is a sum of avalanched terms, so equal multisets hash alike in any
 // order; a weaker mix lets differences confined to the top bit cancel in the sum.
-std::uint64_t Environment::fields_hash(std::span<const Value> fields) { return hash_fields(fields); }
+void Environment::HashSums::fact(std::span<const Value> fields, int sign) {
+  auto s = static_cast<std::uint64_t>(static_cast<std::int64_t>(sign));
+  facts += s * hash_fields(fields);
+  facts_check += s * hash_fields_alt(fields);
+}
+
+void Environment::HashSums::delayed_fact(Time due, std::span<const Value> fields, int sign) {
+  auto s = static_cast<std::uint64_t>(static_cast<std::int64_t>(sign));
+  delayed += s * hash_combine(hash_fields(fields), time_bits(due));
+  delayed_check += s * avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(due), 31));
+}
+
+std::uint64_t Environment::HashSums::hash(Time now) const { return hash_combine(hash_combine(facts, delayed), time_bits(now)); }
+
+std::uint64_t Environment::HashSums::check(Time now) const {
+  return avalanche((facts_check * 0x9FB21C651E98DF25ull) ^ std::rotl(delayed_check, 23) ^
+                   avalanche(time_bits(now) + 0x13198A2E03707344ull));
+}
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), ticks_(rs.rules.size(), Time::infinity()) {
@@ -89,26 +106,22 @@ void Environment::activations(std::vector<Activation>& out) const {
   agenda_.for_each_ordered([&](Agenda::Handle h) { out.push_back(agenda_.get(h)); });
 }
 
-std::uint64_t Environment::hash() const { return hash_combine(hash_combine(facts_hash_, delayed_hash_), time_bits(now_)); }
+std::uint64_t Environment::hash() const { return sums_.hash(now_); }
 
 std::uint64_t Environment::relative_hash() const {
-  std::uint64_t h = facts_hash_;
-  for (const auto& [key, fields] : delayed_) h += hash_combine(fields_hash({fields.data(), fields.size()}), time_bits(key.first - now_));
+  std::uint64_t h = sums_.facts;
+  for (const auto& [key, fields] : delayed_) h += hash_combine(hash_fields({fields.data(), fields.size()}), time_bits(key.first - now_));
   for (std::size_t r = 0; r < ticks_.size(); ++r)
     if (ticks_[r].finite()) h = hash_combine(h, hash_combine(r, time_bits(ticks_[r] - now_)));
   return h;
 }
 
-std::uint64_t Environment::check() const {
-  return avalanche((facts_check_ * 0x9FB21C651E98DF25ull) ^ std::rotl(delayed_check_, 23) ^
-                   avalanche(time_bits(now_) + 0x13198A2E03707344ull));
-}
+std::uint64_t Environment::check() const { return sums_.check(now_); }
 
 WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
   auto r = wm_.insert(fields, tag);
   if (!r.inserted) return r;
-  facts_hash_ += fields_hash(fields);
-  facts_check_ += hash_fields_alt(fields);
+  sums_.fact(fields, 1);
   if (tracker_) tracker_->count(fields, 1);
   if (rete_) rete_->on_insert(r.id);
   if (record) this->record(Inserted{r.id});
@@ -119,8 +132,7 @@ void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
   if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
-  facts_hash_ -= fields_hash(fields);
-  facts_check_ -= hash_fields_alt(fields);
+  sums_.fact(fields, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (rete_) rete_->on_erase(f);
   wm_.erase(f);
@@ -223,8 +235,7 @@ std::uint32_t Environment::save(std::span<const Value> fields) {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wstringop-overread"
 void Environment::delayed_in(Key key, std::span<const Value> fields) {
-  delayed_hash_ += hash_combine(fields_hash(fields), time_bits(key.first));
-  delayed_check_ += avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(key.first), 31));
+  sums_.delayed_fact(key.first, fields, 1);
   if (tracker_) tracker_->count(fields, 1);
   delayed_.emplace(key, Fields(fields.begin(), fields.end()));
 }
@@ -232,8 +243,7 @@ void Environment::delayed_in(Key key, std::span<const Value> fields) {
 
 void Environment::delayed_out(Delayed::iterator it, bool keep) {
   std::span<const Value> fields(it->second.data(), it->second.size());
-  delayed_hash_ -= hash_combine(fields_hash(fields), time_bits(it->first.first));
-  delayed_check_ -= avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(it->first.first), 31));
+  sums_.delayed_fact(it->first.first, fields, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (keep) save(fields);
   delayed_.erase(it);

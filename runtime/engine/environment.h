@@ -102,6 +102,17 @@ class Environment {
   // the unconditional rules' next ticks likewise. Equal in two states of one run when the run
   // has come back to where it was, later (a chain run that loops).
   [[nodiscard]] std::uint64_t relative_hash() const;
+  // The sums hash() and check() are made of, each fact's and delayed fact's terms added (one
+  // definition, for a caller hashing the environment with some facts replaced: the symmetry
+  // reduction's canonical state, search/symmetry.h).
+  struct HashSums {
+    std::uint64_t facts = 0, delayed = 0, facts_check = 0, delayed_check = 0;
+    void fact(std::span<const Value> fields, int sign);
+    void delayed_fact(Time due, std::span<const Value> fields, int sign);
+    [[nodiscard]] std::uint64_t hash(Time now) const;
+    [[nodiscard]] std::uint64_t check(Time now) const;
+  };
+  [[nodiscard]] const HashSums& hash_sums() const { return sums_; }
 
   using Mark = std::size_t;
   [[nodiscard]] Mark mark() const { return trail_.size(); }
@@ -150,7 +161,6 @@ class Environment {
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);
   void erase(FactId f, bool record);
-  static std::uint64_t fields_hash(std::span<const Value> fields);
 
   const CompiledRules& rs_;
   MatchKind kind_;
@@ -164,8 +174,7 @@ class Environment {
   Delayed delayed_{&pool_};
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
-  std::uint64_t facts_hash_ = 0, delayed_hash_ = 0;  // sums, so equal multisets hash alike
-  std::uint64_t facts_check_ = 0, delayed_check_ = 0;  // the same sums of the second hash
+  HashSums sums_;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
   std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "network/static_facts.h"
+#include "detail/hash.h"
 
 namespace fas::search {
 
@@ -23,7 +23,7 @@ void mention(std::vector<char>& named, const SymbolTable& symbols, const std::st
 
 }  // namespace
 
-Symmetry::Symmetry(const CompiledRules& rs) {
+Symmetry::Symmetry(const CompiledRules& rs) : statics_(rs), symbol_count_(rs.symbols.size()) {
   // What the rule set names: a constant of any pattern, expression (tests, adds, actions,
   // delays) or the heuristic's patterns, and every name of the graphs (the estimate reads them).
   std::vector<char> named(rs.symbols.size(), 0);
@@ -51,11 +51,10 @@ Symmetry::Symmetry(const CompiledRules& rs) {
       }
   // A pair is interchangeable when the static facts (no rule changes them) are the same set with
   // the two swapped; the others are checked at each node.
-  StaticFacts statics(rs);
   std::vector<const std::vector<Value>*> fixed;
   WorkingMemory fixed_set;  // for lookups
   for (const auto& f : rs.init)
-    if (statics.is_static(f)) {
+    if (statics_.is_static(f)) {
       fixed.push_back(&f);
       fixed_set.insert(f);
     }
@@ -76,6 +75,124 @@ Symmetry::Symmetry(const CompiledRules& rs) {
     }
   symmetric_.assign(rs.symbols.size(), 0);
   for (auto [a, b] : pairs_) symmetric_[a.index()] = symmetric_[b.index()] = 1;
+  // The classes: the pairs' connected parts (swaps compose, so a part is interchangeable whole).
+  class_of_.assign(rs.symbols.size(), -1);
+  for (auto [a, b] : pairs_) {
+    int ca = class_of_[a.index()], cb = class_of_[b.index()];
+    if (ca < 0 && cb < 0) {
+      class_of_[a.index()] = class_of_[b.index()] = static_cast<int>(classes_.size());
+      classes_.push_back({a, b});
+    } else if (ca < 0 || cb < 0) {
+      int c = std::max(ca, cb);
+      SymbolId n = ca < 0 ? a : b;
+      class_of_[n.index()] = c;
+      classes_[c].push_back(n);
+    } else if (ca != cb) {
+      for (SymbolId m : classes_[cb]) {
+        class_of_[m.index()] = ca;
+        classes_[ca].push_back(m);
+      }
+      classes_[cb].clear();
+    }
+  }
+  std::erase_if(classes_, [](const std::vector<SymbolId>& c) { return c.empty(); });
+  for (std::size_t c = 0; c < classes_.size(); ++c) {
+    std::sort(classes_[c].begin(), classes_[c].end(), [](SymbolId x, SymbolId y) { return x.index() < y.index(); });
+    for (SymbolId m : classes_[c]) class_of_[m.index()] = static_cast<int>(c);
+  }
+  signature_.assign(rs.symbols.size(), 0);
+  rename_.resize(rs.symbols.size());
+  for (std::size_t i = 0; i < rename_.size(); ++i) rename_[i] = SymbolId::from_index(i);
+}
+
+void Symmetry::read_named(const Environment& env) {
+  named_n_ = 0;
+  auto add = [&](bool delayed, Time due, std::span<const Value> fields) {
+    if (std::none_of(fields.begin(), fields.end(), [&](const Value& v) { return interchangeable(v); })) return;
+    if (named_n_ == named_.size()) named_.emplace_back();
+    Named& n = named_[named_n_++];
+    n.due = due;
+    n.delayed = delayed;
+    n.fields.assign(fields.begin(), fields.end());
+  };
+  // A static fact is never erased, so its id never holds another fact: known once, skipped after.
+  const WorkingMemory& wm = env.facts();
+  if (skipped_.size() < wm.id_bound()) skipped_.resize(wm.id_bound(), 0);
+  for (std::size_t id = 0; id < wm.id_bound(); ++id) {
+    FactId f = FactId::from_index(id);
+    if (skipped_[id] || !wm.alive(f)) continue;
+    auto fields = wm.fields(f);
+    if (statics_.is_static(fields)) skipped_[id] = 1;
+    else add(false, Time(), fields);
+  }
+  env.for_each_pending([&](Time t, std::span<const Value> fields) { add(true, t, fields); });
+}
+
+Symmetry::Key Symmetry::canonical(const Environment& env) {
+  if (classes_.empty()) return {env.hash(), env.check()};
+  read_named(env);
+  // Class by class, each member's signature: the sum of the hashes of its facts, the member
+  // written as a marker, the members of the classes already ordered by their new names and the
+  // others by their class (so that it does not depend on their names). The members are renamed
+  // in the order of their signatures (ties by name) to the class in symbol order. Ordering the
+  // classes in turn lets a tie in one (two robots alike but for the jobs they hold) be settled
+  // by the next (the jobs, seen through the robots' new names).
+  const Value self = Value::symbol(SymbolId::from_index(symbol_count_ + classes_.size()));
+  bool renamed = false;
+  for (std::size_t c = 0; c < classes_.size(); ++c) {
+    for (SymbolId m : classes_[c]) signature_[m.index()] = 0;
+    for (std::size_t k = 0; k < named_n_; ++k) {
+      const Named& n = named_[k];
+      for (std::size_t i = 0; i < n.fields.size(); ++i) {
+        const Value& v = n.fields[i];
+        if (!interchangeable(v) || class_of_[v.as_symbol().index()] != static_cast<int>(c)) continue;
+        auto before = n.fields.begin() + static_cast<std::ptrdiff_t>(i);
+        if (std::find(n.fields.begin(), before, v) != before) continue;  // a member named twice counts once
+        scratch_.assign(n.fields.begin(), n.fields.end());
+        for (Value& w : scratch_) {
+          if (w == v) w = self;
+          else if (interchangeable(w)) {
+            auto wc = static_cast<std::size_t>(class_of_[w.as_symbol().index()]);
+            w = wc < c ? Value::symbol(rename_[w.as_symbol().index()]) : Value::symbol(SymbolId::from_index(symbol_count_ + wc));
+          }
+        }
+        std::uint64_t h = hash_fields(scratch_);
+        if (n.delayed) h = hash_combine(h, static_cast<std::uint64_t>(n.due.ticks()));
+        signature_[v.as_symbol().index()] += avalanche(h);
+      }
+    }
+    const std::vector<SymbolId>& members = classes_[c];
+    sorted_.assign(members.begin(), members.end());
+    std::sort(sorted_.begin(), sorted_.end(), [&](SymbolId x, SymbolId y) {
+      std::uint64_t sx = signature_[x.index()], sy = signature_[y.index()];
+      return sx != sy ? sx < sy : x.index() < y.index();
+    });
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      rename_[sorted_[i].index()] = members[i];
+      renamed |= sorted_[i] != members[i];
+    }
+  }
+  if (!renamed) return {env.hash(), env.check()};
+  Environment::HashSums sums = env.hash_sums();
+  for (std::size_t k = 0; k < named_n_; ++k) {
+    const Named& n = named_[k];
+    scratch_.assign(n.fields.begin(), n.fields.end());
+    bool changed = false;
+    for (Value& w : scratch_)
+      if (interchangeable(w) && rename_[w.as_symbol().index()] != w.as_symbol()) {
+        w = Value::symbol(rename_[w.as_symbol().index()]);
+        changed = true;
+      }
+    if (!changed) continue;
+    if (n.delayed) {
+      sums.delayed_fact(n.due, n.fields, -1);
+      sums.delayed_fact(n.due, scratch_, 1);
+    } else {
+      sums.fact(n.fields, -1);
+      sums.fact(scratch_, 1);
+    }
+  }
+  return {sums.hash(env.time()), sums.check(env.time())};
 }
 
 bool Symmetry::mentions(std::span<const Value> fields, SymbolId a, SymbolId b) const {

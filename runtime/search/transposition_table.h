@@ -2,11 +2,18 @@
 // state was searched with a slack (bound - g) without reaching the goal, and the least f beyond
 // the bound met below it. Replacement: always (the newest search is the one most likely to meet
 // the state again). Times are exact, so a slack compares without rounding.
+//
+// The threads of a parallel search share one table without a lock (Hyatt and Mann's lockless
+// hashing): an entry is four words, each read and written on its own (relaxed atomics), the first
+// holding the key xor the other three. An entry torn by two threads writing at once (words of
+// both) fails that check on reading and is a miss, so a reader sees only what one store wrote.
 #pragma once
 
+#include <atomic>
 #include <bit>
 #include <cstdint>
-#include <vector>
+#include <memory>
+#include <optional>
 
 #include "detail/search.h"
 #include "fas/time.h"
@@ -20,31 +27,42 @@ class TranspositionTable {
   explicit TranspositionTable(std::size_t mb) {
     if (mb == 0) return;
     std::size_t bytes = std::min(mb, kMaxTranspositionMb) << 20;
-    entries_.assign(std::bit_floor(bytes / sizeof(Entry)), Entry{});
+    size_ = std::bit_floor(bytes / sizeof(Entry));
+    entries_ = std::make_unique<Entry[]>(size_);  // value-initialised: every word 0, no entry
   }
-  // The entry of the state with hash `key` and second hash `check`; a key that matches with
-  // another check is a hash collision (counted in `collisions`), never a hit.
-  [[nodiscard]] const Time* lookup(std::uint64_t key, std::uint64_t check, Time slack, std::uint64_t& collisions) const {
-    if (entries_.empty()) return nullptr;
-    const Entry& e = entries_[key & (entries_.size() - 1)];
-    if (!e.used || e.key != key) return nullptr;
-    if (e.check != check) {
+  // The entry of the state with hash `key` and second hash `check`: its least f beyond, when it
+  // was searched with at least `slack`. A key that matches with another check is a hash
+  // collision (counted in `collisions`), never a hit.
+  [[nodiscard]] std::optional<Time> lookup(std::uint64_t key, std::uint64_t check, Time slack, std::uint64_t& collisions) const {
+    if (!size_ || check == 0) return std::nullopt;
+    const Entry& e = entries_[key & (size_ - 1)];
+    std::uint64_t w0 = e.w[0].load(std::memory_order_relaxed), c = e.w[1].load(std::memory_order_relaxed),
+                  s = e.w[2].load(std::memory_order_relaxed), n = e.w[3].load(std::memory_order_relaxed);
+    if (c == 0 || (w0 ^ c ^ s ^ n) != key) return std::nullopt;  // empty, another state, or torn
+    if (c != check) {
       ++collisions;
-      return nullptr;
+      return std::nullopt;
     }
-    return e.slack >= slack ? &e.next_f : nullptr;
+    if (Time::ticks(static_cast<std::int64_t>(s)) < slack) return std::nullopt;
+    return Time::ticks(static_cast<std::int64_t>(n));
   }
+  // A check of 0 marks an empty entry: that state (one in 2^64) is not stored.
   void store(std::uint64_t key, std::uint64_t check, Time slack, Time next_f) {
-    if (!entries_.empty()) entries_[key & (entries_.size() - 1)] = Entry{key, check, slack, next_f, true};
+    if (!size_ || check == 0) return;
+    Entry& e = entries_[key & (size_ - 1)];
+    auto s = static_cast<std::uint64_t>(slack.ticks()), n = static_cast<std::uint64_t>(next_f.ticks());
+    e.w[0].store(key ^ check ^ s ^ n, std::memory_order_relaxed);
+    e.w[1].store(check, std::memory_order_relaxed);
+    e.w[2].store(s, std::memory_order_relaxed);
+    e.w[3].store(n, std::memory_order_relaxed);
   }
 
  private:
   struct Entry {
-    std::uint64_t key = 0, check = 0;
-    Time slack, next_f;
-    bool used = false;
+    std::atomic<std::uint64_t> w[4] = {};  // key ^ check ^ slack ^ next_f, check, slack, next_f
   };
-  std::vector<Entry> entries_;
+  std::unique_ptr<Entry[]> entries_;
+  std::size_t size_ = 0;
 };
 
 }  // namespace fas::search

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <string_view>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -217,7 +218,8 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
                   {"transposition_hits", st.tt_hits}, {"cycle_prunes", st.cycle_prunes},
                   {"commute_prunes", st.commute_prunes}, {"dive_expanded", st.dive_expanded}, {"hash_collisions", st.hash_collisions},
                   {"symmetry_prunes", st.symmetry_prunes}, {"seconds", st.seconds},
-                  {"nodes_per_second", rate}};
+                  {"nodes_per_second", rate}, {"threads", st.threads}, {"thread_expanded", st.thread_expanded},
+                  {"idle_share", st.idle_share}};
     std::cout << j.dump() << "\n";
   } else {
     if (r.found) {
@@ -238,6 +240,9 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
         args.search.symmetry ? fmt::format(", symmetry prunes {}", st.symmetry_prunes) : "",
         st.hash_collisions ? fmt::format(", hash collisions caught {}", st.hash_collisions) : "");
     std::cout << fmt::format("seconds {:.3f}, {:.0f} nodes/s\n", st.seconds, rate);
+    if (std::any_of(st.thread_expanded.begin(), st.thread_expanded.end(), [](std::uint64_t n) { return n > 0; }))
+      std::cout << fmt::format("threads {}, expanded by each in the split iterations {}, idle {:.0f}%\n", st.threads,
+                               fmt::join(st.thread_expanded, " "), 100 * st.idle_share);
   }
   if (r.stopped_by == "interrupted") return kExitInterrupted;
   if (r.stopped_by == "max-memory") return kExitMemory;
@@ -274,7 +279,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_flag("!--no-commute", args->search.commute,
                 "plan: search every order of firings at one instant that commute");
   sub->add_flag("--symmetry", args->search.symmetry,
-                "plan: skip a child that mirrors a sibling under a swap of interchangeable constants (turns --no-commute on)");
+                "plan: one state for the mirror images under a swap of interchangeable constants (and, with --no-commute, skip a child mirroring a sibling)");
   sub->add_option("--tt-mb", args->search.tt_mb, "plan: the transposition table's size in MiB (0: none; default 64)")
       ->check(integer_in(0, kMaxTranspositionMb))
       ->type_name("MB");
@@ -282,6 +287,11 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--match", args->match, "plan: incremental (RETE deltas) or naive (rematch every node)")
       ->check(CLI::IsMember({"incremental", "naive"}))
       ->type_name("HOW");
+  args->search.threads = std::max(1u, std::thread::hardware_concurrency());
+  sub->add_option("--threads", args->search.threads,
+                  "plan: threads searching (default: the cores there are; 1: one, the serial search)")
+      ->check(integer_in(1, 256))
+      ->type_name("N");
   sub->add_option("--max-nodes", args->search.max_nodes, "plan: stop after expanding this many nodes (exit 3)")
       ->check(integer_in(1, UINT64_MAX))
       ->type_name("N");
@@ -295,7 +305,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             // An option of the other mode would be ignored: refuse it rather than say nothing.
             const bool plan = args->mode == "plan";
             for (const char* name : {"--trace", "--final-facts", "--all-facts", "--max-firings", "--no-loop-check", "--no-sort", "--no-cycle", "--no-trans",
-                                     "--no-commute", "--symmetry", "--tt-mb", "--wait", "--match", "--max-nodes", "--time-limit",
+                                     "--no-commute", "--symmetry", "--tt-mb", "--wait", "--match", "--threads", "--max-nodes", "--time-limit",
                                      "--max-memory"}) {
               bool chain_only = std::string_view(name) == "--trace" || std::string_view(name) == "--final-facts" ||
                                 std::string_view(name) == "--max-firings" || std::string_view(name) == "--no-loop-check" ||

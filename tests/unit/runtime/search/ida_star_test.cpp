@@ -19,202 +19,15 @@
 #include "detail/search.h"
 #include "match/naive_matcher.h"
 #include "search/symmetry.h"
+#include "random_cells.h"
 #include "test_support.h"
 
 using namespace fas;
 
-namespace {
-
-// Robots with their own speed per job kind, jobs with durations and precedences: the optimal
-// schedule is an unrelated-machines problem that a greedy agenda order does not solve. With
-// `decimals`, job durations have that many decimals (1.4, 2.35), whose sums floating point misses.
-// `identical`: every robot has the same speeds (interchangeable robots, search/symmetry.h).
-std::string random_cell(std::mt19937& rng, int decimals = 0, bool identical = false) {
-  auto pick = [&](int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); };
-  int robots = 1 + pick(3), jobs = 2 + pick(3);
-  if (identical) robots = 2 + pick(3);
-  int speeds[2] = {1 + pick(3), 1 + pick(3)};
-  std::string out = R"(states { (Robot ?r Ready) (Job ?j ?kind ?d:num) (Speed ?r ?kind ?s:int)
-  (After ?j ?before) (Done ?j) (Started ?j) }
-init {)";
-  for (int r = 0; r < robots; ++r) {
-    out += fmt::format(" (Robot r{} Ready)", r);
-    for (int k = 0; k < 2; ++k) out += fmt::format(" (Speed r{} k{} {})", r, k, identical ? speeds[k] : 1 + pick(3));
-  }
-  for (int j = 0; j < jobs; ++j) {
-    if (decimals == 0) out += fmt::format(" (Job j{} k{} {})", j, pick(2), 1 + pick(4));
-    else out += fmt::format(" (Job j{} k{} {:.{}f})", j, pick(2), (1 + pick(400)) / 100.0, decimals);
-    if (j > 0 && pick(3) == 0) out += fmt::format(" (After j{} j{})", j, pick(j));
-  }
-  out += R"( }
-rule start {
-  pre (Robot ?r Ready) (Job ?j ?k ?d) (Speed ?r ?k ?s)
-      not { (After ?j ?b) ?b != none } 
-  delete (Robot ?r Ready) (Job ?j ?k ?d)
-  add (Robot ?r Ready) (Done ?j)
-  action (Do ?r ?j)
-  delay ?d * ?s
-  priority 2
-}
-rule release {
-  pre ?a <- (After ?j ?b) (Done ?b)
-  delete ?a
-  priority 3
-}
-goal)";
-  for (int j = 0; j < jobs; ++j) out += fmt::format(" (Done j{})", j);
-  return out + "\n";
-}
-
-// A product of n parts in a line (x0 ... x{n-1}): every run of two or more parts is a node, and
-// each way of cutting a run in two is an op, with a random time.
-std::string random_line_graph(std::mt19937& rng, const std::string& name, int n) {
-  auto run = [&](int a, int b) {  // parts a..b-1
-    if (b - a == 1) return fmt::format("{}x{}", name, a);
-    if (a == 0 && b == n) return name;
-    return fmt::format("{}n{}_{}", name, a, b);
-  };
-  std::string out = fmt::format("graph {} {{\n  parts {{", name);
-  for (int i = 0; i < n; ++i) out += " " + run(i, i + 1);
-  out += " }\n";
-  for (int len = 2; len < n; ++len)
-    for (int a = 0; a + len <= n; ++a) {
-      out += fmt::format("  node {} {{", run(a, a + len));
-      for (int i = a; i < a + len; ++i) out += " " + run(i, i + 1);
-      out += " }\n";
-    }
-  int op = 0;
-  for (int len = 2; len <= n; ++len)
-    for (int a = 0; a + len <= n; ++a)
-      for (int cut = a + 1; cut < a + len; ++cut)
-        out += fmt::format("  op {}o{} join {} <- {} {} time {};\n", name, op++, run(a, a + len), run(a, cut),
-                           run(cut, a + len), 1 + rng() % 2);
-  return out + "}\n";
-}
-
-// The two-robot cell's own rules (examples/two-robot-cell/cell.fas) on one or two random
-// products, a random arrival order, and a rule that makes the estimate inconsistent (but still
-// admissible): a robot may put a part back into the buffer.
-test::Files random_assembly_cell(std::mt19937& rng) {
-  std::ifstream in(std::filesystem::path(FASC_SOURCE_DIR) / "examples/two-robot-cell/cell.fas");
-  std::stringstream cell;
-  cell << in.rdbuf();
-  test::Files files{{"cell.fas", cell.str()}};
-  int products = 1 + static_cast<int>(rng() % 2);
-  std::vector<std::pair<std::string, std::string>> parts;  // unit, part
-  std::string main = "import \"cell.fas\";\n", units;
-  for (int p = 0; p < products; ++p) {
-    std::string name = fmt::format("P{}", p);
-    int n = products == 1 ? 2 + static_cast<int>(rng() % 3) : 2;
-    files[name + ".aog"] = random_line_graph(rng, name, n);
-    main += fmt::format("import \"{}.aog\";\n", name);
-    for (int i = 0; i < n; ++i) parts.emplace_back("u" + name, fmt::format("{}x{}", name, i));
-    units += fmt::format(" (Unit u{0} {0}) (Open u{0})", name);
-  }
-  std::shuffle(parts.begin(), parts.end(), rng);
-  main += "init {" + units;
-  for (std::size_t i = 0; i < parts.size(); ++i) main += fmt::format(" (Arrival {} {} {})", i + 1, parts[i].first, parts[i].second);
-  main += R"( }
-rule put_back {
-  pre (Ready ?r) (Has ?r ?u ?p) (Part ?_ ?p) (BufferSpace ?b) ?b > 0 (Sites ?r ?k)
-  delete (Ready ?r) (Has ?r ?u ?p) (Sites ?r ?k) (BufferSpace ?b)
-  add (Ready ?r) (Buffered ?u ?p) (Sites ?r ?k + 1) (BufferSpace ?b - 1)
-  delay 1
-}
-)";
-  files["main.fas"] = main;  // the goal is the cell's: every unit finished
-  return files;
-}
-
-bool less_values(const std::vector<Value>& a, const std::vector<Value>& b) {
-  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), [](const Value& x, const Value& y) {
-    if (x.kind() != y.kind()) return x.kind() < y.kind();
-    return x.as_int() < y.as_int();
-  });
-}
-
-bool less_entries(const std::pair<Time, std::vector<Value>>& a, const std::pair<Time, std::vector<Value>>& b) {
-  if (a.first != b.first) return a.first < b.first;
-  return less_values(a.second, b.second);
-}
-
-// Uniform-cost search over environments kept as values: facts, delayed entries and time.
-struct State {
-  std::set<std::vector<Value>, bool (*)(const std::vector<Value>&, const std::vector<Value>&)> facts{less_values};
-  std::multiset<std::pair<Time, std::vector<Value>>, bool (*)(const std::pair<Time, std::vector<Value>>&, const std::pair<Time, std::vector<Value>>&)> delayed{less_entries};
-  Time time;
-  bool operator<(const State& o) const {
-    if (time != o.time) return time < o.time;
-    if (facts.size() != o.facts.size()) return facts.size() < o.facts.size();
-    if (delayed.size() != o.delayed.size()) return delayed.size() < o.delayed.size();
-    auto fa = facts.begin(), fb = o.facts.begin();
-    for (; fa != facts.end(); ++fa, ++fb) {
-      if (less_values(*fa, *fb)) return true;
-      if (less_values(*fb, *fa)) return false;
-    }
-    auto da = delayed.begin(), db = o.delayed.begin();
-    for (; da != delayed.end(); ++da, ++db) {
-      if (less_entries(*da, *db)) return true;
-      if (less_entries(*db, *da)) return false;
-    }
-    return false;
-  }
-};
-
-// The least makespan, or nothing when no schedule reaches the goal; -1 when more than
-// `max_states` states would be needed to tell.
-std::optional<Time> uniform_cost(const CompiledRules& rs, std::size_t max_states = SIZE_MAX) {
-  NaiveMatcher naive(rs);
-  auto load = [&](const State& s, WorkingMemory& wm) {
-    for (const auto& f : s.facts) wm.insert(f);
-  };
-  State root;
-  for (const auto& f : rs.init) root.facts.insert(f);
-  auto cmp = [](const State& a, const State& b) { return b.time < a.time; };
-  std::priority_queue<State, std::vector<State>, decltype(cmp)> open(cmp);
-  // A state's time is part of it, so the first path to a state is as cheap as any: states are
-  // kept once, when first generated.
-  std::set<State> seen;
-  auto push = [&](State&& c) {
-    if (seen.insert(c).second) open.push(std::move(c));
-  };
-  push(State(root));
-  while (!open.empty()) {
-    State s = open.top();
-    open.pop();
-    WorkingMemory wm;
-    load(s, wm);
-    if (naive.goal_matches(wm) > 0) return s.time;
-    if (seen.size() > max_states) return Time::ticks(-1);
-    auto acts = naive.activations(wm);
-    for (const Activation& a : acts) {
-      EvaluatedFiring e;
-      evaluate_firing(rs, wm, a, e);
-      State c = s;
-      for (FactId d : e.deletes) {
-        auto fields = wm.fields(d);
-        c.facts.erase(std::vector<Value>(fields.begin(), fields.end()));
-      }
-      for (auto& f : e.adds) {
-        if (e.delay == Time()) c.facts.insert(f);
-        else c.delayed.insert({s.time + e.delay, f});
-      }
-      push(std::move(c));
-    }
-    if (acts.empty() && !s.delayed.empty()) {
-      State c = s;
-      c.time = c.delayed.begin()->first;
-      while (!c.delayed.empty() && c.delayed.begin()->first <= c.time) {
-        c.facts.insert(c.delayed.begin()->second);
-        c.delayed.erase(c.delayed.begin());
-      }
-      push(std::move(c));
-    }
-  }
-  return std::nullopt;
-}
-
-}  // namespace
+using test::random_assembly_cell;
+using test::random_cell;
+using test::random_line_graph;
+using test::uniform_cost;
 
 TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhancement on and off") {
   int solved = 0;
@@ -460,6 +273,70 @@ TEST_CASE("interchangeable constants: robots the rules never name, with mirrored
                       "rule fix { pre (Ready a) (Job ?j) delete (Job ?j) delay 1 }") == 0);
 }
 
+TEST_CASE("a state and its mirror image under interchangeable robots have one canonical key") {
+  std::string rules = R"(
+    states { (Ready ?r) (Speed ?r ?s:int) (Job ?j) (Done ?r ?j) }
+    rule go { pre (Ready ?r) (Speed ?r ?s) (Job ?j) delete (Ready ?r) (Job ?j) add (Ready ?r) (Done ?r ?j) delay ?s }
+    goal not (Job ?_)
+  )";
+  // The state after each (robot, job) of `takes` in turn.
+  using Takes = std::vector<std::pair<std::string, std::string>>;
+  auto key_after = [](const CompiledRules& rs, const Takes& takes) {
+    Environment env(rs, MatchKind::Incremental);
+    for (const auto& [robot, job] : takes) {
+      std::vector<Activation> acts;
+      env.activations(acts);
+      bool fired = false;
+      for (const Activation& a : acts) {
+        auto ready = env.facts().fields(a.facts[0]), the_job = env.facts().fields(a.facts[2]);
+        if (rs.symbols.text(ready[1].as_symbol()) == robot && rs.symbols.text(the_job[1].as_symbol()) == job) {
+          EvaluatedFiring e;
+          env.fire(a, e);
+          fired = true;
+          break;
+        }
+      }
+      REQUIRE(fired);
+    }
+    search::Symmetry sym(rs);
+    search::Symmetry::Key k = sym.canonical(env);
+    return std::tuple(k.hash, k.check, env.hash());
+  };
+  auto same = test::compile_text(rules + "init { (Ready a) (Ready b) (Ready c) (Speed a 2) (Speed b 2) (Speed c 2) (Job j1) (Job j2) }");
+  REQUIRE(same);
+  // The robots, and the jobs too (no rule names them either).
+  std::vector<std::vector<std::string>> classes;
+  search::Symmetry found(*same);
+  for (const auto& c : found.classes()) {
+    classes.emplace_back();
+    for (SymbolId m : c) classes.back().push_back(std::string(same->symbols.text(m)));
+  }
+  CHECK(classes == std::vector<std::vector<std::string>>{{"a", "b", "c"}, {"j1", "j2"}});
+  auto [ha, ca, pa] = key_after(*same, {{"a", "j1"}});
+  auto [hb, cb, pb] = key_after(*same, {{"b", "j2"}});
+  CHECK(pa != pb);  // two states
+  CHECK(ha == hb);  // one image
+  CHECK(ca == cb);
+  // Two robots busy: a-j1 then c-j2 and c-j1 then b-j2 are mirror images (a->c, c->b, b->a).
+  auto [h1, c1, p1] = key_after(*same, {{"a", "j1"}, {"c", "j2"}});
+  auto [h2, c2, p2] = key_after(*same, {{"c", "j1"}, {"b", "j2"}});
+  CHECK(p1 != p2);
+  CHECK(h1 == h2);
+  CHECK(c1 == c2);
+  CHECK(h1 != ha);
+  // Robots of different speeds: the jobs are a class, the robots are not.
+  auto apart = test::compile_text(rules + "init { (Ready a) (Ready b) (Speed a 2) (Speed b 3) (Job j1) (Job j2) }");
+  REQUIRE(apart);
+  REQUIRE(search::Symmetry(*apart).classes().size() == 1);
+  auto [hx, cx, px] = key_after(*apart, {{"b", "j1"}});
+  auto [hy, cy, py] = key_after(*apart, {{"b", "j2"}});
+  auto [hz, cz, pz] = key_after(*apart, {{"a", "j1"}});
+  CHECK(px != py);
+  CHECK(hx == hy);
+  CHECK(cx == cy);
+  CHECK(hx != hz);
+}
+
 TEST_CASE("the symmetry reduction keeps every makespan: random cells of identical robots, and the cell with 3 robots") {
   int pruned_cells = 0;
   for (unsigned seed = 1; seed <= 60; ++seed) {
@@ -468,16 +345,19 @@ TEST_CASE("the symmetry reduction keeps every makespan: random cells of identica
     REQUIRE(rs);
     INFO("seed " << seed);
     std::optional<Time> want = uniform_cost(*rs);
-    for (bool wait : {false, true}) {
-      SearchOptions plain = test::enhancements(0b0111), sym = plain;
-      plain.wait = sym.wait = wait;
-      sym.symmetry = true;
-      SearchResult a = plan_schedule(*rs, plain), b = plan_schedule(*rs, sym);
-      REQUIRE(a.found == b.found);
-      CHECK(a.makespan == b.makespan);
-      if (wait && want) CHECK(b.makespan == *want);
-      pruned_cells += b.stats.symmetry_prunes > 0;
-    }
+    for (bool wait : {false, true})
+      for (int combo : {0b0111, 0b1111}) {  // Commute off (branching symmetry too) and on
+        INFO("wait " << wait << ", enhancements " << combo);
+        SearchOptions plain = test::enhancements(combo), sym = plain;
+        plain.wait = sym.wait = wait;
+        sym.symmetry = true;
+        SearchResult a = plan_schedule(*rs, plain), b = plan_schedule(*rs, sym);
+        REQUIRE(a.found == b.found);
+        CHECK(a.makespan == b.makespan);
+        if (wait && want) CHECK(b.makespan == *want);
+        if (combo & 8) CHECK(b.stats.symmetry_prunes == 0);
+        else pruned_cells += b.stats.symmetry_prunes > 0;
+      }
   }
   CHECK(pruned_cells > 20);
   // The two-robot cell's flashlight with a third robot, R3, as Adept and CRS are: the same
