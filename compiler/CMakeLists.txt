@@ -11,6 +11,7 @@ add_library(fas_compiler STATIC
   diag/render.cpp
   front_end.cpp
   ir/ir_dump.cpp
+  ir/join_order.cpp
   ir/lower.cpp
   load/load.cpp
   parse/error_listener.cpp

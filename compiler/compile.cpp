@@ -25,7 +25,7 @@ RuleSet compile_files(const std::vector<std::string>& files, const CompileOption
       throw Error(ErrorKind::Compile, fmt::format("the sequence is not an assembly sequence: {}", why));
   fe.ast = {};
   ArtifactInfo info = artifact_info(sources);
-  return RuleSet(std::make_shared<const CompiledRules>(compile_rule_set(*fe.checked)), info.compiler_version,
+  return RuleSet(std::make_shared<const CompiledRules>(compile_rule_set(*fe.checked, options.written_join_order ? ir::JoinOrder::Written : ir::JoinOrder::Optimised)), info.compiler_version,
                  info.source_hash);
 }
 

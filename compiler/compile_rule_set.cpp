@@ -5,8 +5,8 @@
 
 namespace fas {
 
-CompiledRules compile_rule_set(const sema::Program& program) {
-  return rete::build_network(ir::lower(program));
+CompiledRules compile_rule_set(const sema::Program& program, ir::JoinOrder join_order) {
+  return rete::build_network(ir::lower(program, join_order));
 }
 
 }  // namespace fas

@@ -3,10 +3,13 @@
 #pragma once
 
 #include "detail/compiled_rules.h"
+#include "ir/join_order.h"
 #include "sema/checked.h"
 
 namespace fas {
 
-CompiledRules compile_rule_set(const sema::Program& program);
+// `join_order`: the network joins each rule's patterns in the order the compiler chooses
+// (ir/join_order.h), or as written.
+CompiledRules compile_rule_set(const sema::Program& program, ir::JoinOrder join_order = ir::JoinOrder::Optimised);
 
 }  // namespace fas

@@ -11,7 +11,8 @@ namespace {
 
 class Lowering {
  public:
-  Lowering(const sema::Program& in, Program& out) : in_(in), out_(out) {}
+  Lowering(const sema::Program& in, Program& out, JoinOrder join_order)
+      : in_(in), out_(out), join_order_(join_order), stats_(in) {}
 
   Rule rule(const sema::Rule& r) {
     Rule out = body(r.name, r.body);
@@ -42,10 +43,13 @@ class Lowering {
     slots_.assign(b.vars.size(), std::nullopt);
     Rule out;
     out.name = name;
-    // Network order: the positive patterns as written (they bind), then the `not`s.
+    // Network order: the positive patterns (they bind) as written or as the join order chooses
+    // (ir/join_order.h), then the `not`s.
     std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < b.patterns.size(); ++i)
-      if (!b.patterns[i].negated) order.push_back(i);
+    if (join_order_ == JoinOrder::Optimised) order = stats_.order(b);
+    else
+      for (std::size_t i = 0; i < b.patterns.size(); ++i)
+        if (!b.patterns[i].negated) order.push_back(i);
     for (std::size_t i = 0; i < b.patterns.size(); ++i)
       if (b.patterns[i].negated) order.push_back(i);
     out.info.pattern_level.resize(b.patterns.size());
@@ -153,12 +157,14 @@ class Lowering {
 
   const sema::Program& in_;
   Program& out_;
+  JoinOrder join_order_;
+  JoinStatistics stats_;
   std::vector<std::optional<Slot>> slots_;  // per variable of the body being lowered
 };
 
 }  // namespace
 
-Program lower(const sema::Program& in) {
+Program lower(const sema::Program& in, JoinOrder join_order) {
   Program out;
   out.symbols = in.symbols;
   out.priority_levels = in.priority_levels;
@@ -198,7 +204,7 @@ Program lower(const sema::Program& in) {
     r.fetch = h.fetch;
     r.op_time = h.op_time;
   }
-  Lowering l(in, out);
+  Lowering l(in, out, join_order);
   for (const sema::Rule& r : in.rules) out.rules.push_back(l.rule(r));
   if (in.goal) out.goal = l.goal(*in.goal);
   return out;

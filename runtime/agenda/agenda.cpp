@@ -11,6 +11,7 @@ Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, Rul
   a.rule = rule;
   a.priority = rs.rule(rule).priority;
   a.facts.assign(facts.begin(), facts.end());
+  a.written = rs.rule(rule).pattern_level;
   for (FactId f : facts)
     if (f.valid()) a.tags.push_back(wm.tag(f));
   std::sort(a.tags.begin(), a.tags.end(), std::greater<>());
@@ -24,6 +25,9 @@ bool fires_before(const Activation& a, const Activation& b) {
     if (a.tags[i] != b.tags[i]) return a.tags[i] > b.tags[i];
   if (a.tags.size() != b.tags.size()) return a.tags.size() > b.tags.size();
   if (a.rule != b.rule) return a.rule < b.rule;
+  for (std::uint16_t level : a.written)
+    if (level < a.facts.size() && level < b.facts.size() && a.facts[level] != b.facts[level])
+      return a.facts[level] < b.facts[level];
   return std::lexicographical_compare(a.facts.begin(), a.facts.end(), b.facts.begin(), b.facts.end());
 }
 

@@ -1,7 +1,9 @@
 // The conflict set: every activation (a rule with the facts of one match), updated in place as
 // facts come and go. Order: higher priority first; then recency, as CLIPS's depth strategy: the
 // time tags of each activation's facts, newest first, compared in turn, the newer wins (so the
-// match of the most recent fact comes first); then the rule declared first; then the facts' ids.
+// match of the most recent fact comes first); then the rule declared first; then the facts' ids,
+// pattern by pattern in the order the rule writes them (not the network's join order, which the
+// compiler chooses: ir/join_order.h).
 // The order depends only on the facts and their tags, never on the history of matching, so every
 // matcher and every run gives the same order.
 #pragma once
@@ -10,6 +12,7 @@
 #include <memory_resource>
 #include <optional>
 #include <set>
+#include <span>
 #include <vector>
 
 #include <boost/container/small_vector.hpp>
@@ -24,6 +27,7 @@ struct Activation {
   std::int64_t priority = 1;
   boost::container::small_vector<std::uint64_t, 8> tags;  // newest first
   boost::container::small_vector<FactId, 8> facts;        // per level; invalid at a `not`
+  std::span<const std::uint16_t> written;                  // the rule's level of each written pattern
 };
 
 // Builds the activation of `rule` for the facts of a match.

@@ -47,7 +47,7 @@ std::vector<std::string> kinds_of(const std::string& fas_text) {
   return c.kinds();
 }
 
-CompiledRules compile_files(const std::vector<std::string>& files, const LoadOptions& options) {
+CompiledRules compile_files(const std::vector<std::string>& files, const LoadOptions& options, ir::JoinOrder join_order) {
   std::vector<std::string> paths;
   for (const std::string& f : files) paths.push_back((fs::path(FASC_SOURCE_DIR) / f).string());
   SourceManager sources;
@@ -57,10 +57,10 @@ CompiledRules compile_files(const std::vector<std::string>& files, const LoadOpt
   FrontEnd fe = run_front_end(paths, with_stdlib, sources, diags);
   INFO(render_all(diags, sources));
   REQUIRE(fe.checked);
-  return compile_rule_set(*fe.checked);
+  return compile_rule_set(*fe.checked, join_order);
 }
 
-std::optional<CompiledRules> compile_text(const std::string& fas_text, std::string* errors) {
+std::optional<CompiledRules> compile_text(const std::string& fas_text, std::string* errors, ir::JoinOrder join_order) {
   SourceManager sources;
   Diagnostics diags;
   SourceId id = sources.add("test.fas", fas_text);
@@ -72,7 +72,7 @@ std::optional<CompiledRules> compile_text(const std::string& fas_text, std::stri
     if (errors) *errors = render_all(diags, sources);
     return std::nullopt;
   }
-  return compile_rule_set(*checked);
+  return compile_rule_set(*checked, join_order);
 }
 
 }  // namespace fas::test

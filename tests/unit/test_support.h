@@ -12,6 +12,7 @@
 #include "detail/compiled_rules.h"
 #include "detail/search.h"
 #include "front_end.h"
+#include "ir/join_order.h"
 
 // Lists of diagnostic kinds print as such when a check fails.
 template <>
@@ -61,10 +62,12 @@ class Compilation {
 std::vector<std::string> kinds_of(const std::string& fas_text);
 
 // Files of the repository (paths below its root) compiled to a rule set; REQUIREs success.
-CompiledRules compile_files(const std::vector<std::string>& files, const LoadOptions& options = {});
+CompiledRules compile_files(const std::vector<std::string>& files, const LoadOptions& options = {},
+                            ir::JoinOrder join_order = ir::JoinOrder::Optimised);
 
 // One .fas text compiled in memory to a rule set; on errors, nothing and the rendered messages.
-std::optional<CompiledRules> compile_text(const std::string& fas_text, std::string* errors = nullptr);
+std::optional<CompiledRules> compile_text(const std::string& fas_text, std::string* errors = nullptr,
+                                          ir::JoinOrder join_order = ir::JoinOrder::Optimised);
 
 // The search options of one of the 16 combinations of Sort, Cycle, Trans and Commute (bits 0-3
 // of `combo`), with a 1 MiB transposition table.

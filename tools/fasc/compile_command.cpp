@@ -73,9 +73,9 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
             FrontEnd& fe = c.fe;
             if (args->dump == "ast") std::cout << ast::dump(fe.ast, sources);
             if (args->dump == "checked") std::cout << sema::dump(*fe.checked);
-            if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked));
+            if (args->dump == "ir") std::cout << ir::dump(ir::lower(*fe.checked, args->in.join()));
             if (args->dump == "rete" || !args->dot.empty() || !args->output.empty() || !args->emit.empty()) {
-              CompiledRules rs = compile_rule_set(*fe.checked);
+              CompiledRules rs = compile_rule_set(*fe.checked, args->in.join());
               if (args->dump == "rete") std::cout << dump_network(rs);
               auto write = [](const std::string& path, const std::string& text) {
                 std::string err = write_file_atomically(path, text);

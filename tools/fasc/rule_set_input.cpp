@@ -39,6 +39,10 @@ void RuleSetInputs::add_options(CLI::App& sub, const char* files_help) {
   sub.add_option("--sequence", sequence, "a fixed sequence: ops that make one solution tree, in order")
       ->type_name("OPS")
       ->excludes(o);
+  sub.add_option("--join-order", join_order,
+                 "optimised (default: the compiler orders each rule's joins) or written (as the rule file has them)")
+      ->check(CLI::IsMember({"optimised", "written"}))
+      ->type_name("HOW");
 }
 
 void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out) {
@@ -74,8 +78,8 @@ std::optional<std::string> read_input_file(const std::string& path, const Global
 std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
   const auto& files = in.files;
   if (files.size() == 1 && files[0].ends_with(".fasb")) {
-    if (!in.graph.empty() || !in.only.empty() || !in.sequence.empty()) {
-      std::cerr << "fasc: error: --graph, --only and --sequence apply to sources; a .fasb is compiled already\n";
+    if (!in.graph.empty() || !in.only.empty() || !in.sequence.empty() || in.join_order != "optimised") {
+      std::cerr << "fasc: error: --graph, --only, --sequence and --join-order apply to sources; a .fasb is compiled already\n";
       status = kExitUsage;
       return nullptr;
     }
@@ -108,7 +112,7 @@ std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in
   if (!c.fe.checked) return nullptr;
   // The syntax tree is done with once checked; a data file's tree is the largest thing held.
   c.fe.ast = {};
-  return std::make_shared<const CompiledRules>(compile_rule_set(*c.fe.checked));
+  return std::make_shared<const CompiledRules>(compile_rule_set(*c.fe.checked, in.join()));
 }
 
 }  // namespace fas::cli

@@ -11,6 +11,7 @@
 #include "detail/artifact.h"
 #include "detail/compiled_rules.h"
 #include "front_end.h"
+#include "ir/join_order.h"
 
 namespace fas::cli {
 
@@ -24,6 +25,10 @@ struct RuleSetInputs {
   std::string graph;
   std::string only;
   std::string sequence;
+  std::string join_order = "optimised";  // --join-order: optimised or written (sources only)
+  [[nodiscard]] ir::JoinOrder join() const {
+    return join_order == "written" ? ir::JoinOrder::Written : ir::JoinOrder::Optimised;
+  }
 
   // The files (a positional list, required, described by `files_help`) and the options above.
   void add_options(CLI::App& sub, const char* files_help);

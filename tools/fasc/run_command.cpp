@@ -88,8 +88,12 @@ class Printer {
       nlohmann::json j{{"time", f.time.units()}, {"rule", rule.name}, {"delay", f.delay.units()}};
       j["actions"] = tuples_json(rs_.symbols, f.actions);
       if (matches) {
+        // The rule's conditions as written (the network may join them in another order).
         j["matches"] = nlohmann::json::array();
-        for (const auto& m : f.matched) j["matches"].push_back(m.empty() ? nlohmann::json() : tuple_json(rs_.symbols, m));
+        for (std::uint16_t level : rule.pattern_level) {
+          const auto& m = f.matched[level];
+          j["matches"].push_back(m.empty() ? nlohmann::json() : tuple_json(rs_.symbols, m));
+        }
         j["bindings"] = nlohmann::json::object();
         for (const VarInfo& v : rule.vars)
           if (v.name[0] != '$') j["bindings"][v.name] = value_json(rs_.symbols, f.matched[v.slot.level][v.slot.field]);
@@ -101,9 +105,10 @@ class Printer {
     std::cout << fmt::format("{:>8}  {:<14} {}{}\n", f.time.text(), rule.name, actions,
                              f.delay != Time() ? "  delay " + f.delay.text() : "");
     if (!matches) return;
-    for (std::size_t l = 0; l < f.matched.size(); ++l)
-      std::cout << fmt::format("{:>10}L{} {}\n", "", l,
-                               f.matched[l].empty() ? "not: nothing matches" : tuple_text(rs_.symbols, f.matched[l]));
+    for (std::size_t i = 0; i < rule.pattern_level.size(); ++i) {
+      const auto& m = f.matched[rule.pattern_level[i]];
+      std::cout << fmt::format("{:>10}{}. {}\n", "", i + 1, m.empty() ? "not: nothing matches" : tuple_text(rs_.symbols, m));
+    }
     std::string bindings;
     for (const VarInfo& v : rule.vars)
       if (v.name[0] != '$')

@@ -19,6 +19,9 @@ struct CompileOptions {
   std::vector<std::string> only_ops;   // the graph's ops the rules may use (all when empty)
   std::vector<std::string> sequence;   // a fixed sequence: ops making one solution tree, in order
   std::size_t max_source_bytes = std::size_t{256} << 20;
+  // Join each rule's patterns as written instead of in the order the compiler chooses (the
+  // results are the same; docs/language.md, "pre").
+  bool written_join_order = false;
 };
 
 RuleSet compile_files(const std::vector<std::string>& files, const CompileOptions& options = {});

@@ -214,3 +214,83 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
   CHECK(shared > 200);
   CHECK(split > 50);
 }
+
+namespace {
+
+// An activation as the rule writes it: its facts pattern by pattern in the written order.
+std::string written(const CompiledRules& rs, const Activation& a) {
+  const Rule& r = rs.rule(a.rule);
+  std::string out = r.name + "(";
+  for (std::uint16_t level : r.pattern_level)
+    out += a.facts[level].valid() ? fmt::format(" {}", a.facts[level].value) : std::string(" -");
+  return out + " )";
+}
+
+}  // namespace
+
+TEST_CASE("the join order the compiler chooses and the written one: the same agenda after every delta") {
+  int reordered = 0, checked = 0;
+  for (unsigned seed = 1; seed <= 600; ++seed) {
+    Generator gen(seed);
+    if (seed % 5 == 0) {
+      gen.max_rules = 40;
+      gen.const_percent = 60;
+    }
+    std::string text = gen.rule_set();
+    // Initial facts, so that the optimiser has sizes to go by (and some shapes are static).
+    std::string init = "init {";
+    Generator facts = gen;  // its arities, another stream
+    facts.rng.seed(seed + 7919);
+    SymbolTable scratch;
+    for (int i = 0; i < 1 + gen.pick(12); ++i) {
+      std::vector<Value> f = facts.fact(scratch);
+      init += " (" + std::string(scratch.text(f[0].as_symbol()));
+      for (std::size_t k = 1; k < f.size(); ++k) init += " " + f[k].to_string(scratch);
+      init += ")";
+    }
+    text += init + " }\n";
+    std::string errors;
+    auto opt = test::compile_text(text, &errors, ir::JoinOrder::Optimised);
+    auto as_written = test::compile_text(text, &errors, ir::JoinOrder::Written);
+    INFO("seed " << seed << "\n" << text << errors);
+    REQUIRE(opt);
+    REQUIRE(as_written);
+    for (std::size_t r = 0; r < opt->rules.size(); ++r)
+      reordered += opt->rules[r].pattern_level != as_written->rules[r].pattern_level;
+    WorkingMemory wm_a, wm_b;
+    Agenda agenda_a, agenda_b;
+    ReteMatcher a(*opt, wm_a, agenda_a), b(*as_written, wm_b, agenda_b);
+    for (const auto& f : opt->init) {
+      auto ra = wm_a.insert(f), rb = wm_b.insert(f);
+      if (ra.inserted) a.on_insert(ra.id);
+      if (rb.inserted) b.on_insert(rb.id);
+    }
+    for (int step = 0; step < 30; ++step) {
+      bool retract = wm_a.size() > 0 && (gen.chance(35) || wm_a.size() > 14);
+      if (retract) {
+        auto live = wm_a.by_tag();
+        FactId f = live[static_cast<std::size_t>(gen.pick(static_cast<int>(live.size())))];
+        FactId g = wm_b.find(wm_a.fields(f));
+        REQUIRE(g.valid());
+        a.on_erase(f);
+        wm_a.erase(f);
+        b.on_erase(g);
+        wm_b.erase(g);
+      } else {
+        std::vector<Value> f = gen.fact(opt->symbols);
+        auto ra = wm_a.insert(f), rb = wm_b.insert(f);
+        if (ra.inserted) a.on_insert(ra.id);
+        if (rb.inserted) b.on_insert(rb.id);
+      }
+      std::string got_a, got_b;
+      for (Agenda::Handle h : agenda_a.ordered()) got_a += written(*opt, agenda_a.get(h)) + "\n";
+      for (Agenda::Handle h : agenda_b.ordered()) got_b += written(*as_written, agenda_b.get(h)) + "\n";
+      INFO("step " << step);
+      REQUIRE(got_a == got_b);
+      REQUIRE(a.goal_matches() == b.goal_matches());
+      ++checked;
+    }
+  }
+  CHECK(checked == 18000);
+  CHECK(reordered > 300);
+}
