@@ -32,6 +32,40 @@ bool Footprint::same(const Activation& a) const {
   return a.rule == rule && std::equal(matched.begin(), matched.end(), a.facts.begin(), a.facts.end());
 }
 
+PortableFootprint Footprint::portable(const WorkingMemory& wm) const {
+  PortableFootprint p;
+  p.rule = rule;
+  for (FactId f : matched) {
+    auto fields = f.valid() ? wm.fields(f) : std::span<const Value>();
+    p.matched.emplace_back(fields.begin(), fields.end());
+  }
+  for (FactId f : deleted) p.deleted.emplace_back(wm.fields(f).begin(), wm.fields(f).end());
+  p.deleted_hashes.assign(deleted_hashes.begin(), deleted_hashes.end());
+  p.added_now.assign(added_now.begin(), added_now.end());
+  p.has_not = has_not;
+  return p;
+}
+
+bool Footprint::assign(const PortableFootprint& p, const WorkingMemory& wm) {
+  rule = p.rule;
+  matched.clear();
+  deleted.clear();
+  for (const auto& fields : p.matched) {
+    FactId f = fields.empty() ? FactId() : wm.find(fields);
+    if (!fields.empty() && !f.valid()) return false;
+    matched.push_back(f);
+  }
+  for (const auto& fields : p.deleted) {
+    FactId f = wm.find(fields);
+    if (!f.valid()) return false;
+    deleted.push_back(f);
+  }
+  deleted_hashes.assign(p.deleted_hashes.begin(), p.deleted_hashes.end());
+  added_now.assign(p.added_now.begin(), p.added_now.end());
+  has_not = p.has_not;
+  return true;
+}
+
 namespace {
 
 bool touches(const Footprint& writer, const Footprint& reader) {

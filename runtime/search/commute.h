@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <boost/container/small_vector.hpp>
 
@@ -20,6 +21,16 @@
 #include "detail/working_memory.h"
 
 namespace fas::search {
+
+// A footprint with its facts by their fields, not their ids: what another environment in the
+// same state (a parallel search's thread) takes over (search/parallel.h).
+struct PortableFootprint {
+  RuleId rule;
+  std::vector<std::vector<Value>> matched;  // per level; empty at a `not`
+  std::vector<std::vector<Value>> deleted;
+  boost::container::small_vector<std::uint64_t, 4> deleted_hashes, added_now;
+  bool has_not = false;
+};
 
 // What a firing reads and writes, taken before it changes anything.
 struct Footprint {
@@ -35,6 +46,10 @@ struct Footprint {
   void set_adds(const EvaluatedFiring& e);
   // The same activation: rule and facts (facts asleep stay alive, so their ids are not reused).
   [[nodiscard]] bool same(const Activation& a) const;
+  // By fields, from `wm` (where its facts are alive), and back into another working memory with
+  // the same facts: false when one is not there (then it is not taken over).
+  [[nodiscard]] PortableFootprint portable(const WorkingMemory& wm) const;
+  bool assign(const PortableFootprint& p, const WorkingMemory& wm);
 };
 
 [[nodiscard]] bool commute(const Footprint& a, const Footprint& b);

@@ -34,8 +34,12 @@ struct SharedSearch {
 
 // A node below the root, by the child taken at each depth: its position in the frame's order
 // (the order's size: the time update). The same environment gives the same order, so a search
-// of the same rule set finds the node again.
-using NodePath = std::vector<std::uint32_t>;
+// of the same rule set finds the node again. With it, the commuting reduction's sleep set there
+// (by fact fields), so that its subtree is searched as the serial search would.
+struct NodePath {
+  std::vector<std::uint32_t> path;
+  std::vector<search::PortableFootprint> sleep;
+};
 
 class IdaStar {
  public:
@@ -129,13 +133,19 @@ class IdaStar {
   }
   // One IDA* iteration of the subtree at `path` (from frontier()): the least f beyond the bound
   // (kInf: none), or the goal's f when found.
-  Time search_item(const NodePath& path, Time bound) {
+  Time search_item(const NodePath& item, Time bound) {
     depth_ = 0;
     if (std::optional<Time> leaf = enter(bound)) return *leaf;
-    for (std::uint32_t pos : path) {
+    for (std::size_t k = 0; k < item.path.size(); ++k) {
       Frame& fr = frame();
-      fr.next = pos;
+      fr.next = item.path[k];
       if (!next_child(fr)) return kInf;  // not the tree frontier() saw: cannot happen
+      if (k + 1 == item.path.size() && commute_) {
+        std::vector<search::Footprint>& sleep = frame_at(depth_ + 1).sleep;
+        sleep.clear();
+        for (const search::PortableFootprint& p : item.sleep)
+          if (!sleep.emplace_back().assign(p, env_.facts())) sleep.pop_back();
+      }
       StateKey key = state();
       frame_at(depth_ + 1).entry_f = kInf;
       if (o_.cycle && on_path(key)) {
@@ -149,7 +159,7 @@ class IdaStar {
         return *leaf;
       }
     }
-    Time t = dfs(bound, path.size());
+    Time t = dfs(bound, item.path.size());
     unwind();
     return t;
   }
@@ -406,7 +416,8 @@ class IdaStar {
       if (!leaf && depth_ == cut_) {
         // frontier(): the node is an item, its value for the searches of the items to find.
         NodePath& item = items_->emplace_back();
-        for (std::size_t d = 0; d < depth_; ++d) item.push_back(frames_[d].pos);
+        for (std::size_t d = 0; d < depth_; ++d) item.path.push_back(frames_[d].pos);
+        for (const search::Footprint& z : frame().sleep) item.sleep.push_back(z.portable(env_.facts()));
         leaf = kInf;
       }
       if (!leaf) continue;
