@@ -9,6 +9,7 @@
 #include <atomic>
 #include <deque>
 #include <optional>
+#include <set>
 #include <unordered_map>
 
 #include "detail/search.h"
@@ -126,6 +127,7 @@ class IdaStar {
   Time frontier(Time bound, std::size_t cut, std::vector<NodePath>& items) {
     cut_ = cut;
     items_ = &items;
+    item_states_.clear();
     Time t = search(bound);
     cut_ = SIZE_MAX;
     items_ = nullptr;
@@ -413,7 +415,11 @@ class IdaStar {
       push_path(key);
       ++depth_;
       std::optional<Time> leaf = enter(bound);
-      if (!leaf && depth_ == cut_) {
+      if (!leaf && depth_ == cut_ && !item_states_.insert({frame().state.key, frame().state.check}).second) {
+        // frontier(): the same state (or, under the symmetry reduction, its mirror image) at the
+        // same time as an item before: the same subtree value, searched once.
+        leaf = kInf;
+      } else if (!leaf && depth_ == cut_) {
         // frontier(): the node is an item, its value for the searches of the items to find.
         NodePath& item = items_->emplace_back();
         for (std::size_t d = 0; d < depth_; ++d) item.path.push_back(frames_[d].pos);
@@ -499,6 +505,7 @@ class IdaStar {
   SharedSearch* shared_;  // a parallel search's, or none
   std::size_t cut_ = SIZE_MAX;  // frontier(): the items' depth
   std::vector<NodePath>* items_ = nullptr;
+  std::set<std::pair<std::uint64_t, std::uint64_t>> item_states_;  // frontier(): the items' keys
   DeepestState deepest_;
   std::size_t deepest_copied_ = 0;
   bool deepest_kept_ = false;  // the root's copy is made (an empty state list is a copy too)
