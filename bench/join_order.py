@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The join order the compiler chooses (issue 13, compiler/ir/join_order.h) against the written
 order, on Manners, Waltz and cell.clp (chain runs: whole-process seconds), the two-robot cell
-(plans: seconds to the proof) and the identical-robots rule file on generated graphs of thousands
-of ops (plans cut at --max-nodes: seconds a node). Both orders interleaved (O W O W ...), --runs
+(plans: seconds to the proof) and the identical-robots rule file on generated graphs of many
+parts and of thousands of ops (plans cut at --max-nodes: microseconds a node). Where the
+compiler keeps the written order (`fasc compile --dump=rete`: "as written") the two networks are
+the same and the difference is the machine's noise. Both orders interleaved (O W O W ...), --runs
 times each; medians, ranges, and written / optimised (above 1: the optimiser wins). The results
 must agree (firings, makespans).
 
@@ -48,11 +50,12 @@ def main():
     for inst in ("pump-flashlight", "pump-gearbox"):
         cases.append((f"two-robot cell {inst}", [a.fasc, "run", "--json", "--threads", "1",
                       os.path.join(ROOT, "examples", "two-robot-cell", "instances", f"{inst}.fas")], "plan"))
-    for parts, seed in ((12, 1), (10, 2)):  # 3,469 and 7,688 ops
+    for parts, seed, extra in ((60, 1, ["--subassemblies", "40"]), (120, 2, ["--subassemblies", "40"]),
+                               (12, 1, ["--subassemblies", "3000", "--max-ops", "8000"]),
+                               (10, 2, ["--subassemblies", "3000", "--max-ops", "8000"])):
         out = os.path.join(tmp, f"robots_{parts}")
         subprocess.run(["python3", os.path.join(ROOT, "examples", "identical-robots", "gen_instance.py"), "--parts", str(parts),
-                        "--robots", "2", "--seed", str(seed), "--subassemblies", "3000", "--max-ops", "8000", "--out", out],
-                       check=True, stdout=subprocess.DEVNULL)
+                        "--robots", "2", "--seed", str(seed), *extra, "--out", out], check=True, stdout=subprocess.DEVNULL)
         ops = open(os.path.join(out, "g.aog")).read().count(" op ")
         cases.append((f"identical robots, {parts} parts, {ops:,} ops", [a.fasc, "run", "--json", "--threads", "1",
                       "--max-nodes", "3000", os.path.join(out, "rules.fas")], "nodes"))

@@ -9,6 +9,10 @@
 
 namespace fas::ir {
 
+namespace {
+constexpr double kClearGain = 4;  // a cross product this many times the mended order's matches
+}  // namespace
+
 JoinStatistics::JoinStatistics(const sema::Program& program) : program_(program) {
   std::size_t shapes = program.shapes.size();
   changed_by_.assign(shapes, 0);
@@ -57,39 +61,49 @@ std::vector<std::size_t> JoinStatistics::order(const sema::Body& body) const {
   for (std::size_t i = 0; i < body.patterns.size(); ++i)
     if (!body.patterns[i].negated) left.push_back(i);
   std::vector<char> bound(body.vars.size(), 0);
+  auto shares = [&](const sema::Pattern& p) {
+    return std::any_of(p.terms.begin(), p.terms.end(),
+                       [&](const sema::Term& t) { return t.kind == sema::Term::Kind::Var && bound[t.var.index()]; });
+  };
   double partial = 1;  // the estimated partial matches of the patterns placed
   while (!left.empty()) {
-    using Key = std::tuple<int, double, double, std::size_t>;  // unshared, changed, size, written
-    std::optional<Key> best;
+    // The written order, unless its next pattern shares no variable with those placed and
+    // matches more than one fact, while a later one shares one: then the best of those (least
+    // changed, fewest partial matches, written). A cross product with one fact (a constant's
+    // lookup, `(Takes load ?t)`) multiplies nothing.
     std::size_t at = 0;
-    double best_size = 0;
-    for (std::size_t k = 0; k < left.size(); ++k) {
-      const sema::Pattern& p = body.patterns[left[k]];
-      double size = partial * matches(p);
-      bool shares = false;
-      for (std::size_t i = 0; i < p.terms.size(); ++i) {
-        const sema::Term& t = p.terms[i];
-        if (t.kind == sema::Term::Kind::Var && bound[t.var.index()]) {
-          shares = true;
-          size /= distinct(p.shape, i);
+    if (!out.empty() && !shares(body.patterns[left[0]]) && matches(body.patterns[left[0]]) > 1) {
+      using Key = std::tuple<double, double, std::size_t>;
+      std::optional<Key> best;
+      std::size_t pick = 0;
+      for (std::size_t k = 1; k < left.size(); ++k) {
+        const sema::Pattern& p = body.patterns[left[k]];
+        if (!shares(p)) continue;
+        Key key{changed_by_[p.shape.index()], size_after(p, partial, bound), left[k]};
+        if (!best || key < *best) {
+          best = key;
+          pick = k;
         }
       }
-      size = std::max(size, 1.0);
-      Key key{out.empty() || shares ? 0 : 1, changed_by_[p.shape.index()], size, left[k]};
-      if (!best || key < *best) {
-        best = key;
-        at = k;
-        best_size = size;
-      }
+      // Only a clear gain: the estimates assume evenly spread values, which a graph's facts are
+      // not (a part is the child of many more ops than a large subassembly).
+      if (best && size_after(body.patterns[left[0]], partial, bound) >= kClearGain * std::get<1>(*best)) at = pick;
     }
     const sema::Pattern& chosen = body.patterns[left[at]];
+    partial = size_after(chosen, partial, bound);
     for (const sema::Term& t : chosen.terms)
       if (t.kind == sema::Term::Kind::Var) bound[t.var.index()] = 1;
-    partial = best_size;
     out.push_back(left[at]);
     left.erase(left.begin() + static_cast<std::ptrdiff_t>(at));
   }
   return out;
+}
+
+double JoinStatistics::size_after(const sema::Pattern& p, double partial, const std::vector<char>& bound) const {
+  double size = partial * matches(p);
+  for (std::size_t i = 0; i < p.terms.size(); ++i)
+    if (p.terms[i].kind == sema::Term::Kind::Var && bound[p.terms[i].var.index()]) size /= distinct(p.shape, i);
+  return std::max(size, 1.0);
 }
 
 }  // namespace fas::ir

@@ -1,16 +1,15 @@
 // The join order (issue 13): the order in which the network joins a rule's positive patterns.
 // A rule's meaning does not depend on it (docs/language.md), its cost does: a partial match is
 // kept for every prefix of the order, and a fact entering or leaving at one level rebuilds the
-// partial matches below it. The compiler chooses it from what it knows before any run:
-//   - which shapes are static (no rule adds or deletes them: the graphs' facts, a cell's
-//     constants), and how many initial facts each pattern matches, with its constants;
-//   - how many distinct values a field of those facts holds (the selectivity of a join on it);
-//   - which variables each pattern binds, so that no pattern joins without a shared variable
-//     while one that shares one is left (no cross products of partial matches);
-//   - how many rules change a shape (the facts that change at every firing go last).
-// Greedily: among the patterns that share a variable with those placed (any, for the first and
-// when none does), the least changed first, then the one whose partial matches are fewest,
-// then the written order.
+// partial matches below it. A cross product (a pattern that shares no variable with those before
+// it) keeps every combination. The compiler keeps the written order (a rule file's author often
+// ordered it with care: the two-robot cell's `Ready` and `Sites` last, CLIPS programs' control
+// facts first) and mends only that: where the next written pattern shares no variable with those
+// placed and matches more than one initial fact, while a later one shares one, the later one
+// comes first, if the estimate says it keeps at least 4 times fewer partial matches. Among several, the one whose shape
+// the fewest rules change (static shapes first: the graphs' facts, a cell's constants), then the
+// one with the fewest estimated partial matches (the initial facts matching its constants, over
+// the distinct values of each field it joins on), then the written order.
 #pragma once
 
 #include <cstddef>
@@ -32,6 +31,8 @@ class JoinStatistics {
  private:
   [[nodiscard]] double matches(const sema::Pattern& p) const;  // initial facts matching the constants
   [[nodiscard]] double distinct(sema::ShapeId shape, std::size_t field) const;
+  // The estimated partial matches once `p` is joined to `partial` ones binding `bound`.
+  [[nodiscard]] double size_after(const sema::Pattern& p, double partial, const std::vector<char>& bound) const;
 
   const sema::Program& program_;
   std::vector<double> changed_by_;  // per shape: the share of rules that add or delete its facts

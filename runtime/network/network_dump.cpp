@@ -1,5 +1,6 @@
 #include "detail/network_dump.h"
 
+#include <algorithm>
 #include <array>
 
 #include <fmt/format.h>
@@ -69,13 +70,12 @@ std::string dump_network(const CompiledRules& rs) {
   }
   for (std::size_t i = 0; i < rs.nodes.size(); ++i) out += node_line(rs, i) + "\n";
   // The join order each rule's patterns got (ir/join_order.h): the written patterns, numbered
-  // from 1, level by level.
+  // from 1, level by level (the `not`s last); "as written" when the positive ones are in order.
   for (const Rule& r : rs.rules) {
     std::vector<std::size_t> by_level(r.pattern_level.size());
     for (std::size_t i = 0; i < r.pattern_level.size(); ++i)
       if (r.pattern_level[i] < by_level.size()) by_level[r.pattern_level[i]] = i + 1;
-    bool written = true;
-    for (std::size_t l = 0; l < by_level.size(); ++l) written = written && by_level[l] == l + 1;
+    bool written = std::is_sorted(by_level.begin(), by_level.begin() + r.levels - std::count(r.negated_level.begin(), r.negated_level.end(), true));
     out += fmt::format("rule {} joins patterns {}{}\n", r.name, fmt::join(by_level, " "), written ? " (as written)" : "");
   }
   return out;

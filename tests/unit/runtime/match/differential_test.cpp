@@ -242,7 +242,7 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
     Generator facts = gen;  // its arities, another stream
     facts.rng.seed(seed + 7919);
     SymbolTable scratch;
-    for (int i = 0; i < 1 + gen.pick(12); ++i) {
+    for (int i = 0; i < 10 + gen.pick(40); ++i) {
       std::vector<Value> f = facts.fact(scratch);
       init += " (" + std::string(scratch.text(f[0].as_symbol()));
       for (std::size_t k = 1; k < f.size(); ++k) init += " " + f[k].to_string(scratch);
@@ -292,5 +292,5 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
     }
   }
   CHECK(checked == 18000);
-  CHECK(reordered > 300);
+  CHECK(reordered > 60);  // rules whose network order is not the written one
 }
