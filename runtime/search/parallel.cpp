@@ -25,7 +25,7 @@ double now_seconds() {
 SearchResult parallel_plan(const CompiledRules& rs, const SearchOptions& o) {
   SharedSearch shared;
   IdaStar lead(rs, o, &shared);  // the serial iterations and the splits
-  // The threads' searches, made before the dive so that their clocks start with the search's.
+  // The threads' searches, made at the first split.
   SearchOptions wo = o;
   wo.on_progress = nullptr;
   wo.on_progress_end = nullptr;
@@ -62,8 +62,11 @@ SearchResult parallel_plan(const CompiledRules& rs, const SearchOptions& o) {
         best = lead.best();
       }
     } else {
-      if (workers.empty())
+      if (workers.empty()) {
+        // Their clocks start now: what is left of the time limit.
+        if (o.time_limit > 0) wo.time_limit = std::max(1e-9, o.time_limit - lead.budget().seconds());
         for (unsigned t = 0; t < o.threads; ++t) workers.push_back(std::make_unique<IdaStar>(rs, wo, &shared, &lead.table()));
+      }
       double split_start = now_seconds();
       // The split: deeper until there are enough subtrees (or the tree is that narrow).
       Time least;
