@@ -271,6 +271,7 @@ Schedule Session::plan(const PlanOptions& options) const {
   so.time_limit = options.time_limit;
   so.tt_mb = std::min(options.tt_mb, kMaxTranspositionMb);
   so.wait = options.wait;
+  so.threads = std::max(1u, options.threads);
   return impl_->schedule_of(plan_schedule(impl_->world, so));
 }
 

@@ -84,6 +84,9 @@ struct PlanOptions {
   double time_limit = 0;    // seconds
   std::size_t tt_mb = 64;
   bool wait = false;        // also consider waiting while something is enabled (proves Optimal)
+  // Threads searching (docs/language.md, `--threads`): the makespan is the same; a search that
+  // ends in iterations under 50,000 nodes is the serial one.
+  unsigned threads = 1;
 };
 
 struct Operation {

@@ -181,3 +181,21 @@ TEST_CASE("Field: text is a symbol, numbers keep their kind, facts print as in a
   CHECK(Field(1) != Field(1.0));
   CHECK(Field("x") != Field::string("x"));
 }
+
+TEST_CASE("plan with threads: the serial makespan and proof on the two-robot cell") {
+  RuleSet rs(std::make_shared<const CompiledRules>(
+      test::compile_files({"examples/two-robot-cell/instances/pump-flashlight.fas"})));
+  Session s(rs);
+  PlanOptions one;
+  one.tt_mb = 16;
+  PlanOptions two = one;
+  two.threads = 2;
+  Schedule a = s.plan(one), b = s.plan(two);
+  REQUIRE(a.proven());
+  REQUIRE(b.proven());
+  CHECK(a.makespan == test::units(25));  // examples/two-robot-cell/README.md
+  CHECK(b.makespan == a.makespan);
+  CHECK(b.proof == a.proof);
+  CHECK(s.facts().size() > 0);  // planning changed nothing
+  CHECK(s.time() == Time());
+}
