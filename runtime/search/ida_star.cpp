@@ -1,4 +1,3 @@
-#include <thread>
 
 #include "search/ida_star.h"
 #include "search/parallel.h"

@@ -39,14 +39,14 @@ struct SharedSearch {
 // (by fact fields), so that its subtree is searched as the serial search would.
 struct NodePath {
   std::vector<std::uint32_t> path;
-  std::vector<search::PortableFootprint> sleep;
+  std::vector<PortableFootprint> sleep;
 };
 
 class IdaStar {
  public:
   // A parallel search's threads share `shared` and the lead's table (`table`).
   IdaStar(const CompiledRules& rs, const SearchOptions& o, SharedSearch* shared = nullptr,
-          search::TranspositionTable* table = nullptr)
+          TranspositionTable* table = nullptr)
       : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
         estimator_(rs), own_tt_(o.trans && !table ? o.tt_mb : 0), tt_(table ? *table : own_tt_), budget_(o_),
         commute_(o.commute), shared_(shared) {
@@ -56,10 +56,10 @@ class IdaStar {
   }
 
   // The first dive under a budget (none without one).
-  search::DiveResult first_dive() {
-    search::DiveResult first;
+  DiveResult first_dive() {
+    DiveResult first;
     if (budget_.any_limit()) {
-      first = search::dive(rs_, o_, budget_, o_.max_nodes / 4, o_.time_limit / 4);
+      first = dive(rs_, o_, budget_, o_.max_nodes / 4, o_.time_limit / 4);
       stats_.dive_expanded = first.expanded;
     }
     return first;
@@ -69,7 +69,7 @@ class IdaStar {
   SearchResult run() {
     // Under a budget, a first schedule before the iterations: the answer if the budget ends
     // them, and the bound at which they can stop. A quarter of each limit at most.
-    search::DiveResult first = first_dive();
+    DiveResult first = first_dive();
     Time bound = h();
     bound_ = bound;
     while (!budget_.spent(stats_.expanded + stats_.dive_expanded)) {
@@ -86,7 +86,7 @@ class IdaStar {
 
   // The answer: the schedule found at the bound reached (`found`), else the dive's (proven when
   // the bound reached its makespan), else none; with the statistics so far.
-  SearchResult result(search::DiveResult first, bool found, Time best_time, const std::vector<PlanStep>& best,
+  SearchResult result(DiveResult first, bool found, Time best_time, const std::vector<PlanStep>& best,
                       const std::string& stopped_by) {
     SearchResult r;
     r.stopped_by = stopped_by;
@@ -143,9 +143,9 @@ class IdaStar {
       fr.next = item.path[k];
       if (!next_child(fr)) return kInf;  // not the tree frontier() saw: cannot happen
       if (k + 1 == item.path.size() && commute_) {
-        std::vector<search::Footprint>& sleep = frame_at(depth_ + 1).sleep;
+        std::vector<Footprint>& sleep = frame_at(depth_ + 1).sleep;
         sleep.clear();
-        for (const search::PortableFootprint& p : item.sleep)
+        for (const PortableFootprint& p : item.sleep)
           if (!sleep.emplace_back().assign(p, env_.facts())) sleep.pop_back();
       }
       StateKey key = state();
@@ -172,8 +172,8 @@ class IdaStar {
   [[nodiscard]] const std::string& stopped_by() const { return budget_.stopped_by(); }
   [[nodiscard]] SearchStats& stats() { return stats_; }
   [[nodiscard]] DeepestState& deepest() { return deepest_; }
-  [[nodiscard]] search::Budget& budget() { return budget_; }
-  [[nodiscard]] search::TranspositionTable& table() { return tt_; }
+  [[nodiscard]] Budget& budget() { return budget_; }
+  [[nodiscard]] TranspositionTable& table() { return tt_; }
   void set_bound_reached(Time b) { bound_ = b; }
   // One whole IDA* iteration, as run() does them.
   Time iterate(Time bound) { return search(bound); }
@@ -211,7 +211,7 @@ class IdaStar {
   StateKey state() {
     StateKey k{env_.hash(), env_.check()};
     if (symmetry_) {
-      search::Symmetry::Key c = symmetry_->canonical(env_);
+      Symmetry::Key c = symmetry_->canonical(env_);
       k = {c.hash, c.check};
     }
     if (o_.key_bits < 64) k.key &= (std::uint64_t{1} << o_.key_bits) - 1;
@@ -261,8 +261,8 @@ class IdaStar {
     std::vector<Activation> acts;
     std::vector<std::pair<Time, std::size_t>> order;  // f of the child (kNotComputed), index
     std::vector<char> skip;
-    std::vector<search::Footprint> sleep, done;
-    search::Footprint fp;
+    std::vector<Footprint> sleep, done;
+    Footprint fp;
     EvaluatedFiring fired;
     RuleId rule;  // invalid while the child is a time update
     Time time;    // g of this node
@@ -357,10 +357,10 @@ class IdaStar {
         fr.fp.set_adds(fr.fired);
         Frame& next = frame_at(depth_ + 1);
         next.sleep.clear();
-        for (const search::Footprint& z : fr.sleep)
-          if (search::commute(z, fr.fp)) next.sleep.push_back(z);
-        for (const search::Footprint& z : fr.done)
-          if (search::commute(z, fr.fp)) next.sleep.push_back(z);
+        for (const Footprint& z : fr.sleep)
+          if (commute(z, fr.fp)) next.sleep.push_back(z);
+        for (const Footprint& z : fr.done)
+          if (commute(z, fr.fp)) next.sleep.push_back(z);
       }
       return true;
     }
@@ -423,7 +423,7 @@ class IdaStar {
         // frontier(): the node is an item, its value for the searches of the items to find.
         NodePath& item = items_->emplace_back();
         for (std::size_t d = 0; d < depth_; ++d) item.path.push_back(frames_[d].pos);
-        for (const search::Footprint& z : frame().sleep) item.sleep.push_back(z.portable(env_.facts()));
+        for (const Footprint& z : frame().sleep) item.sleep.push_back(z.portable(env_.facts()));
         leaf = kInf;
       }
       if (!leaf) continue;
@@ -471,7 +471,7 @@ class IdaStar {
     if (fr.sleep.empty()) return;
     for (auto& [f_child, index] : fr.order) {
       std::size_t i = index;  // a structured binding cannot be captured before clang 16
-      auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const search::Footprint& s) { return s.same(fr.acts[i]); });
+      auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const Footprint& s) { return s.same(fr.acts[i]); });
       if (z == fr.sleep.end()) continue;
       if (f_child == kNotComputed) f_child = child_f(fr.acts[i], fr.fired);
       if (f_child <= bound) {
@@ -486,10 +486,10 @@ class IdaStar {
   const CompiledRules& rs_;
   SearchOptions o_;
   Environment env_;
-  search::Estimator estimator_;
-  search::TranspositionTable own_tt_;
-  search::TranspositionTable& tt_;
-  search::Budget budget_;
+  Estimator estimator_;
+  TranspositionTable own_tt_;
+  TranspositionTable& tt_;
+  Budget budget_;
   SearchStats stats_;
   std::deque<Frame> frames_;
   std::size_t depth_ = 0;
@@ -501,7 +501,7 @@ class IdaStar {
   double next_progress_ = 1;
   bool found_ = false, stop_ = false;
   bool commute_;  // the commuting reduction, off with the symmetry reduction (search/symmetry.h)
-  std::optional<search::Symmetry> symmetry_;
+  std::optional<Symmetry> symmetry_;
   SharedSearch* shared_;  // a parallel search's, or none
   std::size_t cut_ = SIZE_MAX;  // frontier(): the items' depth
   std::vector<NodePath>* items_ = nullptr;
