@@ -11,8 +11,9 @@ namespace {
 
 class Lowering {
  public:
-  Lowering(const sema::Program& in, Program& out, JoinOrder join_order)
-      : in_(in), out_(out), join_order_(join_order), stats_(in) {}
+  Lowering(const sema::Program& in, Program& out, JoinOrder join_order) : in_(in), out_(out) {
+    if (join_order == JoinOrder::Optimised) stats_.emplace(in);
+  }
 
   Rule rule(const sema::Rule& r) {
     Rule out = body(r.name, r.body);
@@ -46,7 +47,7 @@ class Lowering {
     // Network order: the positive patterns (they bind) as written or as the join order chooses
     // (ir/join_order.h), then the `not`s.
     std::vector<std::size_t> order;
-    if (join_order_ == JoinOrder::Optimised) order = stats_.order(b);
+    if (stats_) order = stats_->order(b);
     else
       for (std::size_t i = 0; i < b.patterns.size(); ++i)
         if (!b.patterns[i].negated) order.push_back(i);
@@ -157,8 +158,7 @@ class Lowering {
 
   const sema::Program& in_;
   Program& out_;
-  JoinOrder join_order_;
-  JoinStatistics stats_;
+  std::optional<JoinStatistics> stats_;  // the join order's statistics, unless written order is kept
   std::vector<std::optional<Slot>> slots_;  // per variable of the body being lowered
 };
 

@@ -14,7 +14,9 @@ namespace fas::search {
 
 class Budget {
  public:
-  explicit Budget(const SearchOptions& o) : o_(o), start_(std::chrono::steady_clock::now()) {}
+  // The clock runs from `start` (a parallel search's threads count from the search's start).
+  explicit Budget(const SearchOptions& o, std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now())
+      : o_(o), start_(start) {}
 
   // Counts one node; true once a limit is reached (and from then on). `nodes` are the nodes
   // counted against max_nodes so far.

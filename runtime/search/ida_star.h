@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <optional>
 #include <set>
@@ -26,9 +27,10 @@ namespace fas::search {
 constexpr Time kInf = Time::infinity();
 constexpr Time kNotComputed = Time::ticks(-1);  // no time is negative
 
-// What the searches of one parallel search share: the nodes counted against its budget, and a
-// request to stop (a schedule found, a budget spent).
+// What the searches of one parallel search share: when it started and the nodes counted against
+// its budget, and a request to stop (a schedule found, a budget spent).
 struct SharedSearch {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> nodes{0};
   std::atomic<bool> stop{false};
 };
@@ -48,7 +50,8 @@ class IdaStar {
   IdaStar(const CompiledRules& rs, const SearchOptions& o, SharedSearch* shared = nullptr,
           TranspositionTable* table = nullptr)
       : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
-        estimator_(rs), own_tt_(o.trans && !table ? o.tt_mb : 0), tt_(table ? *table : own_tt_), budget_(o_),
+        estimator_(rs), own_tt_(o.trans && !table ? o.tt_mb : 0), tt_(table ? *table : own_tt_),
+        budget_(o_, shared ? shared->start : std::chrono::steady_clock::now()),
         commute_(o.commute), shared_(shared) {
     if (o.symmetry) symmetry_.emplace(rs);
     env_.track(estimator_);

@@ -62,11 +62,8 @@ SearchResult parallel_plan(const CompiledRules& rs, const SearchOptions& o) {
         best = lead.best();
       }
     } else {
-      if (workers.empty()) {
-        // Their clocks start now: what is left of the time limit.
-        if (o.time_limit > 0) wo.time_limit = std::max(1e-9, o.time_limit - lead.budget().seconds());
+      if (workers.empty())  // their budgets' clocks run from the search's start (shared.start)
         for (unsigned t = 0; t < o.threads; ++t) workers.push_back(std::make_unique<IdaStar>(rs, wo, &shared, &lead.table()));
-      }
       double split_start = now_seconds();
       // The split: deeper until there are enough subtrees (or the tree is that narrow).
       Time least;

@@ -117,12 +117,12 @@ void Symmetry::read_named(const Environment& env) {
   };
   // A static fact is never erased, so its id never holds another fact: known once, skipped after.
   const WorkingMemory& wm = env.facts();
-  if (skipped_.size() < wm.id_bound()) skipped_.resize(wm.id_bound(), 0);
+  if (static_id_.size() < wm.id_bound()) static_id_.resize(wm.id_bound(), 0);
   for (std::size_t id = 0; id < wm.id_bound(); ++id) {
     FactId f = FactId::from_index(id);
-    if (skipped_[id] || !wm.alive(f)) continue;
+    if (static_id_[id] || !wm.alive(f)) continue;
     auto fields = wm.fields(f);
-    if (statics_.is_static(fields)) skipped_[id] = 1;
+    if (statics_.is_static(fields)) static_id_[id] = 1;
     else add(false, Time(), fields);
   }
   env.for_each_pending([&](Time t, std::span<const Value> fields) { add(true, t, fields); });
@@ -214,7 +214,7 @@ std::uint64_t Symmetry::prune(const Environment& env, const std::vector<Activati
   if (pairs_.empty() || acts.size() < 2) return 0;
   const WorkingMemory& wm = env.facts();
   std::uint64_t pruned = 0;
-  bool pending_read = false;
+  bool read = false;
   for (auto [a, b] : pairs_) {
     // Only a pair some activation names can map one activation to another.
     bool named = false;
@@ -225,41 +225,25 @@ std::uint64_t Symmetry::prune(const Environment& env, const std::vector<Activati
           break;
         }
     if (!named) continue;
-    // The swap must leave the environment as it is: each fact naming a or b has its mirror,
-    // on the state list and, due at the same time, on the delayed list.
+    if (!read) {
+      read_named(env);
+      read = true;
+    }
+    // The swap must leave the environment as it is: each fact naming a or b has its mirror, on
+    // the state list and, due at the same time, on the delayed list. (The static facts mirror
+    // under every pair's swap: that is how the pairs were chosen.)
     bool invariant = true;
-    for (std::size_t id = 0; id < wm.id_bound() && invariant; ++id) {
-      FactId f = FactId::from_index(id);
-      if (!wm.alive(f) || !mentions(wm.fields(f), a, b)) continue;
-      swapped(wm.fields(f), a, b, scratch_);
-      invariant = wm.find(scratch_).valid();
-    }
-    if (!invariant) continue;
-    if (!pending_read) {
-      // The delayed facts naming any interchangeable symbol, into buffers kept from node to node.
-      pending_n_ = 0;
-      env.for_each_pending([&](Time t, std::span<const Value> fields) {
-        for (const Value& v : fields)
-          if (v.kind() == ValueKind::Symbol && v.as_symbol().index() < symmetric_.size() && symmetric_[v.as_symbol().index()]) {
-            if (pending_n_ == pending_.size()) pending_.emplace_back();
-            pending_[pending_n_].first = t;
-            pending_[pending_n_].second.assign(fields.begin(), fields.end());
-            ++pending_n_;
-            break;
-          }
-      });
-      pending_read = true;
-    }
-    for (std::size_t k = 0; k < pending_n_; ++k) {
-      const auto& [t, fields] = pending_[k];
-      if (!mentions(fields, a, b)) continue;
-      swapped(fields, a, b, scratch_);
-      bool found = false;
-      for (std::size_t m = 0; m < pending_n_ && !found; ++m) found = pending_[m].first == t && pending_[m].second == scratch_;
-      if (!found) {
-        invariant = false;
-        break;
+    for (std::size_t k = 0; k < named_n_ && invariant; ++k) {
+      const Named& n = named_[k];
+      if (!mentions(n.fields, a, b)) continue;
+      swapped(n.fields, a, b, scratch_);
+      if (!n.delayed) {
+        invariant = wm.find(scratch_).valid();
+        continue;
       }
+      invariant = false;
+      for (std::size_t m = 0; m < named_n_ && !invariant; ++m)
+        invariant = named_[m].delayed && named_[m].due == n.due && named_[m].fields == scratch_;
     }
     if (!invariant) continue;
     // Each activation's mirror: the same rule over the mirrored facts, level by level.

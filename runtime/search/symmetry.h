@@ -75,16 +75,14 @@ class Symmetry {
   std::vector<int> class_of_;  // per symbol: its class, or -1
   StaticFacts statics_;  // facts no rule changes: each class leaves them as they are
   std::size_t symbol_count_ = 0;
-  std::vector<char> skipped_;  // per fact id: holds a static fact
-  std::vector<Named> named_;
+  std::vector<char> static_id_;  // per fact id: holds a static fact
+  std::vector<Named> named_;  // the first named_n_ are the environment's last read
   std::size_t named_n_ = 0;
   std::vector<std::uint64_t> signature_;  // per symbol (of a class)
   std::vector<SymbolId> rename_;           // per symbol: its image
   std::vector<SymbolId> sorted_;
   std::vector<Value> scratch_;
-  std::vector<std::pair<Time, std::vector<Value>>> pending_;  // the first pending_n_ are this node's
-  std::size_t pending_n_ = 0;
-  std::vector<FactId> facts_, mirror_;
+  std::vector<FactId> mirror_;
 };
 
 }  // namespace fas::search

@@ -26,6 +26,16 @@ struct Generator {
   explicit Generator(unsigned seed) : rng(seed) {
     for (int p = 0; p < preds; ++p) arity.push_back(1 + pick(3));
   }
+  // The generator of a test's seed: every fifth one makes many rules with many constants, alpha
+  // groups large enough to be split on a field.
+  static Generator for_seed(unsigned seed) {
+    Generator gen(seed);
+    if (seed % 5 == 0) {
+      gen.max_rules = 40;
+      gen.const_percent = 60;
+    }
+    return gen;
+  }
   int pick(int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); }
   bool chance(int percent) { return pick(100) < percent; }
   std::string value() { return values[static_cast<std::size_t>(pick(static_cast<int>(values.size())))]; }
@@ -146,9 +156,15 @@ struct Generator {
   }
 };
 
-std::string describe(const CompiledRules& rs, const Activation& a) {
-  std::string out = rs.rule(a.rule).name + "(";
-  for (FactId f : a.facts) out += f.valid() ? fmt::format(" {}", f.value) : std::string(" -");
+// An activation's rule and fact ids, level by level or (`as_written`) pattern by pattern in the
+// order the rule writes them.
+std::string describe(const CompiledRules& rs, const Activation& a, bool as_written = false) {
+  const Rule& r = rs.rule(a.rule);
+  std::string out = r.name + "(";
+  for (std::size_t i = 0; i < a.facts.size(); ++i) {
+    FactId f = a.facts[as_written ? r.pattern_level[i] : i];
+    out += f.valid() ? fmt::format(" {}", f.value) : std::string(" -");
+  }
   return out + " )";
 }
 
@@ -157,12 +173,7 @@ std::string describe(const CompiledRules& rs, const Activation& a) {
 TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
   int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0, split = 0;
   for (unsigned seed = 1; seed <= 1000; ++seed) {
-    Generator gen(seed);
-    if (seed % 5 == 0) {
-      // Many rules with many constants: alpha groups large enough to be split on a field.
-      gen.max_rules = 40;
-      gen.const_percent = 60;
-    }
+    Generator gen = Generator::for_seed(seed);
     std::string text = gen.rule_set();
     not_blocks += text.find("not {") != std::string::npos;
     std::string errors;
@@ -215,27 +226,10 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
   CHECK(split > 50);
 }
 
-namespace {
-
-// An activation as the rule writes it: its facts pattern by pattern in the written order.
-std::string written(const CompiledRules& rs, const Activation& a) {
-  const Rule& r = rs.rule(a.rule);
-  std::string out = r.name + "(";
-  for (std::uint16_t level : r.pattern_level)
-    out += a.facts[level].valid() ? fmt::format(" {}", a.facts[level].value) : std::string(" -");
-  return out + " )";
-}
-
-}  // namespace
-
 TEST_CASE("the join order the compiler chooses and the written one: the same agenda after every delta") {
   int reordered = 0, checked = 0;
   for (unsigned seed = 1; seed <= 600; ++seed) {
-    Generator gen(seed);
-    if (seed % 5 == 0) {
-      gen.max_rules = 40;
-      gen.const_percent = 60;
-    }
+    Generator gen = Generator::for_seed(seed);
     std::string text = gen.rule_set();
     // Initial facts, so that the optimiser has sizes to go by (and some shapes are static).
     std::string init = "init {";
@@ -260,11 +254,12 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
     WorkingMemory wm_a, wm_b;
     Agenda agenda_a, agenda_b;
     ReteMatcher a(*opt, wm_a, agenda_a), b(*as_written, wm_b, agenda_b);
-    for (const auto& f : opt->init) {
+    auto insert_both = [&](const std::vector<Value>& f) {
       auto ra = wm_a.insert(f), rb = wm_b.insert(f);
       if (ra.inserted) a.on_insert(ra.id);
       if (rb.inserted) b.on_insert(rb.id);
-    }
+    };
+    for (const auto& f : opt->init) insert_both(f);
     for (int step = 0; step < 30; ++step) {
       bool retract = wm_a.size() > 0 && (gen.chance(35) || wm_a.size() > 14);
       if (retract) {
@@ -277,14 +272,11 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
         b.on_erase(g);
         wm_b.erase(g);
       } else {
-        std::vector<Value> f = gen.fact(opt->symbols);
-        auto ra = wm_a.insert(f), rb = wm_b.insert(f);
-        if (ra.inserted) a.on_insert(ra.id);
-        if (rb.inserted) b.on_insert(rb.id);
+        insert_both(gen.fact(opt->symbols));
       }
       std::string got_a, got_b;
-      for (Agenda::Handle h : agenda_a.ordered()) got_a += written(*opt, agenda_a.get(h)) + "\n";
-      for (Agenda::Handle h : agenda_b.ordered()) got_b += written(*as_written, agenda_b.get(h)) + "\n";
+      for (Agenda::Handle h : agenda_a.ordered()) got_a += describe(*opt, agenda_a.get(h), true) + "\n";
+      for (Agenda::Handle h : agenda_b.ordered()) got_b += describe(*as_written, agenda_b.get(h), true) + "\n";
       INFO("step " << step);
       REQUIRE(got_a == got_b);
       REQUIRE(a.goal_matches() == b.goal_matches());

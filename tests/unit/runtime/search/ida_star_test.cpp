@@ -24,9 +24,7 @@
 
 using namespace fas;
 
-using test::random_assembly_cell;
 using test::random_cell;
-using test::random_line_graph;
 using test::uniform_cost;
 
 TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhancement on and off") {
@@ -87,22 +85,16 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
   // checks matter; put_back makes it inconsistent (h rises when a part leaves a robot).
   int checked = 0;
   for (unsigned seed = 1; seed <= 60; ++seed) {
-    std::mt19937 rng(seed);
-    test::Files files = random_assembly_cell(rng);
-    test::Compilation c(files);
-    INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
-    REQUIRE(c.result.checked);
-    CompiledRules rs = compile_rule_set(*c.result.checked);
-    std::optional<Time> want = uniform_cost(rs, 5000);
-    REQUIRE(want);
-    if (*want < Time()) continue;  // too large for the reference search
+    std::optional<test::AssemblyCase> cell = test::assembly_case(seed);
+    if (!cell) continue;
     ++checked;
+    CAPTURE(seed);
     for (int combo = 0; combo < 16; ++combo) {
-      SearchResult r = plan_schedule(rs, test::enhancements(combo));
+      SearchResult r = plan_schedule(cell->rules, test::enhancements(combo));
       CAPTURE(combo);
       REQUIRE(r.found);
       CHECK(r.proven());
-      CHECK(r.makespan == *want);
+      CHECK(r.makespan == cell->optimum);
     }
   }
   CHECK(checked >= 45);

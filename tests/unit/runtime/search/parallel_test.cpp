@@ -65,20 +65,14 @@ TEST_CASE("threads: the parallel search proves the serial makespans on random ce
 TEST_CASE("threads: random assembly cells (an estimate, Sort and Commute) against uniform-cost search") {
   int checked = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
-    std::mt19937 rng(seed);
-    test::Files files = test::random_assembly_cell(rng);
-    test::Compilation c(files);
-    REQUIRE(c.result.checked);
-    CompiledRules rs = compile_rule_set(*c.result.checked);
-    std::optional<Time> want = test::uniform_cost(rs, 5000);
-    REQUIRE(want);
-    if (*want < Time()) continue;
+    std::optional<test::AssemblyCase> cell = test::assembly_case(seed);
+    if (!cell) continue;
     ++checked;
-    SearchResult r = plan_schedule(rs, split(SearchOptions{}, 2));
+    SearchResult r = plan_schedule(cell->rules, split(SearchOptions{}, 2));
     CAPTURE(seed);
     REQUIRE(r.found);
     CHECK(r.proven());
-    CHECK(r.makespan == *want);
+    CHECK(r.makespan == cell->optimum);
   }
   CHECK(checked >= 20);
 }

@@ -214,4 +214,24 @@ inline std::optional<Time> uniform_cost(const CompiledRules& rs, std::size_t max
 }
 
 
+// The random assembly cell of `seed`, compiled, with its least makespan by uniform-cost search;
+// nothing when that search would need more than 5,000 states.
+struct AssemblyCase {
+  CompiledRules rules;
+  Time optimum;
+};
+inline std::optional<AssemblyCase> assembly_case(unsigned seed) {
+  std::mt19937 rng(seed);
+  Files files = random_assembly_cell(rng);
+  Compilation c(files);
+  INFO("seed " << seed << "\n" << files["main.fas"] << c.rendered());
+  REQUIRE(c.result.checked);
+  AssemblyCase out{compile_rule_set(*c.result.checked), Time()};
+  std::optional<Time> want = uniform_cost(out.rules, 5000);
+  REQUIRE(want);
+  if (*want < Time()) return std::nullopt;  // too large for the reference search
+  out.optimum = *want;
+  return out;
+}
+
 }  // namespace fas::test
