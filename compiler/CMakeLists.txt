@@ -8,6 +8,8 @@ add_library(fas_compiler STATIC
   compile_rule_set.cpp
   diag/diagnostic.cpp
   emit/emit_cpp.cpp
+  native/build_native.cpp
+  native/emit_native.cpp
   diag/render.cpp
   front_end.cpp
   ir/ir_dump.cpp

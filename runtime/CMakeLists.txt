@@ -1,3 +1,22 @@
+# The native back end's support headers, embedded in the runtime (native/native_module.h): the
+# compiler writes them beside a module's generated sources, and the runtime checks a module's
+# hash of them. Each as a raw string; the configure step reruns when one changes.
+set(FASC_EMBEDDED_TEXTS "")
+set(FASC_EMBEDDED_TABLE "")
+set(_embed_index 0)
+foreach(_pair "native/native_abi.h=fasc_native_abi.h" "native/native_support.h=fasc_native_support.h"
+              "match/join_index.h=fasc_join_index.h" "match/value_ops.h=fasc_value_ops.h")
+  string(REPLACE "=" ";" _pair "${_pair}")
+  list(GET _pair 0 _src)
+  list(GET _pair 1 _name)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${_src} _text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
+  string(APPEND FASC_EMBEDDED_TEXTS "constexpr char kText${_embed_index}[] = R\"fasc_embedded(${_text})fasc_embedded\";\n")
+  string(APPEND FASC_EMBEDDED_TABLE "    {\"${_name}\", {kText${_embed_index}, sizeof kText${_embed_index} - 1}},\n")
+  math(EXPR _embed_index "${_embed_index} + 1")
+endforeach()
+configure_file(native/embedded_sources.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/native_embedded.cpp @ONLY)
+
 # The runtime: what a host program links to load and run compiled rule sets. It never depends on
 # the compiler.
 add_library(fas_runtime STATIC
@@ -27,6 +46,9 @@ add_library(fas_runtime STATIC
   match/naive_matcher.cpp
   match/rete_matcher.cpp
   match/working_memory.cpp
+  native/native_matcher.cpp
+  native/native_module.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/native_embedded.cpp
   network/network_dump.cpp
   network/static_facts.cpp
   sim/sample.cpp
@@ -46,7 +68,7 @@ target_include_directories(fas_runtime PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(fas_runtime PRIVATE $<BUILD_INTERFACE:Boost::headers> fmt::fmt Threads::Threads $<BUILD_INTERFACE:fasc_warnings>)
+target_link_libraries(fas_runtime PRIVATE $<BUILD_INTERFACE:Boost::headers> fmt::fmt Threads::Threads ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:fasc_warnings>)
 set_target_properties(fas_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME fas-runtime)
 add_library(fas::runtime ALIAS fas_runtime)
 

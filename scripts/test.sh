@@ -18,6 +18,8 @@ if [ "${FASC_SANITIZE:-0}" = 1 ]; then
   sanitize=ON
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # The native modules the tests build are sanitized too (docs/native.md).
+  export FASC_NATIVE_CXXFLAGS=${FASC_NATIVE_CXXFLAGS:--fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer}
 fi
 if [ "${FASC_SANITIZE:-0}" = thread ]; then
   build=${FASC_BUILD_DIR:-build-tsan}

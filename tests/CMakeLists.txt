@@ -5,6 +5,7 @@ add_executable(fasc_unit_tests
   unit/main.cpp
   unit/andor/check_graph_test.cpp
   unit/api/session_test.cpp
+  unit/runtime/native/native_differential_test.cpp
   unit/diag/diagnostic_kinds_test.cpp
   unit/diag/render_test.cpp
   unit/examples/cell_throughput_test.cpp
@@ -33,13 +34,15 @@ add_executable(fasc_unit_tests
   unit/sema/check_test.cpp
   unit/sema/shape_index_test.cpp
   unit/test_support.cpp)
-target_link_libraries(fasc_unit_tests PRIVATE fas_compiler doctest::doctest fasc_warnings)
+target_link_libraries(fasc_unit_tests PRIVATE fas_compiler doctest::doctest fasc_warnings ${CMAKE_DL_LIBS})
 target_include_directories(fasc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(fasc_unit_tests PRIVATE
   FASC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FASC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(doctest)
-doctest_discover_tests(fasc_unit_tests)
+# The native back end's modules go in the build tree's cache, not the user's (docs/native.md).
+set(FASC_TEST_CACHE ${CMAKE_BINARY_DIR}/native-cache)
+doctest_discover_tests(fasc_unit_tests PROPERTIES ENVIRONMENT FASC_CACHE_DIR=${FASC_TEST_CACHE})
 
 # Golden cases. A case file's first line may say `// fasc: ARGS`; else the command is
 # `check FILE`. The expected output is the case's name with .out.
@@ -193,6 +196,8 @@ fasc_script_cases(json ${CMAKE_CURRENT_SOURCE_DIR}/json/run.py)
 fasc_script_cases(embed ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.py)
 # The search at scale: examples/identical-robots against brute force (the status words, --wait).
 fasc_script_cases(scale ${CMAKE_CURRENT_SOURCE_DIR}/scale/run.py)
+# The native back end: modules built, cached, run, and refused when foreign or stale.
+fasc_script_cases(native ${CMAKE_CURRENT_SOURCE_DIR}/native/run.py)
 # The modeller's tools: editor syntax files, fmt, explain, replay, the slow-model warnings.
 fasc_script_cases(modeller ${CMAKE_CURRENT_SOURCE_DIR}/modeller/run.py)
 
@@ -220,3 +225,7 @@ if(FASC_CLANGXX AND NOT FASC_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Release
     set_tests_properties(fuzz/libfuzzer/${t} PROPERTIES FIXTURES_REQUIRED fuzz_build)
   endforeach()
 endif()
+
+# Every test here that builds a native module uses the build tree's cache.
+get_property(fasc_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${fasc_tests} PROPERTIES ENVIRONMENT FASC_CACHE_DIR=${FASC_TEST_CACHE})

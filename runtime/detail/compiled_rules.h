@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -178,6 +179,8 @@ struct Heuristic {
   std::optional<double> op_time;  // every op's time; else the graph's (the mean)
 };
 
+class NativeModule;  // native/native_module.h
+
 struct CompiledRules {
   SymbolTable symbols;
   std::vector<State> states;
@@ -190,6 +193,9 @@ struct CompiledRules {
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
   Heuristic heuristic;
+  // The rule set's matcher compiled to C++ (`fasc compile --native`), when one is attached: the
+  // environments of this rule set then match through it instead of the RETE interpreter.
+  std::shared_ptr<const NativeModule> native;
 
   [[nodiscard]] const Expr& expr(ExprId id) const { return exprs[id.index()]; }
   [[nodiscard]] const BetaNode& node(NodeId id) const { return nodes[id.index()]; }

@@ -24,6 +24,7 @@ class Value {
   }
 
   [[nodiscard]] ValueKind kind() const { return kind_; }
+  [[nodiscard]] bool is_int() const { return kind_ == ValueKind::Int; }
   [[nodiscard]] bool is_number() const { return kind_ == ValueKind::Int || kind_ == ValueKind::Decimal; }
   [[nodiscard]] SymbolId as_symbol() const { return SymbolId(static_cast<std::uint32_t>(bits_)); }
   [[nodiscard]] std::int64_t as_int() const { return bits_; }

@@ -1,6 +1,8 @@
 #include "engine/environment.h"
 
 #include "detail/hash.h"
+#include "match/rete_matcher.h"
+#include "native/native_matcher.h"
 
 #include <algorithm>
 #include <bit>
@@ -35,7 +37,8 @@ std::uint64_t Environment::HashSums::check(Time now) const {
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), ticks_(rs.rules.size(), Time::infinity()) {
-  if (kind == MatchKind::Incremental) rete_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
+  if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
+  else if (kind == MatchKind::Incremental) delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   else naive_ = std::make_unique<NaiveMatcher>(rs);
   for (std::size_t r = 0; r < rs.rules.size(); ++r)
     if (rs.rules[r].unconditional)
@@ -63,7 +66,7 @@ EnvironmentState Environment::snapshot() const {
 Time Environment::next_event() const {
   Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
   // An unconditional rule's tick counts only while it has a match to fire (as in advance()).
-  if (rete_) {
+  if (delta_) {
     agenda_.for_each_periodic([&](Agenda::Handle h) { next = std::min(next, ticks_[agenda_.get(h).rule.index()]); });
     return next;
   }
@@ -94,7 +97,7 @@ void Environment::set_time(Time t) {
 void Environment::retire(Agenda::Handle h) { agenda_.retire(h); }
 
 bool Environment::goal_holds() const {
-  return rete_ ? rete_->goal_matches() > 0 : naive_->goal_matches(wm_) > 0;
+  return delta_ ? delta_->goal_matches() > 0 : naive_->goal_matches(wm_) > 0;
 }
 
 void Environment::activations(std::vector<Activation>& out) const {
@@ -123,7 +126,7 @@ WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::ui
   if (!r.inserted) return r;
   sums_.fact(fields, 1);
   if (tracker_) tracker_->count(fields, 1);
-  if (rete_) rete_->on_insert(r.id);
+  if (delta_) delta_->on_insert(r.id);
   if (record) this->record(Inserted{r.id});
   return r;
 }
@@ -134,7 +137,7 @@ void Environment::erase(FactId f, bool record) {
   if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
   sums_.fact(fields, -1);
   if (tracker_) tracker_->count(fields, -1);
-  if (rete_) rete_->on_erase(f);
+  if (delta_) delta_->on_erase(f);
   wm_.erase(f);
 }
 

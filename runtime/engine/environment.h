@@ -3,8 +3,8 @@
 // under chain runs (fas::ChainSession), the search and the simulator. With its undo trail on (the
 // search), firing a child or advancing time records what it changed, and backtracking undoes
 // exactly that; off (chain runs, the simulator), nothing is recorded. The matcher follows every
-// fact in and out, so the agenda comes from the deltas (incremental), or is rematched from
-// scratch (naive, the reference).
+// fact in and out, so the agenda comes from the deltas (incremental: the RETE interpreter, or the
+// rule set's native module when it has one), or is rematched from scratch (naive, the reference).
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,7 @@
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
 #include "match/naive_matcher.h"
-#include "match/rete_matcher.h"
+#include "match/delta_matcher.h"
 
 namespace fas {
 
@@ -167,7 +167,7 @@ class Environment {
   bool trail_on_;
   WorkingMemory wm_;
   Agenda agenda_;
-  std::unique_ptr<ReteMatcher> rete_;
+  std::unique_ptr<DeltaMatcher> delta_;  // incremental: the RETE interpreter, or the rule set's native module
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
   std::pmr::unsynchronized_pool_resource pool_;

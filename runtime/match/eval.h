@@ -10,27 +10,24 @@
 
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
+#include "match/value_ops.h"
 
 namespace fas {
 
-enum class EvalError : std::uint8_t { None, NotANumber, Overflow, DivisionByZero, NotAnInteger, NotFinite };
+// The operations themselves: match/value_ops.h (shared with the native back end's code).
+using EvalError = value_ops::Error;
 std::string_view eval_error_text(EvalError e);
-
-struct EvalResult {
-  Value value = Value::integer(0);
-  EvalError error = EvalError::None;
-  [[nodiscard]] bool ok() const { return error == EvalError::None; }
-};
+using EvalResult = value_ops::Result<Value>;
 
 namespace detail {
-// A decimal result is finite, or the computation fails: infinity and NaN never become facts.
-inline EvalResult finite(Value v) {
-  if (v.kind() == ValueKind::Decimal && !std::isfinite(v.as_decimal())) return {v, EvalError::NotFinite};
-  return {v};
+constexpr value_ops::Op ops_op(ExprOp op) { return static_cast<value_ops::Op>(static_cast<int>(op) - static_cast<int>(ExprOp::Neg)); }
+static_assert(ops_op(ExprOp::Floor) == value_ops::Op::Floor && ops_op(ExprOp::Eq) == value_ops::Op::Eq);
+inline EvalResult finite(Value v) { return value_ops::finite(v); }
+inline EvalResult arith(ExprOp op, const Value& a, const Value& b) { return value_ops::arith(ops_op(op), a, b); }
+inline EvalResult function(ExprOp op, const Value& a, const Value& b) { return value_ops::function(ops_op(op), a, b); }
+inline bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error) {
+  return value_ops::compare(ops_op(op), a, b, error);
 }
-EvalResult arith(ExprOp op, const Value& a, const Value& b);
-EvalResult function(ExprOp op, const Value& a, const Value& b);
-bool compare(ExprOp op, const Value& a, const Value& b, EvalError& error);
 }  // namespace detail
 
 template <class FactAt>
@@ -49,12 +46,7 @@ EvalResult eval(std::span<const Expr> exprs, const WorkingMemory& wm, ExprId id,
     case ExprOp::Neg: {
       EvalResult x = eval(exprs, wm, e.lhs, fact_at);
       if (!x.ok()) return x;
-      if (x.value.kind() == ValueKind::Int) {
-        if (x.value.as_int() == INT64_MIN) return {x.value, EvalError::Overflow};
-        return {Value::integer(-x.value.as_int())};
-      }
-      if (x.value.kind() == ValueKind::Decimal) return detail::finite(Value::decimal(-x.value.as_decimal()));
-      return {x.value, EvalError::NotANumber};
+      return value_ops::negate(x.value);
     }
     default: break;
   }

@@ -12,21 +12,20 @@
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
+#include "match/delta_matcher.h"
 #include "match/join_index.h"
 
 namespace fas {
 
-class ReteMatcher {
+class ReteMatcher final : public DeltaMatcher {
  public:
   ReteMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda);
 
-  // Call after wm.insert(...) made a new fact.
-  void on_insert(FactId f);
-  // Call before wm.erase(f): the fact's fields are read while its matches are undone.
-  void on_erase(FactId f);
+  // The seam's calls (match/delta_matcher.h).
+  void on_insert(FactId f) override;
+  void on_erase(FactId f) override;
 
-  // The matches of the goal's conditions that hold now.
-  [[nodiscard]] std::size_t goal_matches() const { return goal_matches_; }
+  [[nodiscard]] std::size_t goal_matches() const override { return goal_matches_; }
   [[nodiscard]] std::size_t token_count() const { return live_tokens_; }
   // Alpha groups split on a second field (tests).
   [[nodiscard]] std::size_t split_groups() const;

@@ -166,6 +166,51 @@ def pkg_config_builds_a_host(d):
 
 
 @case
+def a_host_links_a_native_modules_sources(d):
+    """`fasc compile --emit native DIR` (docs/native.md): the generated sources compiled into a host
+    with FASC_NATIVE_LINKED, built with pkg-config's flags against the installed runtime; its
+    sessions match natively and plan what the interpreter plans, node for node."""
+    prefix = install(d)
+    rules = os.path.join(CELL, "instances", "flashlight.fas")
+    src = os.path.join(d, "src")
+    rc, out, err = CASES.fasc("compile", rules, "--emit", "native", src)
+    check(rc == 0, err)
+    check(sorted(os.listdir(src)) == ["fasc_join_index.h", "fasc_native_abi.h", "fasc_native_support.h", "fasc_value_ops.h",
+                                      "flashlight.cpp"], f"files: {os.listdir(src)}")
+    host = os.path.join(d, "host.cpp")
+    with open(host, "w") as f:
+        f.write(r'''
+#include <cstdio>
+#include "fasc_native_abi.h"
+#include "fas/fas.h"
+extern "C" const fasc_native_module* flashlight_native(void);
+int main(int, char** argv) {
+  fas::RuleSet native = fas::RuleSet::from_native(flashlight_native());
+  fas::Session a(native), b(fas::RuleSet::load_file(argv[1]));
+  fas::PlanOptions o;
+  fas::Schedule x = a.plan(o), y = b.plan(o);
+  std::printf("%d %s %s %llu %llu\n", native.native() ? 1 : 0, x.makespan.text().c_str(), y.makespan.text().c_str(),
+              (unsigned long long)x.nodes, (unsigned long long)y.nodes);
+}
+''')
+    env = dict(os.environ, PKG_CONFIG_PATH=os.path.join(prefix, "lib", "pkgconfig"))
+    p = subprocess.run(["pkg-config", "--cflags", "--libs", "--static", "fas"], env=env, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
+    check(p.returncode == 0, f"pkg-config: {p.stdout}")
+    exe = os.path.join(d, "host")
+    rc, out = run(["c++", "-std=c++20", "-O1", *(SAN if CASES.sanitized else []), "-DFASC_NATIVE_LINKED", "-I", src, host,
+                   os.path.join(src, "flashlight.cpp"), "-o", exe, *p.stdout.split()])
+    check(rc == 0, f"c++ of the host and the generated sources: {out}")
+    fasb = os.path.join(d, "flashlight.fasb")
+    rc, out = CASES.fasc("compile", rules, "-o", fasb)[:2]
+    check(rc == 0, out)
+    rc, out = run([exe, fasb])
+    check(rc == 0, out)
+    native, m1, m2, n1, n2 = out.split()
+    check(native == "1" and m1 == m2 and n1 == n2, f"native against interpreted: {out}")
+
+
+@case
 def every_public_header_compiles_alone(d):
     prefix = install(d)
     headers = sorted(glob.glob(os.path.join(prefix, "include", "fas", "*.h")))

@@ -1,5 +1,6 @@
-# Runs `fasc run FILE ARGS` from the sources (FILE: one or more), then compiles them to a .fasb and runs that: the two
-# outputs must be identical, and equal CASE.out (FASC_UPDATE_GOLDEN=1 rewrites it instead).
+# Runs `fasc run FILE ARGS` from the sources (FILE: one or more), then compiles them to a .fasb and runs that, then to
+# a native module (NAME.so) and runs that: the outputs must be identical, and equal CASE.out (FASC_UPDATE_GOLDEN=1
+# rewrites it instead).
 #   cmake -DFASC=... -DDIR=... -DFILE=... -DARGS=... -DEXPECTED=... -DWORK=... -P run_both.cmake
 separate_arguments(args UNIX_COMMAND "${ARGS}")
 separate_arguments(files UNIX_COMMAND "${FILE}")  # the rule file and any data files
@@ -25,7 +26,24 @@ if(NOT from_source STREQUAL from_fasb)
   message(FATAL_ERROR "running ${FILE} from source and from its .fasb differ")
 endif()
 
-set(actual "$ fasc run ${FILE} ${ARGS}  (and from its .fasb)\n${from_source}")
+# The native back end: the same run, line for line (docs/native.md).
+set(module ${WORK}/golden-run-${EXPECTED_NAME}.so)
+execute_process(COMMAND ${FASC} compile ${files} --native -o ${module} WORKING_DIRECTORY ${DIR} RESULT_VARIABLE status
+                ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "fasc compile ${FILE} --native -o ${module} failed: ${err}")
+endif()
+run_fasc(from_module run ${module} ${args})
+string(REPLACE "${fasb}" "FILE" from_fasb_named "${from_fasb}")
+string(REPLACE "${module}" "FILE" from_module_named "${from_module}")
+if(NOT from_fasb_named STREQUAL from_module_named)
+  file(WRITE ${module}.fasb.out "${from_fasb}")
+  file(WRITE ${module}.native.out "${from_module}")
+  execute_process(COMMAND diff -u ${module}.fasb.out ${module}.native.out)
+  message(FATAL_ERROR "running ${FILE} from its .fasb and from its native module differ")
+endif()
+
+set(actual "$ fasc run ${FILE} ${ARGS}  (and from its .fasb, and its native module)\n${from_source}")
 if("$ENV{FASC_UPDATE_GOLDEN}" STREQUAL "1")
   file(WRITE ${EXPECTED} "${actual}")
   return()

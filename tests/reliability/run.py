@@ -78,7 +78,7 @@ def emit_cpp_names_files_not_folders(d):
     check(sorted(os.listdir(d)) == [], f"something was written: {os.listdir(d)}")
     rc, out, err = fasc("compile", rules, "--emit", "c", os.path.join(d, "x"))
     clean_exit(rc, err, 2)
-    check("the one language is cpp" in err, err)
+    check("the forms are cpp (--emit cpp NAME) and native (--emit native DIR)" in err, err)
     rc, out, err = fasc("compile", rules, "--emit", "cpp", os.path.join(d, "no-such-folder", "x"))
     clean_exit(rc, err, 8)
     rc, out, err = fasc("compile", rules, "--emit", "cpp", os.path.join(d, "flash-light"))

@@ -24,6 +24,7 @@ inline constexpr int kExitNoSchedule = 5;
 inline constexpr int kExitMemory = 6;
 inline constexpr int kExitOutOfMemory = 7;
 inline constexpr int kExitOutput = 8;  // stdout could not be written
+inline constexpr int kExitNative = 9;  // a native module could not be built (no C++ compiler, or it failed)
 inline constexpr int kExitInterrupted = 130;
 
 struct GlobalOptions {

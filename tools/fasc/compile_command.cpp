@@ -1,6 +1,8 @@
-// fasc compile FILE... [--dump=FORM] [-o FILE.fasb] [--emit cpp NAME]: checks, then prints or
-// writes the forms asked for.
+// fasc compile FILE... [--dump=FORM] [-o FILE.fasb] [--emit cpp NAME] [--native -o NAME.so]
+// [--emit native DIR]: checks, then prints or writes the forms asked for.
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +15,8 @@
 #include "compile_rule_set.h"
 #include "detail/network_dump.h"
 #include "emit/emit_cpp.h"
+#include "native/emit_native.h"
+#include "native_rules.h"
 #include "front_end.h"
 #include "ir/lower.h"
 #include "output_file.h"
@@ -27,7 +31,7 @@ struct CompileArgs {
   std::string dump;
   std::string dot;
   std::string output;
-  std::vector<std::string> emit;  // {"cpp", NAME}
+  std::vector<std::string> emit;  // {"cpp", NAME} or {"native", DIR}
 };
 }  // namespace
 
@@ -43,21 +47,27 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
   sub->add_option("--dot", args->dot, "write the RETE network for Graphviz to FILE")
       ->check(non_empty_path())
       ->type_name("FILE");
-  sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb)")
+  sub->add_option("-o,--output", args->output, "write the compiled rule set to FILE (.fasb; with --native, the module NAME.so)")
       ->check(non_empty_path())
       ->type_name("FILE");
-  sub->add_option("--emit", args->emit, "write the compiled rule set as C++: --emit cpp NAME writes NAME.hpp and NAME.cpp")
+  sub->add_option("--emit", args->emit,
+                  "write the compiled rule set as C++: --emit cpp NAME writes NAME.hpp and NAME.cpp (the tables); "
+                  "--emit native DIR writes the native matcher's sources into DIR")
       ->expected(2)
-      ->type_name("cpp NAME")
+      ->type_name("cpp NAME|native DIR")
       ->check(CLI::Validator(
           [](std::string& s) { return s.empty() ? std::string("an empty name") : std::string(); }, "NAME"));
   return {sub, [args, &global] {
-            if (!args->emit.empty() && args->emit[0] != "cpp") {
-              std::cerr << fmt::format("fasc: error: --emit {} {}: the one language is cpp (--emit cpp NAME)\n", args->emit[0],
-                                       args->emit[1]);
+            if (!args->emit.empty() && args->emit[0] != "cpp" && args->emit[0] != "native") {
+              std::cerr << fmt::format("fasc: error: --emit {} {}: the forms are cpp (--emit cpp NAME) and native (--emit native DIR)\n",
+                                       args->emit[0], args->emit[1]);
               return kExitUsage;
             }
-            if (!args->emit.empty()) {
+            if (args->in.native && args->output.empty()) {
+              std::cerr << "fasc: error: --native writes a module: name it with -o NAME.so\n";
+              return kExitUsage;
+            }
+            if (!args->emit.empty() && args->emit[0] == "cpp") {
               std::string stem = std::filesystem::path(args->emit[1]).filename().string();
               if (stem.empty() || stem == "." || stem == "..") {
                 std::cerr << fmt::format("fasc: error: --emit cpp {}: NAME names the files it writes (NAME.hpp, NAME.cpp), "
@@ -83,9 +93,35 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                 return err.empty();
               };
               if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitOutput;
-              if (!args->output.empty() && !write(args->output, save_rule_set(rs, artifact_info(sources))))
+              if (!args->output.empty() && !args->in.native && !write(args->output, save_rule_set(rs, artifact_info(sources))))
                 return kExitOutput;
-              if (!args->emit.empty()) {
+              if (args->in.native) {
+                int built = kExitOk;
+                std::string module = build_module(rs, module_name(args->in.files[0]), built);
+                if (module.empty()) return built;
+                std::ifstream in(module, std::ios::binary);
+                std::optional<std::string> bytes;
+                if (in) bytes.emplace(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+                if (!bytes || bytes->empty()) {
+                  std::cerr << fmt::format("fasc: error: cannot read the module built ({})\n", module);
+                  return kExitNative;
+                }
+                if (!write(args->output, *bytes)) return kExitOutput;
+              }
+              if (!args->emit.empty() && args->emit[0] == "native") {
+                std::filesystem::path dir(args->emit[1]);
+                std::error_code ec;
+                std::filesystem::create_directories(dir, ec);
+                if (ec) {
+                  std::cerr << fmt::format("fasc: error: cannot make the folder '{}': {}\n", args->emit[1], ec.message());
+                  return kExitOutput;
+                }
+                std::string name = module_name(args->in.files[0]);
+                NativeSources code = emit_native(rs, save_rule_set(rs, artifact_info(sources)), name);
+                for (const NativeFile& f : code.files)
+                  if (!write((dir / f.name).string(), f.text)) return kExitOutput;
+              }
+              if (!args->emit.empty() && args->emit[0] == "cpp") {
                 std::filesystem::path base(args->emit[1]);
                 std::string header = base.filename().string() + ".hpp";
                 EmittedCpp code = emit_cpp(save_rule_set(rs, artifact_info(sources)),

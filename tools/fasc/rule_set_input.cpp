@@ -10,6 +10,7 @@
 #include "compile_rule_set.h"
 #include "front_end.h"
 #include "instance_facts.h"
+#include "native_rules.h"
 
 namespace fas::cli {
 
@@ -43,6 +44,8 @@ void RuleSetInputs::add_options(CLI::App& sub, const char* files_help) {
                  "optimised (default: the compiler orders each rule's joins) or written (as the rule file has them)")
       ->check(CLI::IsMember({"optimised", "written"}))
       ->type_name("HOW");
+  sub.add_flag("--native", native,
+               "match through the rule set compiled to C++ (built with the system's C++ compiler, then cached; docs/native.md)");
 }
 
 void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out) {
@@ -75,21 +78,30 @@ std::optional<std::string> read_input_file(const std::string& path, const Global
   return text;
 }
 
-std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
+namespace {
+
+std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
   const auto& files = in.files;
-  if (files.size() == 1 && files[0].ends_with(".fasb")) {
+  bool module = files.size() == 1 && files[0].ends_with(".so");
+  if (module || (files.size() == 1 && files[0].ends_with(".fasb"))) {
     if (!in.graph.empty() || !in.only.empty() || !in.sequence.empty() || in.join_order != "optimised") {
-      std::cerr << "fasc: error: --graph, --only, --sequence and --join-order apply to sources; a .fasb is compiled already\n";
+      std::cerr << fmt::format("fasc: error: --graph, --only, --sequence and --join-order apply to sources; a {} is compiled already\n",
+                               module ? "native module" : ".fasb");
       status = kExitUsage;
       return nullptr;
     }
     std::shared_ptr<const CompiledRules> rules;
-    try {
-      rules = std::make_shared<const CompiledRules>(load_rule_set_file(files[0]));
-    } catch (const ArtifactError& e) {
-      std::cerr << fmt::format("{}: error: {}\n", files[0], e.what());
-      status = kExitInputError;
-      return nullptr;
+    if (module) {
+      rules = load_module_file(files[0], status);
+      if (!rules) return nullptr;
+    } else {
+      try {
+        rules = std::make_shared<const CompiledRules>(load_rule_set_file(files[0]));
+      } catch (const ArtifactError& e) {
+        std::cerr << fmt::format("{}: error: {}\n", files[0], e.what());
+        status = kExitInputError;
+        return nullptr;
+      }
     }
     if (in.facts.empty()) return rules;
     // Instance facts, checked against the compiled rule set's states as a compilation would.
@@ -101,7 +113,7 @@ std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in
     return std::make_shared<const CompiledRules>(std::move(*with));
   }
   for (const std::string& f : files)
-    if (f.ends_with(".fasb")) {
+    if (f.ends_with(".fasb") || f.ends_with(".so")) {
       std::cerr << fmt::format("{}: error: a compiled rule set runs alone, not with other files\n", f);
       status = kExitUsage;
       return nullptr;
@@ -113,6 +125,17 @@ std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in
   // The syntax tree is done with once checked; a data file's tree is the largest thing held.
   c.fe.ast = {};
   return std::make_shared<const CompiledRules>(compile_rule_set(*c.fe.checked, in.join()));
+}
+
+}  // namespace
+
+std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
+  auto rules = load_rules(in, global, status);
+  if (!rules || !in.native || rules->native) return rules;
+  int build_status = kExitOk;
+  auto native = attach_native(*rules, build_status);
+  if (!native) status = build_status;
+  return native;
 }
 
 }  // namespace fas::cli

@@ -1,5 +1,6 @@
-// What `fasc run` runs: one compiled .fasb file, or source files compiled on the spot. Either
-// way the same CompiledRules, so both give the same output.
+// What `fasc run` runs: one compiled .fasb file, a native module (NAME.so, which carries its
+// rule set), or source files compiled on the spot. Either way the same CompiledRules, so all
+// give the same output; --native attaches the rule set's native module (built, or cached).
 #pragma once
 
 #include <memory>
@@ -26,6 +27,7 @@ struct RuleSetInputs {
   std::string only;
   std::string sequence;
   std::string join_order = "optimised";  // --join-order: optimised or written (sources only)
+  bool native = false;                   // --native: match through the rule set's generated C++
   [[nodiscard]] ir::JoinOrder join() const {
     return join_order == "written" ? ir::JoinOrder::Written : ir::JoinOrder::Optimised;
   }

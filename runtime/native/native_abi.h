@@ -1,0 +1,62 @@
+/* The seam between the runtime and a native module (a rule set's matcher compiled to C++ by
+ * `fasc compile --native`, docs/native.md). Plain C types only: the runtime loads a module with
+ * dlopen, finds fasc_native_module_v1, checks every field below before it calls anything, and
+ * then drives the module with the facts coming and going; the module gives back activations
+ * through the host's callbacks. The generated sources include a copy of this header. */
+#ifndef FASC_NATIVE_ABI_H
+#define FASC_NATIVE_ABI_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
+#define FASC_NATIVE_ABI 1
+/* A level of a match with no fact (a `not`). */
+#define FASC_NO_FACT 0xFFFFFFFFu
+/* The rule index the goal's matches are reported under (it has no activation). */
+#define FASC_GOAL_RULE 0xFFFFFFFFu
+
+/* A fact's field, laid out as fas::Value: the payload (an integer, a decimal's bits, or a
+ * symbol's or string's id), then the kind (0 symbol, 1 integer, 2 decimal, 3 string). */
+typedef struct fasc_value {
+  int64_t bits;
+  uint8_t kind;
+} fasc_value;
+
+/* What the module calls: a new match of rule `rule` (its facts per level, FASC_NO_FACT at a
+ * `not`) gives an activation handle; a match that goes takes its handle back. The goal's matches
+ * are counted in the module and never reported. */
+typedef struct fasc_native_host {
+  void* ctx;
+  uint32_t (*add)(void* ctx, uint32_t rule, const uint32_t* facts);
+  void (*remove)(void* ctx, uint32_t handle);
+} fasc_native_host;
+
+typedef struct fasc_native_module {
+  uint32_t abi;                  /* FASC_NATIVE_ABI */
+  const char* runtime_version;   /* fas::kVersion of the fasc that generated it */
+  uint64_t support_hash;         /* of the support headers the module was compiled with */
+  uint64_t network_hash;         /* of the rule set it matches (fas::native_network_hash) */
+  const unsigned char* fasb;     /* the rule set itself, as a .fasb file's bytes */
+  uint64_t fasb_size;
+  const char* name;              /* the rule set's name, for messages */
+  /* One matcher: its memories start empty (no facts). */
+  void* (*create)(const fasc_native_host* host);
+  void (*destroy)(void* matcher);
+  /* A fact entered the state list (`fields`, `arity` of them), or is about to leave it. */
+  void (*insert)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity);
+  void (*erase)(void* matcher, uint32_t fact);
+  /* The matches of the goal's conditions that hold now. */
+  uint64_t (*goal_matches)(const void* matcher);
+} fasc_native_module;
+
+typedef const fasc_native_module* (*fasc_native_entry)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,40 @@
+#include "native/native_matcher.h"
+
+#include <type_traits>
+
+#include <boost/container/small_vector.hpp>
+
+namespace fas {
+
+static_assert(sizeof(Value) == sizeof(fasc_value) && alignof(Value) == alignof(fasc_value) &&
+              std::is_trivially_copyable_v<Value>, "a fact's fields cross the seam as fasc_value");
+static_assert(static_cast<int>(ValueKind::Symbol) == 0 && static_cast<int>(ValueKind::Int) == 1 &&
+              static_cast<int>(ValueKind::Decimal) == 2 && static_cast<int>(ValueKind::String) == 3);
+
+NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda)
+    : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove},
+      matcher_(api_.create(&host_)) {}
+
+NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
+
+std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint32_t* facts) {
+  auto& m = *static_cast<NativeMatcher*>(self);
+  const Rule& r = m.rs_.rules[rule];
+  boost::container::small_vector<FactId, 8> ids(r.levels);
+  for (std::size_t l = 0; l < r.levels; ++l) ids[l] = facts[l] == FASC_NO_FACT ? FactId() : FactId(facts[l]);
+  return m.agenda_.add(make_activation(m.rs_, m.wm_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size())), r.unconditional);
+}
+
+void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.remove(handle); }
+
+void NativeMatcher::on_insert(FactId f) {
+  std::span<const Value> fields = wm_.fields(f);
+  // The layouts are asserted equal above; the module copies the fields into its own rows.
+  api_.insert(matcher_, f.value, reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size()));
+}
+
+void NativeMatcher::on_erase(FactId f) { api_.erase(matcher_, f.value); }
+
+std::size_t NativeMatcher::goal_matches() const { return api_.goal_matches(matcher_); }
+
+}  // namespace fas

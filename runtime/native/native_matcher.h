@@ -1,0 +1,36 @@
+// The matcher seam's native side: one session's instance of a rule set's generated matcher
+// (native/native_module.h). The module keeps its own rows and memories; this class hands it
+// each fact coming and going and turns the matches it reports into the agenda's activations,
+// exactly as the RETE interpreter does (match/rete_matcher.h).
+#pragma once
+
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
+#include "match/delta_matcher.h"
+#include "native/native_module.h"
+
+namespace fas {
+
+class NativeMatcher final : public DeltaMatcher {
+ public:
+  NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda);
+  ~NativeMatcher() override;
+
+  void on_insert(FactId f) override;
+  void on_erase(FactId f) override;
+  [[nodiscard]] std::size_t goal_matches() const override;
+
+ private:
+  static std::uint32_t add(void* self, std::uint32_t rule, const std::uint32_t* facts);
+  static void remove(void* self, std::uint32_t handle);
+
+  const CompiledRules& rs_;
+  const WorkingMemory& wm_;
+  Agenda& agenda_;
+  const fasc_native_module& api_;
+  fasc_native_host host_;
+  void* matcher_;
+};
+
+}  // namespace fas

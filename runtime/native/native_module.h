@@ -1,0 +1,61 @@
+// A native module: a rule set's matcher generated as C++ and compiled (`fasc compile --native`,
+// docs/native.md), loaded with dlopen or linked into the host. It carries the rule set itself
+// (its .fasb bytes) and the hashes it was made for; nothing in it is called before every one of
+// them is checked, so a stale or foreign module is refused with a message, never run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "detail/compiled_rules.h"
+#include "native/native_abi.h"
+
+namespace fas {
+
+class NativeModule {
+ public:
+  // Loads a module file (NAME.so). Throws fas::Error (ErrorKind::Load) saying what is wrong (the
+  // message does not repeat the path).
+  static std::shared_ptr<const NativeModule> load(const std::string& path);
+  // A module whose generated sources are compiled into the host: the result of its entry point.
+  // `where` names it in messages.
+  static std::shared_ptr<const NativeModule> linked(const fasc_native_module* api, std::string where);
+
+  [[nodiscard]] const fasc_native_module& api() const { return *api_; }
+  [[nodiscard]] const std::string& where() const { return where_; }
+  // The rule set the module carries, with this module attached.
+  [[nodiscard]] std::shared_ptr<const CompiledRules> rules() const;
+  // Throws fas::Error (ErrorKind::Load) unless `rs`'s network is the one this module matches.
+  void check(const CompiledRules& rs) const;
+
+  NativeModule(const fasc_native_module* api, std::string where, void* handle);
+  NativeModule(const NativeModule&) = delete;
+  NativeModule& operator=(const NativeModule&) = delete;
+
+ private:
+  static std::shared_ptr<const NativeModule> checked(const fasc_native_module* api, std::string where, void* handle);
+  const fasc_native_module* api_;
+  std::string where_;
+  void* handle_;  // dlopen's, never closed: activations' code must outlive every environment
+  std::weak_ptr<const NativeModule> self_;
+};
+
+// `rs` with `module` attached (after module->check(rs)): its environments match natively.
+std::shared_ptr<const CompiledRules> with_native(CompiledRules rs, std::shared_ptr<const NativeModule> module);
+
+// What the generated code is tied to: the network (alphas, nodes, expressions, the rules'
+// levels and the symbols the network names), and the support headers it includes.
+std::uint64_t native_network_hash(const CompiledRules& rs);
+std::uint64_t native_support_hash();
+
+// The support headers the generated sources include, by the names they are included as.
+struct NativeSupportFile {
+  std::string_view name;
+  std::string_view text;
+};
+std::span<const NativeSupportFile> native_support_files();
+
+}  // namespace fas

@@ -1,0 +1,241 @@
+// The support code of a generated native matcher (compiler/native/emit_native.cpp writes the
+// rest): its fact rows, alpha memories, join indexes and activation records. Copied beside the
+// generated sources (as fasc_native_support.h, with fasc_join_index.h, fasc_value_ops.h and
+// fasc_native_abi.h), so a module compiles with the standard library alone.
+//
+// The matcher keeps no beta memories (docs/architecture.md, "the native back end"): each fact's
+// row, the facts of each alpha memory, hash indexes on the fields each join probes, and the
+// matches that made activations, linked from each of their facts so that a fact's going takes
+// its matches with it without a search.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "fasc_join_index.h"
+#include "fasc_native_abi.h"
+#include "fasc_value_ops.h"
+
+namespace fasc_native {
+
+// A field, with the interface fas::value_ops reads (the layout of fasc_value).
+struct V {
+  std::int64_t bits;
+  std::uint8_t kind;
+  static V integer(std::int64_t i) { return {i, 1}; }
+  static V decimal(double d) {
+    V v{0, 2};
+    std::memcpy(&v.bits, &d, sizeof d);
+    return v;
+  }
+  [[nodiscard]] bool is_int() const { return kind == 1; }
+  [[nodiscard]] bool is_number() const { return kind == 1 || kind == 2; }
+  [[nodiscard]] std::int64_t as_int() const { return bits; }
+  [[nodiscard]] double as_decimal() const {
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+  }
+  [[nodiscard]] double as_number() const { return kind == 1 ? static_cast<double>(bits) : as_decimal(); }
+  friend bool operator==(const V& a, const V& b) { return a.kind == b.kind && a.bits == b.bits; }
+};
+static_assert(sizeof(V) == sizeof(fasc_value) && alignof(V) == alignof(fasc_value));
+
+namespace ops = fas::value_ops;
+using R = ops::Result<V>;
+using Op = ops::Op;
+
+// An expression's value as a filter reads it: true when it computes a nonzero integer.
+inline bool truth(const R& r) { return r.ok() && r.value.as_int() != 0; }
+inline R cmp(Op op, const R& a, const R& b) {
+  if (!a.ok()) return a;
+  if (!b.ok()) return b;
+  ops::Error e = ops::Error::None;
+  bool t = ops::compare(op, a.value, b.value, e);
+  return {V::integer(t ? 1 : 0), e};
+}
+inline R arith(Op op, const R& a, const R& b) {
+  if (!a.ok()) return a;
+  if (!b.ok()) return b;
+  return ops::arith(op, a.value, b.value);
+}
+inline R function(Op op, const R& a, const R& b) {
+  if (!a.ok()) return a;
+  if (!b.ok()) return b;
+  return ops::function(op, a.value, b.value);
+}
+inline R negate(const R& a) { return a.ok() ? ops::negate(a.value) : a; }
+
+constexpr std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ull;
+  return x ^ (x >> 33);
+}
+// A join key: the hash of the probed fields, in order (equal fields, equal keys).
+inline std::uint64_t key(std::uint64_t h, const V& v) {
+  return mix(h ^ mix(static_cast<std::uint64_t>(v.bits) + 0x9E3779B97F4A7C15ull * (v.kind + 1u)));
+}
+
+class Matcher {
+ public:
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+  Matcher(const fasc_native_host& host, std::uint32_t stride, std::uint32_t levels, std::uint32_t alphas,
+          std::uint32_t indexes)
+      : host_(host), stride_(stride), levels_(levels), alpha_items_(alphas), indexes_(indexes) {}
+
+  [[nodiscard]] const V* row(std::uint32_t f) const { return rows_.data() + static_cast<std::size_t>(f) * stride_; }
+  [[nodiscard]] bool present(std::uint32_t f) const { return f < present_.size() && present_[f]; }
+  [[nodiscard]] const std::vector<std::uint32_t>& items(std::uint32_t alpha) const { return alpha_items_[alpha]; }
+  [[nodiscard]] std::uint64_t goal_matches() const { return goal_; }
+
+  // The fact's row, kept until it is erased (its first `arity` fields; arity <= stride).
+  [[gnu::noinline]] const V* store(std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {
+    if (f >= present_.size()) {
+      present_.resize(f + 1, 0);
+      rows_.resize(static_cast<std::size_t>(f + 1) * stride_);
+      memberships_.resize(f + 1);
+      fact_head_.resize(f + 1, kNone);
+    }
+    std::memcpy(static_cast<void*>(rows_.data() + static_cast<std::size_t>(f) * stride_), fields, arity * sizeof(V));
+    present_[f] = 1;
+    return row(f);
+  }
+  void forget(std::uint32_t f) { present_[f] = 0; }
+
+  [[gnu::noinline]] void alpha_add(std::uint32_t alpha, std::uint32_t f) {
+    auto& items = alpha_items_[alpha];
+    memberships_[f].emplace_back(alpha, static_cast<std::uint32_t>(items.size()));
+    items.push_back(f);
+  }
+  // The alphas f is in, into out; how many.
+  std::uint32_t alphas_of(std::uint32_t f, std::uint32_t* out) const {
+    std::uint32_t n = 0;
+    for (auto [alpha, pos] : memberships_[f]) out[n++] = alpha;
+    return n;
+  }
+  // Takes f out of every alpha memory it is in.
+  [[gnu::noinline]] void alpha_remove_all(std::uint32_t f) {
+    for (auto [alpha, pos] : memberships_[f]) {
+      auto& items = alpha_items_[alpha];
+      std::uint32_t moved = items.back();
+      items[pos] = moved;
+      items.pop_back();
+      if (moved != f)
+        for (auto& m : memberships_[moved])
+          if (m.first == alpha) m.second = pos;
+    }
+    memberships_[f].clear();
+  }
+
+  // A new match of `rule` (facts per level). `keyed`: its rule has a `not`, so a fact coming
+  // may block it later and it must be found by its facts (lose()).
+  [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels, bool keyed) {
+    std::uint32_t a;
+    if (!free_.empty()) {
+      a = free_.back();
+      free_.pop_back();
+    } else {
+      a = static_cast<std::uint32_t>(acts_.size());
+      acts_.emplace_back();
+      act_facts_.resize(act_facts_.size() + levels_);
+      next_.resize(next_.size() + levels_, kNone);
+      prev_.resize(prev_.size() + levels_, kNone);
+    }
+    Act& act = acts_[a];
+    act.rule = rule;
+    act.levels = levels;
+    act.keyed = keyed;
+    std::uint32_t* mine = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
+    std::memcpy(mine, facts, levels * sizeof(std::uint32_t));
+    if (rule == FASC_GOAL_RULE) {
+      act.handle = kNone;
+      ++goal_;
+    } else {
+      act.handle = host_.add(host_.ctx, rule, facts);
+    }
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      if (facts[l] == FASC_NO_FACT) continue;
+      std::uint32_t link = a * levels_ + l, &head = fact_head_[facts[l]];
+      next_[link] = head;
+      prev_[link] = kNone;
+      if (head != kNone) prev_[head] = link;
+      head = link;
+    }
+    if (keyed) by_match_.add(match_key(rule, mine, levels), a);
+  }
+
+  // A match of `rule` that a fact coming blocks: its activation goes.
+  [[gnu::noinline]] void lose(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
+    std::uint64_t k = match_key(rule, facts, levels);
+    const fas::JoinBucket* b = by_match_.find(k);
+    if (!b) return;
+    for (std::uint32_t a : *b) {
+      if (acts_[a].rule != rule) continue;
+      if (std::memcmp(act_facts_.data() + static_cast<std::size_t>(a) * levels_, facts, levels * sizeof(std::uint32_t)) != 0)
+        continue;
+      kill(a);
+      return;
+    }
+  }
+
+  // Every match with the fact f in it goes.
+  [[gnu::noinline]] void drop_matches_of(std::uint32_t f) {
+    while (fact_head_[f] != kNone) kill(fact_head_[f] / levels_);
+  }
+
+  // The join indexes the generated code probes (found inline; kept out of line, where the
+  // generated code would otherwise inline the whole index at every call).
+  [[nodiscard]] const fas::JoinBucket* find(std::uint32_t index, std::uint64_t k) const { return indexes_[index].find(k); }
+  [[gnu::noinline]] void index_add(std::uint32_t index, std::uint64_t k, std::uint32_t f) { indexes_[index].add(k, f); }
+  [[gnu::noinline]] void index_erase(std::uint32_t index, std::uint64_t k, std::uint32_t f) { indexes_[index].erase(k, f); }
+
+ private:
+  struct Act {
+    std::uint32_t rule = 0, handle = 0, levels = 0;
+    bool keyed = false;
+  };
+
+  static std::uint64_t match_key(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
+    std::uint64_t h = mix(rule + 0x9E3779B97F4A7C15ull);
+    for (std::uint32_t l = 0; l < levels; ++l) h = mix(h ^ (facts[l] + 0x632BE59BD9B4E019ull * (l + 1)));
+    return h;
+  }
+
+  [[gnu::noinline]] void kill(std::uint32_t a) {
+    Act& act = acts_[a];
+    const std::uint32_t* facts = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
+    for (std::uint32_t l = 0; l < act.levels; ++l) {
+      if (facts[l] == FASC_NO_FACT) continue;
+      std::uint32_t link = a * levels_ + l;
+      if (prev_[link] != kNone) next_[prev_[link]] = next_[link];
+      else fact_head_[facts[l]] = next_[link];
+      if (next_[link] != kNone) prev_[next_[link]] = prev_[link];
+    }
+    if (act.keyed) by_match_.erase(match_key(act.rule, facts, act.levels), a);
+    if (act.rule == FASC_GOAL_RULE) --goal_;
+    else host_.remove(host_.ctx, act.handle);
+    free_.push_back(a);
+  }
+
+  fasc_native_host host_;
+  std::uint32_t stride_, levels_;
+  std::vector<V> rows_;
+  std::vector<std::uint8_t> present_;
+  std::vector<std::vector<std::uint32_t>> alpha_items_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> memberships_;  // per fact: (alpha, position)
+  std::vector<Act> acts_;
+  std::vector<std::uint32_t> act_facts_;  // levels_ per match
+  std::vector<std::uint32_t> next_, prev_;  // per (match, level): the links of its fact's list
+  std::vector<std::uint32_t> fact_head_;    // per fact: its first link
+  std::vector<std::uint32_t> free_;
+  std::vector<fas::JoinIndex> indexes_;
+  fas::JoinIndex by_match_;
+  std::uint64_t goal_ = 0;
+};
+
+}  // namespace fasc_native

@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""The native back end on the command line (docs/native.md): a module built, cached and run
+as the interpreter runs; a host linking the generated sources; and every way a module can be
+wrong (foreign, stale, for another rule set, not there) or cannot be built (no C++ compiler)
+refused with a message and a clean exit status.
+
+The command line is tests/script_cases.py's.
+"""
+import glob
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from script_cases import Cases, check, write  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CELL = os.path.join(ROOT, "examples", "two-robot-cell", "instances", "flashlight.fas")
+CASES = Cases()
+case = CASES.case
+
+
+def fasc(*args, env=None, cwd=None):
+    e = dict(os.environ)
+    e.update(env or {})
+    p = subprocess.run([CASES.binary, *args], cwd=cwd, env=e, capture_output=True, timeout=600)
+    return p.returncode, p.stdout.decode(errors="backslashreplace"), p.stderr.decode(errors="backslashreplace")
+
+
+def clean_exit(rc, err, want):
+    check(rc == want, f"exit {rc}, want {want}; stderr: {err[:800]}")
+    check("terminate called" not in err and "Sanitizer" not in err and "runtime error" not in err,
+          f"a crash or a sanitizer report: {err[:800]}")
+
+
+def steady(out):
+    """The output without the run's own time and rate."""
+    return re.sub(r"seconds [0-9.]+, [0-9]+ nodes/s", "seconds S", out)
+
+
+def compile_so(d, source, out, *extra):
+    flags = os.environ.get("FASC_NATIVE_CXXFLAGS", "").split()
+    p = subprocess.run(["c++", "-std=c++20", "-O1", "-fPIC", "-shared", *flags, *extra, "-o", out, source],
+                       capture_output=True, timeout=600)
+    check(p.returncode == 0, p.stderr.decode()[:2000])
+
+
+@case
+def a_module_runs_as_the_interpreter_does(d):
+    module = os.path.join(d, "flashlight.so")
+    rc, out, err = fasc("compile", CELL, "--native", "-o", module)
+    clean_exit(rc, err, 0)
+    rc, want, err = fasc("run", CELL, "--threads", "1")
+    clean_exit(rc, err, 0)
+    for args in ([module], [CELL, "--native"]):
+        rc, got, err = fasc("run", *args, "--threads", "1")
+        clean_exit(rc, err, 0)
+        check(steady(got) == steady(want), f"{args}: the plan differs:\n{got}\n---\n{want}")
+    # chain mode and the simulator too
+    for mode in (["--mode", "chain", "--max-firings", "30"],):
+        rc, want, err = fasc("run", CELL, *mode)
+        rc2, got, err2 = fasc("run", module, *mode)
+        check(rc == rc2 and got == want, f"{mode}: {got} / {want} {err2}")
+    # The simulator, with the search in the loop, on the stream rules and two scenarios.
+    stream = os.path.join(ROOT, "examples", "two-robot-cell", "stream.fas")
+    for scn in ("mixed.scn", "pump-gearbox.scn"):
+        path = os.path.join(ROOT, "examples", "two-robot-cell", "scenarios", scn)
+        rc, want, err = fasc("simulate", stream, "--scenario", path, "--trace")
+        clean_exit(rc, err, 0)
+        rc2, got, err2 = fasc("simulate", stream, "--scenario", path, "--trace", "--native")
+        clean_exit(rc2, err2, 0)
+        check(steady(got) == steady(want) and "decisions" in want, f"simulate {scn}:\n{got[:800]}\n---\n{want[:800]}")
+
+
+@case
+def a_second_build_of_the_same_rules_is_a_cache_hit(d):
+    cache = os.path.join(d, "cache")
+    env = {"FASC_CACHE_DIR": cache}
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "a.so"), env=env)
+    clean_exit(rc, err, 0)
+    built = glob.glob(os.path.join(cache, "*"))
+    check(len(built) == 1 and built[0].endswith(".so"), f"the cache holds {built}")
+    stamp = os.stat(built[0]).st_mtime_ns
+    # No compiler is needed the second time: the module is found by its sources' hash.
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "b.so"), env={**env, "CXX": "/nonexistent/c++"})
+    check(rc == 9, "CXX is consulted before the cache, so the second build must still find the compiler")
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "b.so"), env=env)
+    clean_exit(rc, err, 0)
+    check(glob.glob(os.path.join(cache, "*")) == built and os.stat(built[0]).st_mtime_ns == stamp, "built again")
+    with open(os.path.join(d, "a.so"), "rb") as a, open(os.path.join(d, "b.so"), "rb") as b:
+        check(a.read() == b.read(), "the two modules differ")
+
+
+@case
+def no_cpp_compiler_names_what_to_install(d):
+    rc, out, err = fasc("run", CELL, "--native", env={"CXX": "", "PATH": d, "FASC_CACHE_DIR": d})
+    clean_exit(rc, err, 9)
+    check("no C++ compiler found" in err and "apt install g++" in err and out == "", err)
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "m.so"), env={"CXX": "/nonexistent/c++"})
+    clean_exit(rc, err, 9)
+    check("CXX is '/nonexistent/c++'" in err, err)
+    check(not os.path.exists(os.path.join(d, "m.so")), "a module was written")
+    rc, out, err = fasc("compile", CELL, "--native")
+    clean_exit(rc, err, 2)
+    check("-o NAME.so" in err, err)
+
+
+@case
+def foreign_and_broken_modules_are_refused(d):
+    junk = write(d, "junk.so", b"not an ELF file at all")
+    rc, out, err = fasc("run", junk)
+    clean_exit(rc, err, 1)
+    check(err.startswith(junk + ": error: cannot load this native module"), err)
+    src = write(d, "other.cpp", 'extern "C" int something_else() { return 1; }\n')
+    other = os.path.join(d, "other.so")
+    compile_so(d, src, other)
+    rc, out, err = fasc("run", other)
+    clean_exit(rc, err, 1)
+    check("not a fasc native module" in err, err)
+    rc, out, err = fasc("run", os.path.join(d, "missing.so"))
+    clean_exit(rc, err, 1)
+    check("cannot load this native module" in err, err)
+    rc, out, err = fasc("run", other, CELL)
+    clean_exit(rc, err, 2)
+    check("runs alone" in err, err)
+
+
+@case
+def stale_modules_are_refused(d):
+    src = os.path.join(d, "src")
+    rc, out, err = fasc("compile", CELL, "--emit", "native", src)
+    clean_exit(rc, err, 0)
+    main = os.path.join(src, "flashlight.cpp")
+    with open(main) as f:
+        text = f.read()
+    m = re.search(r'FASC_NATIVE_ABI, "([^"]+)", (0x[0-9a-f]+ull), (0x[0-9a-f]+ull)', text)
+    check(m, "the module's header fields are not where they were")
+    edits = {
+        "version": (text.replace(m.group(0), f'FASC_NATIVE_ABI, "0.0.9", {m.group(2)}, {m.group(3)}'), "generated by fasc 0.0.9"),
+        "support": (text.replace(m.group(0), f'FASC_NATIVE_ABI, "{m.group(1)}", 0x1ull, {m.group(3)}'), "for another runtime"),
+        "network": (text.replace(m.group(0), f'FASC_NATIVE_ABI, "{m.group(1)}", {m.group(2)}, 0x2ull'), "generated for another rule set"),
+        "abi": (text.replace(m.group(0), f'FASC_NATIVE_ABI + 1, "{m.group(1)}", {m.group(2)}, {m.group(3)}'), "interface version"),
+    }
+    for name, (edited, words) in edits.items():
+        check(edited != text, name)
+        path = write(src, f"{name}.cpp", edited)
+        so = os.path.join(d, f"{name}.so")
+        compile_so(d, path, so, "-I", src)
+        rc, out, err = fasc("run", so)
+        clean_exit(rc, err, 1)
+        check(words in err and "compile" in err and out == "", f"{name}: {err}")
+    # The sources as they were do load.
+    so = os.path.join(d, "ok.so")
+    compile_so(d, main, so)
+    rc, out, err = fasc("run", so, "--threads", "1")
+    clean_exit(rc, err, 0)
+
+
+if __name__ == "__main__":
+    sys.exit(CASES.main())

@@ -1,0 +1,171 @@
+// Seeded random rule sets (states, rules with joins, `not`s, `not { }` blocks with tests, computed
+// tests, shared prefixes; a goal half the time) and random facts for them: the matchers'
+// differential tests (RETE against naive, the two join orders, native against RETE).
+#pragma once
+
+#include <cctype>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "detail/agenda.h"
+#include "detail/compiled_rules.h"
+
+namespace fas::test {
+
+struct Generator {
+  std::mt19937 rng;
+  int preds = 3;
+  int max_rules = 5;
+  int const_percent = 30;  // of pattern fields
+  std::vector<int> arity;
+  std::vector<std::string> values{"a", "b", "0", "1", "2"};
+
+  explicit Generator(unsigned seed) : rng(seed) {
+    for (int p = 0; p < preds; ++p) arity.push_back(1 + pick(3));
+  }
+  // The generator of a test's seed: every fifth one makes many rules with many constants, alpha
+  // groups large enough to be split on a field.
+  static Generator for_seed(unsigned seed) {
+    Generator gen(seed);
+    if (seed % 5 == 0) {
+      gen.max_rules = 40;
+      gen.const_percent = 60;
+    }
+    return gen;
+  }
+  int pick(int n) { return static_cast<int>(rng() % static_cast<unsigned>(n)); }
+  bool chance(int percent) { return pick(100) < percent; }
+  std::string value() { return values[static_cast<std::size_t>(pick(static_cast<int>(values.size())))]; }
+
+  // A pattern over predicate p: constants, variables (bound ones to join, new ones to bind,
+  // repeated ones), wildcards. `bound` grows with what a positive pattern binds.
+  std::vector<std::string> locals_used;  // the local variables of the `not` pattern just made
+
+  std::string pattern(int p, std::vector<std::string>& bound, bool negated, int& locals) {
+    locals_used.clear();
+    std::string out = fmt::format("(P{}", p);
+    for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) {
+      int r = pick(100);
+      if (r < const_percent) {
+        out += " " + value();
+      } else if (r < const_percent + 55) {
+        if (!bound.empty() && chance(60)) {
+          out += " " + bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
+        } else if (negated) {
+          out += fmt::format(" ?l{}", locals);
+          locals_used.push_back(fmt::format("?l{}", locals));
+          if (chance(50)) ++locals;
+        } else {
+          std::string v = fmt::format("?v{}", bound.size());
+          bound.push_back(v);
+          out += " " + v;
+        }
+      } else {
+        out += " ?_";
+      }
+    }
+    return out + ")";
+  }
+
+  std::string conditions(std::vector<std::string>& bound, std::string prefix_text) {
+    std::string out = prefix_text;
+    int positives = 1 + pick(3);
+    int locals = 0;
+    for (int i = 0; i < positives; ++i) out += " " + pattern(pick(preds), bound, false, locals);
+    int nots = pick(100) < 40 ? 1 + pick(2) : 0;
+    static const char* ops[] = {"==", "!=", "<", ">="};
+    for (int i = 0; i < nots; ++i) {
+      int loc = 100 + i * 10;
+      std::string pat = pattern(pick(preds), bound, true, loc);
+      if (locals_used.empty() || chance(40)) {
+        out += " not " + pat;
+        continue;
+      }
+      // not { (pattern) tests over its own variables and the outer ones }
+      out += " not { " + pat;
+      int tests = 1 + pick(2);
+      for (int t = 0; t < tests; ++t) {
+        std::string a = locals_used[static_cast<std::size_t>(pick(static_cast<int>(locals_used.size())))];
+        int op = pick(4);
+        std::string b = !bound.empty() && chance(60) ? bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))]
+                        : op >= 2 ? std::to_string(pick(3))
+                                  : value();
+        out += fmt::format(" {} {} {}", a, ops[op], b);
+      }
+      out += " }";
+    }
+    int tests = bound.empty() ? 0 : pick(3);
+    for (int i = 0; i < tests; ++i) {
+      std::string a = bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
+      if (chance(20)) a = fmt::format("abs({} - 1)", a);  // a computed test (false on a symbol)
+      int op = pick(4);
+      // An ordering with a symbol constant is refused by the checker; with a variable bound to
+      // a symbol it is false at run time, in both matchers.
+      std::string b = chance(50) ? bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))]
+                      : op >= 2  ? std::to_string(pick(3))
+                                 : value();
+      out += fmt::format(" {} {} {}", a, ops[op], b);
+    }
+    return out;
+  }
+
+  std::string rule_set() {
+    std::string out = "states {";
+    for (int p = 0; p < preds; ++p) {
+      out += fmt::format(" (P{}", p);
+      for (int f = 0; f < arity[static_cast<std::size_t>(p)]; ++f) out += fmt::format(" ?f{}", f);
+      out += ")";
+    }
+    out += " }\npriorities 3;\n";
+    int rules = 1 + pick(max_rules);
+    std::vector<std::pair<std::string, std::vector<std::string>>> prefixes;  // first pattern, its bindings
+    for (int r = 0; r < rules; ++r) {
+      std::vector<std::string> bound;
+      std::string prefix;
+      if (!prefixes.empty() && chance(40)) {
+        // Begin as an earlier rule does, so the two share their first nodes.
+        auto& [text, vars] = prefixes[static_cast<std::size_t>(pick(static_cast<int>(prefixes.size())))];
+        prefix = text;
+        bound = vars;
+      } else {
+        int locals = 0;
+        prefix = pattern(pick(preds), bound, false, locals);
+        prefixes.emplace_back(prefix, bound);
+      }
+      out += fmt::format("rule r{} {{ pre {} priority {} }}\n", r, conditions(bound, prefix), 1 + pick(3));
+    }
+    if (chance(50)) {
+      std::vector<std::string> bound;
+      out += "goal " + conditions(bound, "") + "\n";
+    }
+    return out;
+  }
+
+  std::vector<Value> fact(SymbolTable& symbols) {
+    int p = pick(preds);
+    std::vector<Value> f{Value::symbol(symbols.intern(fmt::format("P{}", p)))};
+    for (int i = 0; i < arity[static_cast<std::size_t>(p)]; ++i) {
+      std::string v = value();
+      f.push_back(std::isdigit(static_cast<unsigned char>(v[0])) ? Value::integer(std::stoi(v))
+                                                                 : Value::symbol(symbols.intern(v)));
+    }
+    return f;
+  }
+};
+
+// An activation's rule and fact ids, level by level or (`as_written`) pattern by pattern in the
+// order the rule writes them.
+inline std::string describe(const CompiledRules& rs, const Activation& a, bool as_written = false) {
+  const Rule& r = rs.rule(a.rule);
+  std::string out = r.name + "(";
+  for (std::size_t i = 0; i < a.facts.size(); ++i) {
+    FactId f = a.facts[as_written ? r.pattern_level[i] : i];
+    out += f.valid() ? fmt::format(" {}", f.value) : std::string(" -");
+  }
+  return out + " )";
+}
+
+}  // namespace fas::test

@@ -1,0 +1,155 @@
+// The native back end against the RETE interpreter: random rule sets (those of the RETE
+// differential test) are generated as C++, compiled together into one module, and each is then
+// driven with random asserts and retracts beside the interpreter; after every single delta the
+// agendas (every activation, in order) and the goal's matches must be the same. And a module is
+// refused, with a message, for a rule set it was not made for and when it is stale.
+#include <dlfcn.h>
+
+#include <doctest/doctest.h>
+
+#include "detail/artifact.h"
+#include "match/rete_matcher.h"
+#include "native/build_native.h"
+#include "native/emit_native.h"
+#include "native/native_matcher.h"
+#include "native/native_module.h"
+#include "runtime/match/random_rule_sets.h"
+#include "test_support.h"
+
+using namespace fas;
+
+namespace {
+
+constexpr unsigned kRuleSets = 60;
+
+struct Batch {
+  std::vector<CompiledRules> rules;
+  void* handle = nullptr;
+};
+
+// Every rule set generated, then compiled as one source (a unity build: one compiler run).
+Batch build_batch() {
+  Batch b;
+  NativeSources all;
+  all.main = "all.cpp";
+  std::string unity = "#define FASC_NATIVE_LINKED 1\n";
+  for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
+    test::Generator gen = test::Generator::for_seed(seed);
+    std::string errors;
+    auto compiled = test::compile_text(gen.rule_set(), &errors);
+    REQUIRE_MESSAGE(compiled, errors);
+    NativeSources one = emit_native(*compiled, save_rule_set(*compiled, {}), fmt::format("r{}", seed));
+    if (all.files.empty()) all.files.push_back({"all.cpp", ""});
+    for (auto& f : one.files) {
+      bool support = f.name != one.main;
+      if (support && seed > 1) continue;
+      all.files.push_back(std::move(f));
+    }
+    unity += fmt::format("#include \"r{}.cpp\"\n", seed);
+    b.rules.push_back(std::move(*compiled));
+  }
+  all.files[0].text = unity;
+  NativeBuild built = build_native(all, "-O1");
+  REQUIRE_MESSAGE(built.error.empty(), built.error);
+  b.handle = dlopen(built.module.c_str(), RTLD_NOW | RTLD_LOCAL);
+  REQUIRE_MESSAGE(b.handle, dlerror());
+  for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
+    auto entry = reinterpret_cast<fasc_native_entry>(dlsym(b.handle, fmt::format("r{}_native", seed).c_str()));
+    REQUIRE(static_cast<bool>(entry));
+    auto module = NativeModule::linked(entry(), fmt::format("r{}", seed));
+    CompiledRules& rs = b.rules[seed - 1];
+    module->check(rs);
+    rs.native = module;
+  }
+  return b;
+}
+
+const Batch& batch() {
+  static const Batch b = build_batch();
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
+  const Batch& b = batch();
+  int checked = 0, activations_seen = 0, goal_seen = 0;
+  for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
+    CompiledRules rs = b.rules[seed - 1];  // a copy: the facts' symbols are interned into it
+    test::Generator gen = test::Generator::for_seed(seed);
+    (void)gen.rule_set();  // the same stream as when it was generated
+    WorkingMemory wm;
+    Agenda rete_agenda, native_agenda;
+    ReteMatcher rete(rs, wm, rete_agenda);
+    NativeMatcher native(rs, wm, native_agenda);
+    auto compare = [&](int step) {
+      std::string want, got;
+      for (Agenda::Handle h : rete_agenda.ordered()) want += test::describe(rs, rete_agenda.get(h)) + "\n";
+      for (Agenda::Handle h : native_agenda.ordered()) got += test::describe(rs, native_agenda.get(h)) + "\n";
+      INFO("seed " << seed << " step " << step);
+      REQUIRE(got == want);
+      REQUIRE(native.goal_matches() == rete.goal_matches());
+      activations_seen += static_cast<int>(rete_agenda.size());
+      goal_seen += rete.goal_matches() > 0;
+      ++checked;
+    };
+    compare(-1);
+    for (int step = 0; step < 40; ++step) {
+      bool retract = wm.size() > 0 && (gen.chance(35) || wm.size() > 14);
+      if (retract) {
+        auto live = wm.by_tag();
+        FactId f = live[static_cast<std::size_t>(gen.pick(static_cast<int>(live.size())))];
+        rete.on_erase(f);
+        native.on_erase(f);
+        wm.erase(f);
+      } else {
+        auto r = wm.insert(gen.fact(rs.symbols));
+        if (r.inserted) {
+          rete.on_insert(r.id);
+          native.on_insert(r.id);
+        }
+      }
+      compare(step);
+    }
+    for (FactId f : wm.by_tag()) {
+      rete.on_erase(f);
+      native.on_erase(f);
+      wm.erase(f);
+    }
+    compare(99);
+  }
+  CHECK(checked == static_cast<int>(kRuleSets) * 42);
+  CHECK(activations_seen > 1000);
+  CHECK(goal_seen > 50);
+}
+
+TEST_CASE("a native module is refused for another rule set, and when it is stale") {
+  const Batch& b = batch();
+  const CompiledRules& mine = b.rules[0];
+  const CompiledRules& other = b.rules[1];
+  // Another rule set's network.
+  try {
+    with_native(other, mine.native);
+    FAIL("another rule set's module was taken");
+  } catch (const Error& e) {
+    CHECK(std::string(e.what()).find("generated for another rule set") != std::string::npos);
+  }
+  // A module from another interface version, or another fasc.
+  fasc_native_module api = mine.native->api();
+  api.abi = FASC_NATIVE_ABI + 1;
+  CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("interface version"), Error);
+  api = mine.native->api();
+  api.runtime_version = "0.0.1";
+  CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("generated by fasc 0.0.1"), Error);
+  api = mine.native->api();
+  api.support_hash ^= 1;
+  CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("for another runtime"), Error);
+  api = mine.native->api();
+  api.insert = nullptr;
+  CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("incomplete"), Error);
+  CHECK_THROWS_WITH_AS(NativeModule::linked(nullptr, "m"), doctest::Contains("no module"), Error);
+  // The module's own rule set loads from it, the module attached.
+  auto rules = mine.native->rules();
+  CHECK(rules->native == mine.native);
+  CHECK(native_network_hash(*rules) == native_network_hash(mine));
+}
