@@ -15,7 +15,7 @@
 
 namespace fas {
 
-class NativeModule {
+class NativeModule : public std::enable_shared_from_this<NativeModule> {
  public:
   // Loads a module file (NAME.so). Throws fas::Error (ErrorKind::Load) saying what is wrong (the
   // message does not repeat the path).
@@ -39,8 +39,9 @@ class NativeModule {
   static std::shared_ptr<const NativeModule> checked(const fasc_native_module* api, std::string where, void* handle);
   const fasc_native_module* api_;
   std::string where_;
-  void* handle_;  // dlopen's, never closed: activations' code must outlive every environment
-  std::weak_ptr<const NativeModule> self_;
+  // dlopen's, never closed: the code must outlive every environment matching through it (a
+  // module is small, and loaded once a rule set).
+  void* handle_;
 };
 
 // `rs` with `module` attached (after module->check(rs)): its environments match natively.

@@ -260,7 +260,7 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
 Command add_run(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run a rule set");
-  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb");
+  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb or native module (.so)");
   sub->add_option("--mode", args->mode,
                   "plan (the default): the schedule that reaches the goal earliest (IDA*); "
                   "chain: fire the best activation until nothing is enabled or pending")

@@ -42,7 +42,7 @@ bool read_line(std::FILE* in, std::string& line, std::size_t limit) {
 Command add_serve(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<ServeArgs>();
   CLI::App* sub = app.add_subcommand("serve", "run a session for a host: JSON lines on stdin and stdout (docs/serve.md)");
-  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb");
+  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb or native module (.so)");
   sub->add_option("--completion", args->completion,
                   "timed (default): an operation's adds come at its planned end; reported: when the host says it finished")
       ->check(CLI::IsMember({"timed", "reported"}))

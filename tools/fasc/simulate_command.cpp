@@ -120,7 +120,7 @@ int print_report(const CompiledRules& rs, const SimReport& r, const SimulateArgs
 Command add_simulate(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand("simulate", "run the cell on a scenario of arrivals, the scheduler in the loop");
-  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb");
+  args->in.add_options(*sub, "the .fas files (with their imports), or one compiled .fasb or native module (.so)");
   sub->add_option("--scenario", args->scenario, "the arrivals: a file of `TIME UNIT PART` lines or a `stream` line")
       ->required()
       ->check(non_empty_path())
