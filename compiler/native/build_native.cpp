@@ -109,7 +109,7 @@ NativeBuild build_native(const NativeSources& sources, const std::string& opt) {
   std::vector<std::string> flags = {"-std=c++20", opt, "-fPIC", "-shared", "-fvisibility=hidden"};
   for (auto& f : split_spaces(env("FASC_NATIVE_CXXFLAGS"))) flags.push_back(f);
   std::uint64_t h = fnv1a(cxx);
-  for (const auto& f : flags) h = fnv1a(f, fnv1a("\0", h));
+  for (const auto& f : flags) h = fnv1a(f, fnv1a(std::string_view("\0", 1), h));  // NUL-separated
   for (const NativeFile& f : sources.files) h = fnv1a(f.text, fnv1a(f.name, h));
   std::error_code ec;
   fs::path cache = native_cache_dir();

@@ -67,22 +67,14 @@ class Generator {
     if (rs_.goal) terminals_.push_back(terminal(*rs_.goal, "FASC_GOAL_RULE", "the goal"));
     pos_.resize(rs_.alphas.size());
     neg_.resize(rs_.alphas.size());
-    std::string seeds;
     for (std::size_t t = 0; t < terminals_.size(); ++t) {
       const Terminal& term = terminals_[t];
       for (std::size_t l = 0; l < term.levels.size(); ++l) {
         const Level& lv = term.levels[l];
-        if (lv.negated) {
-          negation_functions(t, static_cast<std::uint16_t>(l));
-          seeds += seed_function(t, static_cast<std::uint16_t>(l));
-          neg_[lv.alpha.index()].push_back(fmt::format("neg_{}_{}", t, l));
-        } else {
-          seeds += seed_function(t, static_cast<std::uint16_t>(l));
-          pos_[lv.alpha.index()].push_back(fmt::format("pos_{}_{}", t, l));
-        }
+        (lv.negated ? neg_ : pos_)[lv.alpha.index()].push_back(seed_function(t, static_cast<std::uint16_t>(l)));
       }
       if (std::none_of(term.levels.begin(), term.levels.end(), [](const Level& lv) { return !lv.negated; }))
-        seeds += seed_function(t, kNoSeed), inits_.push_back(fmt::format("init_{}", t));
+        inits_.push_back(seed_function(t, kNoSeed));
     }
     std::string out = header();
     // A namespace of its own around the anonymous one: several generated sources can be compiled
@@ -91,8 +83,8 @@ class Generator {
     out += "\nusing fasc_native::Op;\nusing fasc_native::R;\nusing fasc_native::key;\n\n";
     out += alpha_tests();
     out += filters();
-    out += negations_;
-    out += seeds;
+    for (const std::string& shape : shape_texts_) out += shape;
+    out += params_;
     out += alpha_code();
     out += entry();
     return out;
@@ -159,9 +151,17 @@ class Generator {
     return fmt::format("fasc_native::{}(Op::{}, {}, {})", fn, op_name(e.op), a, b);
   }
 
+  // A filter's function, one for each distinct expression (rules that test alike share it).
   std::string filter_call(ExprId id) {
-    filters_used_.insert(id.value);
-    return fmt::format("filter_{}(r)", id.value);
+    auto [it, added] = filters_.emplace(expr_code(id), static_cast<std::uint32_t>(filters_.size()));
+    return fmt::format("filter_{}(r)", it->second);
+  }
+
+  // An id the generated code reads from its function's parameter table (p), not as a literal:
+  // functions that differ only in such ids (rules of one shape) are one function.
+  std::string slot(std::uint32_t value) {
+    params_now_.push_back(value);
+    return fmt::format("p[{}]", params_now_.size() - 1);
   }
 
   // The candidates of level `l` of terminal `t` given the levels in `bound`: an index probe on
@@ -176,13 +176,13 @@ class Generator {
     }
     AlphaId alpha = t.levels[l].alpha;
     if (by_field.empty())
-      return fmt::format("{}for (std::uint32_t {} : {}.items({}u)) {{\n", indent, var, matcher, alpha.value);
+      return fmt::format("{}for (std::uint32_t {} : {}.items({})) {{\n", indent, var, matcher, slot(alpha.value));
     std::vector<std::uint16_t> fields;
     std::vector<std::pair<std::uint16_t, std::string>> probe;
     for (auto& [f, v] : by_field) fields.push_back(f), probe.emplace_back(f, v);
     std::uint32_t idx = index_of(alpha, fields);
     return fmt::format("{0}if (const fas::JoinBucket* b_{1} = {2}.find({3}, {4}))\n{0}  for (std::uint32_t {1} : *b_{1}) {{\n",
-                       indent, var, matcher, idx, key_code(probe));
+                       indent, var, matcher, slot(idx), key_code(probe));
   }
 
   // The tests of negated level n against a candidate in r[n]: its equalities and its filters.
@@ -197,26 +197,35 @@ class Generator {
     return s;
   }
 
-  // blocked_T_N: a fact in the memories matches `not` N given the match in r; joins_T_N: the
-  // fact g would.
-  void negation_functions(std::size_t ti, std::uint16_t n) {
-    const Terminal& t = terminals_[ti];
+  // Inline: whether a fact in the memories matches `not` n given the match in r (r[n] is
+  // borrowed for the candidate and given back); on a hit, `fail`.
+  std::string blocked_code(const Terminal& t, std::uint16_t n, const std::string& indent, const char* fail) {
     std::set<std::uint16_t> bound;
     for (std::uint16_t l = 0; l < n; ++l) bound.insert(l);
     std::string tests = negation_tests(t, n);
-    negations_ += fmt::format("// {}: `not` at level {}\n", t.label, n);
-    negations_ += fmt::format("bool blocked_{}_{}(const fasc_native::Matcher& m, const V** r) {{\n  const V* const was = r[{}];\n  bool hit = false;\n",
-                              ti, n, n);
-    negations_ += candidates(t, n, bound, "c", "  ", "m");
-    negations_ += fmt::format("    r[{0}] = m.row(c);\n    if ({1}) {{\n      hit = true;\n      break;\n    }}\n  }}\n  r[{0}] = was;\n  return hit;\n}}\n",
-                              n, tests);
-    negations_ += fmt::format("[[maybe_unused]] bool joins_{0}_{1}(const V** r, const V* g) {{\n  const V* const was = r[{1}];\n  r[{1}] = g;\n  bool ok = {2};\n  r[{1}] = was;\n  return ok;\n}}\n\n",
-                              ti, n, tests);
+    std::string in = indent + "  ";
+    std::string loop = candidates(t, n, bound, "c", in, "m");
+    bool two = loop.find("\n") != loop.size() - 1;
+    std::string body = in + (two ? "    " : "  ");
+    return fmt::format("{0}{{  // the `not` at level {2}\n{1}const V* const was = r[{2}];\n{1}bool hit = false;\n{3}"
+                       "{4}r[{2}] = m.row(c);\n{4}if ({5}) {{\n{4}  hit = true;\n{4}  break;\n{4}}}\n{6}}}\n"
+                       "{1}r[{2}] = was;\n{1}if (hit) {7};\n{0}}}\n",
+                       indent, in, n, loop, body, tests, in + (two ? "  " : ""), fail);
+  }
+
+  // Inline: g joins `not` n too (an earlier one than the seed's), so this match is found there.
+  std::string joins_code(const Terminal& t, std::uint16_t n, const std::string& indent, const char* fail) {
+    std::string in = indent + "  ";
+    return fmt::format("{0}if (acc_{2}) {{  // g at the `not` at level {2}\n{1}const V* const was = r[{2}];\n{1}r[{2}] = g;\n"
+                       "{1}const bool joins = {3};\n{1}r[{2}] = was;\n{1}if (joins) {4};\n{0}}}\n",
+                       indent, in, n, negation_tests(t, n), fail);
   }
 
   struct Check {
     std::set<std::uint16_t> deps;
-    std::string code;
+    std::string code;          // a condition that must hold
+    int negation = -1;         // or the `not` at this level must not match...
+    bool joins = false;        // ...or (with joins) g must not join it
     bool done = false;
   };
 
@@ -248,21 +257,26 @@ class Generator {
       if (neg_seed && l < seed && rs_.alpha(lv.alpha).arity == rs_.alpha(t.levels[seed].alpha).arity) {
         // g joins here too: the match is found (once) at the first `not` g would block.
         Check first = c;
-        first.code = fmt::format("!(acc_{0} && joins_{1}_{0}(r, g))", l, ti);
+        first.negation = l;
+        first.joins = true;
         out.push_back(std::move(first));
       }
-      c.code = fmt::format("!blocked_{}_{}(m, r)", ti, l);
+      c.negation = l;
       out.push_back(std::move(c));
     }
     return out;
   }
 
-  std::string ready(std::vector<Check>& cs, const std::set<std::uint16_t>& bound, const std::string& indent, const char* fail) {
+  std::string ready(const Terminal& t, std::vector<Check>& cs, const std::set<std::uint16_t>& bound, const std::string& indent,
+                    const char* fail) {
     std::string s;
     for (Check& c : cs) {
       if (c.done || !std::includes(bound.begin(), bound.end(), c.deps.begin(), c.deps.end())) continue;
       c.done = true;
-      s += fmt::format("{}if (!({})) {};\n", indent, c.code, fail);
+      auto n = static_cast<std::uint16_t>(c.negation);
+      if (c.negation < 0) s += fmt::format("{}if (!({})) {};\n", indent, c.code, fail);
+      else if (c.joins) s += joins_code(t, n, indent, fail);
+      else s += blocked_code(t, n, indent, fail);
     }
     return s;
   }
@@ -270,16 +284,20 @@ class Generator {
   // pos_T_S (a fact arrived at positive level S: the new matches it makes), neg_T_S (a fact g
   // joins `not` S: the matches, in the memories without g, it blocks now or blocked until now),
   // init_T (a terminal with no positive level: its match at creation).
-  std::string seed_function(std::size_t ti, std::uint16_t seed) {
+  // A seed function's shape and its parameter table.
+  struct SeedCall {
+    std::uint32_t shape;
+    std::string table;
+  };
+
+  // The function is one of shape_texts_ (generated when its shape is new).
+  SeedCall seed_function(std::size_t ti, std::uint16_t seed) {
     const Terminal& t = terminals_[ti];
     auto L = static_cast<std::uint16_t>(t.levels.size());
     bool neg_seed = seed != kNoSeed && t.levels[seed].negated;
+    params_now_.clear();
+    std::string rule = t.rule == "FASC_GOAL_RULE" ? "FASC_GOAL_RULE" : slot(static_cast<std::uint32_t>(std::stoul(t.rule)));
     std::string s;
-    if (seed == kNoSeed) s += fmt::format("// {}: its match at creation\nvoid init_{}(fasc_native::Matcher& m) {{\n", t.label, ti);
-    else if (neg_seed)
-      s += fmt::format("// {}: a fact g joins the `not` at level {}\nvoid neg_{}_{}(fasc_native::Matcher& m, const V* g, bool gain) {{\n",
-                       t.label, seed, ti, seed);
-    else s += fmt::format("// {}: a fact arrives at level {}\nvoid pos_{}_{}(fasc_native::Matcher& m, std::uint32_t seed) {{\n", t.label, seed, ti, seed);
     std::uint16_t cap = std::max<std::uint16_t>(L, 1);
     s += fmt::format("  [[maybe_unused]] const V* r[{}] = {{}};\n  std::uint32_t F[{}];\n  for (std::uint32_t& x : F) x = FASC_NO_FACT;\n", cap, cap);
     std::set<std::uint16_t> bound;
@@ -291,9 +309,9 @@ class Generator {
     if (neg_seed)
       for (std::uint16_t l = 0; l < seed; ++l)
         if (t.levels[l].negated && rs_.alpha(t.levels[l].alpha).arity == rs_.alpha(t.levels[seed].alpha).arity)
-          s += fmt::format("  const bool acc_{} = test_{}(g);\n", l, t.levels[l].alpha.value);
+          s += fmt::format("  const bool acc_{} = kTests[{}](g);\n", l, slot(t.levels[l].alpha.value));
     std::vector<Check> cs = checks(ti, seed);
-    s += ready(cs, bound, "  ", "return");
+    s += ready(t, cs, bound, "  ", "return");
     std::string close;
     std::string indent = "  ";
     for (;;) {
@@ -320,17 +338,34 @@ class Generator {
       if (!neg_seed && seed != kNoSeed && l < seed) s += fmt::format("{}if ({} == seed) continue;\n", in, var);
       s += fmt::format("{0}r[{1}] = m.row({2});\n{0}F[{1}] = {2};\n", in, l, var);
       bound.insert(l);
-      s += ready(cs, bound, in, "continue");
+      s += ready(t, cs, bound, in, "continue");
       close = fmt::format("{}}}\n", indent + (two ? "  " : "")) + close;
       indent = in;
     }
     std::string levels = fmt::format("{}u", L);
     if (neg_seed)
-      s += fmt::format("{0}if (gain) m.found({1}, F, {2}, true);\n{0}else m.lose({1}, F, {2});\n", indent, t.rule, levels);
-    else s += fmt::format("{}m.found({}, F, {}, {});\n", indent, t.rule, levels, t.keyed ? "true" : "false");
+      s += fmt::format("{0}if (gain) m.found({1}, F, {2}, true);\n{0}else m.lose({1}, F, {2});\n", indent, rule, levels);
+    else s += fmt::format("{}m.found({}, F, {}, {});\n", indent, rule, levels, t.keyed ? "true" : "false");
     s += close;
-    s += "}\n\n";
-    return s;
+    // The function: one a shape (the same text once the ids are parameters).
+    const char* args = seed == kNoSeed ? "fasc_native::Matcher& m"
+                       : neg_seed      ? "fasc_native::Matcher& m, const V* g, bool gain"
+                                       : "fasc_native::Matcher& m, std::uint32_t seed";
+    std::string key = std::string(args) + "\n" + s;
+    auto [it, added] = shapes_.emplace(key, static_cast<std::uint32_t>(shapes_.size()));
+    if (added)
+      shape_texts_.push_back(fmt::format("// {} (and every rule of its shape): {}\n"
+                                         "[[gnu::noinline]] void shape_{}({}, [[maybe_unused]] const std::uint32_t* p) {{\n{}}}\n\n",
+                                         t.label, seed == kNoSeed ? "its match at creation"
+                                                  : neg_seed     ? fmt::format("a fact g joins the `not` at level {}", seed)
+                                                                 : fmt::format("a fact arrives at level {}", seed),
+                                         it->second, args, s));
+    std::string table = fmt::format("kP_{}_{}", ti, seed == kNoSeed ? std::string("init") : std::to_string(seed));
+    std::string values;
+    for (std::uint32_t v : params_now_) values += fmt::format("{}u, ", v);
+    if (params_now_.empty()) values = "0u";
+    params_ += fmt::format("constexpr std::uint32_t {}[] = {{{}}};  // {}\n", table, values, t.label);
+    return {it->second, table};
   }
 
   std::string alpha_tests() const {
@@ -347,13 +382,16 @@ class Generator {
       for (const SameTest& t : n.sames) cond += fmt::format("{}x[{}] == x[{}]", cond.empty() ? "" : " && ", t.a, t.b);
       s += fmt::format("[[maybe_unused]] bool test_{}([[maybe_unused]] const V* x) {{ return {}; }}\n", a, cond.empty() ? "true" : cond);
     }
-    return s + "\n";
+    s += fmt::format("[[maybe_unused]] bool (*const kTests[])(const V*) = {{");
+    for (std::size_t a = 0; a < rs_.alphas.size(); ++a) s += fmt::format("{}test_{}", a ? ", " : "", a);
+    if (rs_.alphas.empty()) s += "nullptr";
+    return s + "};\n\n";
   }
 
   std::string filters() const {
     std::string s;
-    for (std::uint32_t id : filters_used_)
-      s += fmt::format("bool filter_{}(const V* const* r) {{ return fasc_native::truth({}); }}\n", id, expr_code(ExprId(id)));
+    for (const auto& [code, id] : filters_)
+      s += fmt::format("bool filter_{}(const V* const* r) {{ return fasc_native::truth({}); }}\n", id, code);
     return s + "\n";
   }
 
@@ -363,29 +401,43 @@ class Generator {
     std::string s;
     std::vector<std::vector<std::uint32_t>> alpha_indexes(rs_.alphas.size());
     for (std::size_t i = 0; i < indexes_.size(); ++i) alpha_indexes[indexes_[i].alpha.index()].push_back(static_cast<std::uint32_t>(i));
-    for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
-      auto idx_key = [&](std::uint32_t i) {
-        std::vector<std::pair<std::uint16_t, std::string>> by;
-        for (std::uint16_t f : indexes_[i].fields) by.emplace_back(f, fmt::format("x[{}]", f));
-        return key_code(by);
-      };
-      s += fmt::format("void in_{}(fasc_native::Matcher& m, std::uint32_t f, [[maybe_unused]] const V* x) {{\n  m.alpha_add({}u, f);\n", a, a);
-      for (std::uint32_t i : alpha_indexes[a]) s += fmt::format("  m.index_add({}, {}, f);\n", i, idx_key(i));
-      s += fmt::format("}}\nvoid out_{}([[maybe_unused]] fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x) {{\n", a);
-      for (std::uint32_t i : alpha_indexes[a]) s += fmt::format("  m.index_erase({}, {}, f);\n", i, idx_key(i));
-      s += fmt::format("}}\nvoid pos_{}([[maybe_unused]] fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f) {{\n", a);
-      for (const auto& call : pos_[a]) s += fmt::format("  {}(m, f);\n", call);
-      s += fmt::format("}}\nvoid neg_{}([[maybe_unused]] fasc_native::Matcher& m, [[maybe_unused]] const V* g, [[maybe_unused]] bool gain) {{\n", a);
-      for (const auto& call : neg_[a]) s += fmt::format("  {}(m, g, gain);\n", call);
-      s += "}\n";
+    // Tables, not code: the fields each index is keyed on; per alpha its indexes and the seeds a
+    // fact of it starts (so a rule set's size adds data, and only its shapes add functions).
+    std::string fields, specs, ix, pos, neg, alphas;
+    std::size_t nfields = 0, nix = 0, npos = 0, nneg = 0;
+    for (const IndexSpec& spec : indexes_) {
+      specs += fmt::format("    {{{}u, {}u}},\n", nfields, nfields + spec.fields.size());
+      for (std::uint16_t f : spec.fields) fields += fmt::format("{}u, ", f), ++nfields;
     }
-    s += "\nstruct AlphaCode {\n  bool (*test)(const V*);\n  void (*in)(fasc_native::Matcher&, std::uint32_t, const V*);\n"
-         "  void (*out)(fasc_native::Matcher&, std::uint32_t, const V*);\n  void (*pos)(fasc_native::Matcher&, std::uint32_t);\n"
-         "  void (*neg)(fasc_native::Matcher&, const V*, bool);\n  bool has_neg;\n};\n";
-    s += fmt::format("const std::array<AlphaCode, {}> kAlphas = {{{{\n", rs_.alphas.size());
-    for (std::size_t a = 0; a < rs_.alphas.size(); ++a)
-      s += fmt::format("    {{test_{0}, in_{0}, out_{0}, pos_{0}, neg_{0}, {1}}},\n", a, neg_[a].empty() ? "false" : "true");
-    s += "}};\n\n";
+    for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
+      std::size_t ix0 = nix, pos0 = npos, neg0 = nneg;
+      for (std::uint32_t i : alpha_indexes[a]) ix += fmt::format("{}u, ", i), ++nix;
+      for (const SeedCall& c : pos_[a]) pos += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++npos;
+      for (const SeedCall& c : neg_[a]) neg += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++nneg;
+      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, nix, pos0, npos, neg0, nneg);
+    }
+    s += "struct Range {\n  std::uint32_t begin, end;\n};\n";
+    s += fmt::format("const std::array<std::uint16_t, {}> kKeyFields = {{{}}};\n", nfields, fields);
+    s += fmt::format("const std::array<Range, {}> kIndexFields = {{{{\n{}}}}};\n", indexes_.size(), specs);
+    s += fmt::format("const std::array<std::uint32_t, {}> kAlphaIndexes = {{{}}};\n", nix, ix);
+    s += "struct PosCall {\n  void (*fn)(fasc_native::Matcher&, std::uint32_t, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n"
+         "struct NegCall {\n  void (*fn)(fasc_native::Matcher&, const V*, bool, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
+    s += fmt::format("const std::array<PosCall, {}> kPos = {{{{\n{}}}}};\n", npos, pos);
+    s += fmt::format("const std::array<NegCall, {}> kNeg = {{{{\n{}}}}};\n", nneg, neg);
+    s += "struct AlphaCode {\n  bool (*test)(const V*);\n  std::uint32_t ix_begin, ix_end, pos_begin, pos_end, neg_begin, neg_end;\n};\n";
+    s += fmt::format("const std::array<AlphaCode, {}> kAlphas = {{{{\n{}}}}};\n\n", rs_.alphas.size(), alphas);
+    s += "std::uint64_t key_of(std::uint32_t index, const V* x) {\n  std::uint64_t h = 0;\n"
+         "  for (std::uint32_t k = kIndexFields[index].begin; k < kIndexFields[index].end; ++k) h = key(h, x[kKeyFields[k]]);\n"
+         "  return h;\n}\n"
+         "// A fact of alpha a in (its memory, its indexes), out, and the seeds it starts.\n"
+         "void alpha_in(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n  m.alpha_add(a, f);\n"
+         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n}\n"
+         "void alpha_out(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n"
+         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n}\n"
+         "void alpha_pos(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f) {\n"
+         "  for (std::uint32_t k = kAlphas[a].pos_begin; k < kAlphas[a].pos_end; ++k) kPos[k].fn(m, f, kPos[k].p);\n}\n"
+         "void alpha_neg(fasc_native::Matcher& m, std::uint32_t a, const V* g, bool gain) {\n"
+         "  for (std::uint32_t k = kAlphas[a].neg_begin; k < kAlphas[a].neg_end; ++k) kNeg[k].fn(m, g, gain, kNeg[k].p);\n}\n\n";
     // Discrimination: by arity, then by field 0's constant (a sorted table), then the rest.
     std::map<std::uint16_t, std::vector<std::pair<std::pair<int, std::uint64_t>, std::uint32_t>>> by_head;
     std::map<std::uint16_t, std::vector<std::uint32_t>> rest;
@@ -452,7 +504,7 @@ class Generator {
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
     s += "void* create(const fasc_native_host* host) {\n";
     s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u);\n", levels, rs_.alphas.size(), indexes_.size());
-    for (const auto& i : inits_) s += fmt::format("  {}(*m);\n", i);
+    for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
     s += "void insert(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {\n"
@@ -463,9 +515,9 @@ class Generator {
          "  std::uint32_t n = accept(x, arity, acc.data());\n"
          "  // The matches f blocks go first, found in the memories without it; then f goes in, and\n"
          "  // the matches it makes come.\n"
-         "  for (std::uint32_t i = 0; i < n; ++i)\n    if (kAlphas[acc[i]].has_neg) kAlphas[acc[i]].neg(m, x, false);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) kAlphas[acc[i]].in(m, f, x);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) kAlphas[acc[i]].pos(m, f);\n}\n";
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, false);\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_pos(m, acc[i], f);\n}\n";
     s += "void erase(void* p, std::uint32_t f) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (!m.present(f)) return;\n"
@@ -474,9 +526,9 @@ class Generator {
          "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
          "  // f's matches go, then f; then the matches it blocked come, found in the memories without it.\n"
          "  m.drop_matches_of(f);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) kAlphas[acc[i]].out(m, f, x);\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
          "  m.alpha_remove_all(f);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i)\n    if (kAlphas[acc[i]].has_neg) kAlphas[acc[i]].neg(m, x, true);\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, true);\n"
          "  m.forget(f);\n}\n";
     s += "std::uint64_t goal_matches(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->goal_matches(); }\n\n";
     // The rule set's bytes, as octal escapes in string pieces (quicker to compile than a list).
@@ -510,10 +562,13 @@ class Generator {
   std::vector<Terminal> terminals_;
   std::map<IndexSpec, std::uint32_t> index_ids_;
   std::vector<IndexSpec> indexes_;
-  std::set<std::uint32_t> filters_used_;
-  std::vector<std::vector<std::string>> pos_, neg_;
-  std::vector<std::string> inits_;
-  std::string negations_;
+  std::map<std::string, std::uint32_t> filters_;  // a filter's code -> its function
+  std::map<std::string, std::uint32_t> shapes_;   // a seed function's text -> its shape
+  std::vector<std::string> shape_texts_;
+  std::vector<std::uint32_t> params_now_;         // the ids of the function being generated
+  std::string params_;                            // the parameter tables
+  std::vector<std::vector<SeedCall>> pos_, neg_;  // per alpha: the seeds a fact of it starts
+  std::vector<SeedCall> inits_;
   std::size_t stride_ = 1, max_accept_ = 1;
 };
 
