@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -27,7 +28,7 @@ struct Level {
 };
 
 struct Terminal {
-  std::string rule;   // the rule's index as the module reports it, or FASC_GOAL_RULE
+  std::optional<std::uint32_t> rule;  // the rule's index as the module reports it; none: the goal
   std::string label;  // for comments
   std::vector<Level> levels;
   std::vector<Eq> eqs;
@@ -63,8 +64,8 @@ class Generator {
 
   std::string run() {
     for (std::size_t r = 0; r < rs_.rules.size(); ++r)
-      terminals_.push_back(terminal(rs_.rules[r].terminal, fmt::format("{}u", r), fmt::format("rule {}", rs_.rules[r].name)));
-    if (rs_.goal) terminals_.push_back(terminal(*rs_.goal, "FASC_GOAL_RULE", "the goal"));
+      terminals_.push_back(terminal(rs_.rules[r].terminal, static_cast<std::uint32_t>(r), fmt::format("rule {}", rs_.rules[r].name)));
+    if (rs_.goal) terminals_.push_back(terminal(*rs_.goal, std::nullopt, "the goal"));
     pos_.resize(rs_.alphas.size());
     neg_.resize(rs_.alphas.size());
     for (std::size_t t = 0; t < terminals_.size(); ++t) {
@@ -93,9 +94,9 @@ class Generator {
  private:
   static constexpr std::uint16_t kNoSeed = 0xFFFF;
 
-  Terminal terminal(NodeId term, std::string rule, std::string label) {
+  Terminal terminal(NodeId term, std::optional<std::uint32_t> rule, std::string label) {
     Terminal t;
-    t.rule = std::move(rule);
+    t.rule = rule;
     t.label = std::move(label);
     std::vector<NodeId> chain;
     for (NodeId n = rs_.node(term).parent; n.valid() && rs_.node(n).kind != NodeKind::Root; n = rs_.node(n).parent) chain.push_back(n);
@@ -296,7 +297,7 @@ class Generator {
     auto L = static_cast<std::uint16_t>(t.levels.size());
     bool neg_seed = seed != kNoSeed && t.levels[seed].negated;
     params_now_.clear();
-    std::string rule = t.rule == "FASC_GOAL_RULE" ? "FASC_GOAL_RULE" : slot(static_cast<std::uint32_t>(std::stoul(t.rule)));
+    std::string rule = t.rule ? slot(*t.rule) : "FASC_GOAL_RULE";
     std::string s;
     std::uint16_t cap = std::max<std::uint16_t>(L, 1);
     s += fmt::format("  [[maybe_unused]] const V* r[{}] = {{}};\n  std::uint32_t F[{}];\n  for (std::uint32_t& x : F) x = FASC_NO_FACT;\n", cap, cap);
