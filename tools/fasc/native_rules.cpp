@@ -1,5 +1,6 @@
 #include "native_rules.h"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
