@@ -5,16 +5,21 @@
 
 namespace fas {
 
-Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
-                           std::span<const FactId> facts) {
-  Activation a;
+void fill_activation(Activation& a, const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts) {
   a.rule = rule;
   a.priority = rs.rule(rule).priority;
   a.facts.assign(facts.begin(), facts.end());
   a.written = rs.rule(rule).pattern_level;
+  a.tags.clear();
   for (FactId f : facts)
     if (f.valid()) a.tags.push_back(wm.tag(f));
   std::sort(a.tags.begin(), a.tags.end(), std::greater<>());
+}
+
+Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
+                           std::span<const FactId> facts) {
+  Activation a;
+  fill_activation(a, rs, wm, rule, facts);
   return a;
 }
 
@@ -45,6 +50,19 @@ bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
 }
 
 Agenda::Handle Agenda::add(Activation a, bool periodic) {
+  Handle h = slot_for(periodic);
+  slots_[h].activation = std::move(a);
+  return link(h);
+}
+
+Agenda::Handle Agenda::add(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts,
+                           bool periodic) {
+  Handle h = slot_for(periodic);
+  fill_activation(slots_[h].activation, rs, wm, rule, facts);
+  return link(h);
+}
+
+Agenda::Handle Agenda::slot_for(bool periodic) {
   Handle h;
   if (!free_.empty()) {
     h = free_.back();
@@ -53,10 +71,14 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
     h = static_cast<Handle>(slots_.size());
     slots_.emplace_back();
   }
+  slots_[h].periodic = periodic;
+  slots_[h].retired = false;
+  return h;
+}
+
+Agenda::Handle Agenda::link(Handle h) {
   Slot& slot = slots_[h];
-  slot.activation = std::move(a);
-  slot.periodic = periodic;
-  slot.retired = false;
+  bool periodic = slot.periodic;
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
   auto [at, inserted] = (periodic ? periodic_ : order_).insert(Entry{sort_key(slot.activation), h});
   if (!inserted) throw std::logic_error("agenda: the same activation was added twice");

@@ -9,7 +9,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory_resource>
 #include <optional>
 #include <set>
 #include <span>
@@ -18,6 +17,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "detail/compiled_rules.h"
+#include "detail/node_pool.h"
 #include "detail/working_memory.h"
 
 namespace fas {
@@ -46,6 +46,9 @@ class Agenda {
   Agenda& operator=(const Agenda&) = delete;
 
   Handle add(Activation a, bool periodic);
+  // The same, the activation of `rule` for the facts of a match built in its slot (as
+  // make_activation builds it), reusing the slot's storage.
+  Handle add(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts, bool periodic);
   void remove(Handle h);
   // Refraction: a fired activation leaves the order but lives on (its match still holds) until
   // its match goes; it does not fire again.
@@ -84,7 +87,7 @@ class Agenda {
   // The orders' tree nodes come from this agenda's own pool and go back to it, so activations
   // coming and going at every search node allocate nothing once the pool has grown, and two
   // agendas in two threads share nothing.
-  using Order = std::pmr::set<Entry, Before>;
+  using Order = std::set<Entry, Before, NodeAllocator<Entry>>;
   struct Slot {
     Activation activation;
     Order::iterator at;  // its entry, erased without a search (valid while in an order)
@@ -92,11 +95,13 @@ class Agenda {
     bool retired = false;
   };
   static std::uint64_t sort_key(const Activation& a);
+  Handle slot_for(bool periodic);  // a free slot, marked for its order
+  Handle link(Handle h);           // the slot's activation into its order
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
-  std::pmr::unsynchronized_pool_resource pool_;
-  Order order_{Before{this}, &pool_};
-  Order periodic_{Before{this}, &pool_};
+  NodePool pool_;
+  Order order_{Before{this}, NodeAllocator<Entry>(&pool_)};
+  Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};
 };
 
 }  // namespace fas

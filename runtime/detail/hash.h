@@ -48,4 +48,12 @@ inline std::uint64_t hash_fields_alt(std::span<const Value> fields) {
   return avalanche(h ^ 0x452821E638D01377ull);
 }
 
+// A fact's two hashes, computed once when it is made: working memory keeps them with the fact and
+// the environment's delayed list and undo trail carry them, so a fact moving between the lists,
+// or erased and restored by the search, is never hashed again.
+struct FactHash {
+  std::uint64_t main = 0, alt = 0;
+};
+inline FactHash fact_hash(std::span<const Value> fields) { return {hash_fields(fields), hash_fields_alt(fields)}; }
+
 }  // namespace fas

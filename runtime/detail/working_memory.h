@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "detail/hash.h"
 #include "detail/id.h"
 #include "detail/value.h"
 
@@ -23,8 +24,9 @@ class WorkingMemory {
   };
 
   // Adds the fact `fields` (at least one field). `tag` restores a fact's former time tag when
-  // a search undoes its retraction; 0 takes the next tag.
-  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0);
+  // a search undoes its retraction; 0 takes the next tag. `known`: the fact's hashes, when the
+  // caller has them (fact_hash(fields)); else they are computed.
+  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr);
   // Removes a fact that is there; returns false (and changes nothing) for one that is not.
   bool erase(FactId id);
 
@@ -37,6 +39,8 @@ class WorkingMemory {
     return {values_.data() + r.offset, r.arity};
   }
   [[nodiscard]] std::uint64_t tag(FactId id) const { return facts_[id.index()].tag; }
+  // fact_hash(fields(id)), kept since the fact came in.
+  [[nodiscard]] FactHash hashes(FactId id) const { return {facts_[id.index()].hash, facts_[id.index()].alt}; }
   [[nodiscard]] std::size_t size() const { return live_; }
   // Ids below this bound may name facts; alive() says which do.
   [[nodiscard]] std::size_t id_bound() const { return facts_.size(); }
@@ -49,7 +53,7 @@ class WorkingMemory {
     std::uint16_t arity = 0;
     bool alive = false;
     std::uint64_t tag = 0;
-    std::uint64_t hash = 0;
+    std::uint64_t hash = 0, alt = 0;
   };
 
   static std::uint64_t hash_of(std::span<const Value> fields);

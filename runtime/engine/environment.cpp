@@ -16,16 +16,16 @@ std::uint64_t time_bits(Time t) { return static_cast<std::uint64_t>(t.ticks()); 
 
 // The environment's hash is a sum of avalanched terms, so equal multisets hash alike in any
 // order; a weaker mix lets differences confined to the top bit cancel in the sum.
-void Environment::HashSums::fact(std::span<const Value> fields, int sign) {
+void Environment::HashSums::fact(FactHash h, int sign) {
   auto s = static_cast<std::uint64_t>(static_cast<std::int64_t>(sign));
-  facts += s * hash_fields(fields);
-  facts_check += s * hash_fields_alt(fields);
+  facts += s * h.main;
+  facts_check += s * h.alt;
 }
 
-void Environment::HashSums::delayed_fact(Time due, std::span<const Value> fields, int sign) {
+void Environment::HashSums::delayed_fact(Time due, FactHash h, int sign) {
   auto s = static_cast<std::uint64_t>(static_cast<std::int64_t>(sign));
-  delayed += s * hash_combine(hash_fields(fields), time_bits(due));
-  delayed_check += s * avalanche(hash_fields_alt(fields) ^ std::rotl(time_bits(due), 31));
+  delayed += s * hash_combine(h.main, time_bits(due));
+  delayed_check += s * avalanche(h.alt ^ std::rotl(time_bits(due), 31));
 }
 
 std::uint64_t Environment::HashSums::hash(Time now) const { return hash_combine(hash_combine(facts, delayed), time_bits(now)); }
@@ -58,7 +58,7 @@ EnvironmentState Environment::snapshot() const {
   EnvironmentState s;
   s.time = now_;
   for (FactId f : wm_.by_tag()) s.facts.emplace_back(wm_.fields(f).begin(), wm_.fields(f).end());
-  for (const auto& [key, fields] : delayed_) s.delayed.push_back({key.first, std::vector<Value>(fields.begin(), fields.end())});
+  for (const auto& [key, p] : delayed_) s.delayed.push_back({key.first, std::vector<Value>(p.fields.begin(), p.fields.end())});
   s.ticks = ticks_;
   return s;
 }
@@ -113,7 +113,7 @@ std::uint64_t Environment::hash() const { return sums_.hash(now_); }
 
 std::uint64_t Environment::relative_hash() const {
   std::uint64_t h = sums_.facts;
-  for (const auto& [key, fields] : delayed_) h += hash_combine(hash_fields({fields.data(), fields.size()}), time_bits(key.first - now_));
+  for (const auto& [key, p] : delayed_) h += hash_combine(p.hash.main, time_bits(key.first - now_));
   for (std::size_t r = 0; r < ticks_.size(); ++r)
     if (ticks_[r].finite()) h = hash_combine(h, hash_combine(r, time_bits(ticks_[r] - now_)));
   return h;
@@ -121,10 +121,10 @@ std::uint64_t Environment::relative_hash() const {
 
 std::uint64_t Environment::check() const { return sums_.check(now_); }
 
-WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record) {
-  auto r = wm_.insert(fields, tag);
+WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known) {
+  auto r = wm_.insert(fields, tag, known);
   if (!r.inserted) return r;
-  sums_.fact(fields, 1);
+  sums_.fact(wm_.hashes(r.id), 1);
   if (tracker_) tracker_->count(fields, 1);
   if (delta_) delta_->on_insert(r.id);
   if (record) this->record(Inserted{r.id});
@@ -134,8 +134,9 @@ WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::ui
 void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
-  if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f)});
-  sums_.fact(fields, -1);
+  FactHash h = wm_.hashes(f);
+  if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h});
+  sums_.fact(h, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (delta_) delta_->on_erase(f);
   wm_.erase(f);
@@ -185,11 +186,12 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
     Key key = it->first;
-    auto arity = static_cast<std::uint16_t>(it->second.size());
+    auto arity = static_cast<std::uint16_t>(it->second.fields.size());
+    FactHash h = it->second.hash;
     delayed_out(it, true);
     std::uint32_t offset = static_cast<std::uint32_t>(saved_.size() - arity);
-    insert(std::span<const Value>(saved_.data() + offset, arity), 0, true);
-    if (trail_on_) trail_.push_back(DelayedOut{key, offset, arity});
+    insert(std::span<const Value>(saved_.data() + offset, arity), 0, true, &h);
+    if (trail_on_) trail_.push_back(DelayedOut{key, offset, arity, h});
     else saved_.erase(saved_.begin() + offset, saved_.end());
   }
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
@@ -237,16 +239,17 @@ std::uint32_t Environment::save(std::span<const Value> fields) {
 // GCC 12 warns, wrongly, that copying into a small_vector may read past its inline storage.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wstringop-overread"
-void Environment::delayed_in(Key key, std::span<const Value> fields) {
-  sums_.delayed_fact(key.first, fields, 1);
+void Environment::delayed_in(Key key, std::span<const Value> fields, const FactHash* known) {
+  FactHash h = known ? *known : fact_hash(fields);
+  sums_.delayed_fact(key.first, h, 1);
   if (tracker_) tracker_->count(fields, 1);
-  delayed_.emplace(key, Fields(fields.begin(), fields.end()));
+  delayed_.emplace(key, Pending{Fields(fields.begin(), fields.end()), h});
 }
 #pragma GCC diagnostic pop
 
 void Environment::delayed_out(Delayed::iterator it, bool keep) {
-  std::span<const Value> fields(it->second.data(), it->second.size());
-  sums_.delayed_fact(it->first.first, fields, -1);
+  std::span<const Value> fields(it->second.fields.data(), it->second.fields.size());
+  sums_.delayed_fact(it->first.first, it->second.hash, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (keep) save(fields);
   delayed_.erase(it);
@@ -256,7 +259,7 @@ void Environment::track(FactCounter& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
     if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
-  for (const auto& [key, fields] : delayed_) e.count(std::span<const Value>(fields.data(), fields.size()), 1);
+  for (const auto& [key, p] : delayed_) e.count(std::span<const Value>(p.fields.data(), p.fields.size()), 1);
 }
 
 void Environment::undo(Mark m) {
@@ -268,12 +271,12 @@ void Environment::undo(Mark m) {
       if constexpr (std::is_same_v<T, Inserted>) {
         erase(x.id, false);
       } else if constexpr (std::is_same_v<T, Erased>) {
-        insert(std::span<const Value>(saved_.data() + x.offset, x.arity), x.tag, false);
+        insert(std::span<const Value>(saved_.data() + x.offset, x.arity), x.tag, false, &x.hash);
         saved_.erase(saved_.begin() + x.offset, saved_.end());
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
         delayed_out(delayed_.find(x.key), false);
       } else if constexpr (std::is_same_v<T, DelayedOut>) {
-        delayed_in(x.key, std::span<const Value>(saved_.data() + x.offset, x.arity));
+        delayed_in(x.key, std::span<const Value>(saved_.data() + x.offset, x.arity), &x.hash);
         saved_.erase(saved_.begin() + x.offset, saved_.end());
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;

@@ -8,13 +8,12 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <memory>
-#include <memory_resource>
 #include <span>
 #include <variant>
 #include <vector>
 
+#include <boost/container/flat_map.hpp>
 #include <boost/container/small_vector.hpp>
 
 #include "engine/firing.h"
@@ -61,18 +60,23 @@ class Environment {
   [[nodiscard]] bool goal_holds() const;
   [[nodiscard]] const WorkingMemory& facts() const { return wm_; }
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
-  // The delayed list: by due time, then creation order. Its tree nodes come from this
-  // environment's pool and its facts' fields are kept inline (up to 8), so entries coming and
-  // going allocate nothing, and environments in different threads share no allocator.
+  // The delayed list: by due time, then creation order, as a sorted vector (it holds the
+  // operations in flight, a few entries; a search adds and removes one at nearly every node, and a
+  // tree's node allocation and rebalancing cost more than moving a few entries). Its facts'
+  // fields are kept inline (up to 8), so once grown, entries coming and going allocate nothing.
   using Key = std::pair<Time, std::uint64_t>;
   using Fields = boost::container::small_vector<Value, 8>;
-  using Delayed = std::pmr::map<Key, Fields>;
+  struct Pending {
+    Fields fields;
+    FactHash hash;  // fact_hash(fields)
+  };
+  using Delayed = boost::container::flat_map<Key, Pending>;
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
     const Delayed& m;
     struct It {
       Delayed::const_iterator i;
-      std::span<const Value> operator*() const { return {i->second.data(), i->second.size()}; }
+      std::span<const Value> operator*() const { return {i->second.fields.data(), i->second.fields.size()}; }
       It& operator++() { ++i; return *this; }
       bool operator!=(const It& o) const { return i != o.i; }
     };
@@ -83,7 +87,7 @@ class Environment {
   // f(due time, fields) for each fact on the delayed list, by due time.
   template <class F>
   void for_each_pending(F&& f) const {
-    for (const auto& [key, fields] : delayed_) f(key.first, std::span<const Value>(fields.data(), fields.size()));
+    for (const auto& [key, p] : delayed_) f(key.first, std::span<const Value>(p.fields.data(), p.fields.size()));
   }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
@@ -107,8 +111,11 @@ class Environment {
   // reduction's canonical state, search/symmetry.h).
   struct HashSums {
     std::uint64_t facts = 0, delayed = 0, facts_check = 0, delayed_check = 0;
-    void fact(std::span<const Value> fields, int sign);
-    void delayed_fact(Time due, std::span<const Value> fields, int sign);
+    void fact(std::span<const Value> fields, int sign) { fact(fact_hash(fields), sign); }
+    void delayed_fact(Time due, std::span<const Value> fields, int sign) { delayed_fact(due, fact_hash(fields), sign); }
+    // The same from the fact's hashes.
+    void fact(FactHash h, int sign);
+    void delayed_fact(Time due, FactHash h, int sign);
     [[nodiscard]] std::uint64_t hash(Time now) const;
     [[nodiscard]] std::uint64_t check(Time now) const;
   };
@@ -143,11 +150,11 @@ class Environment {
 
  private:
   // A trail entry that must restore a fact's fields keeps them in saved_ (a stack, popped as
-  // the trail is): offset and arity.
+  // the trail is): offset and arity, and the fact's hashes.
   struct Inserted { FactId id; };
-  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; };
+  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; FactHash hash; };
   struct DelayedIn { Key key; };
-  struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; };
+  struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; FactHash hash; };
   struct TimeWas { Time time; };
   struct TickWas { std::size_t rule; Time time; };
   using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
@@ -156,8 +163,9 @@ class Environment {
   void record(Entry e) {
     if (trail_on_) trail_.push_back(std::move(e));
   }
-  WorkingMemory::Insert insert(std::span<const Value> fields, std::uint64_t tag, bool record);
-  void delayed_in(Key key, std::span<const Value> fields);
+  // `known`: the fact's hashes when the caller has them.
+  WorkingMemory::Insert insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known = nullptr);
+  void delayed_in(Key key, std::span<const Value> fields, const FactHash* known = nullptr);
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);
   void erase(FactId f, bool record);
@@ -170,8 +178,7 @@ class Environment {
   std::unique_ptr<DeltaMatcher> delta_;  // incremental: the RETE interpreter, or the rule set's native module
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
-  std::pmr::unsynchronized_pool_resource pool_;
-  Delayed delayed_{&pool_};
+  Delayed delayed_;
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike

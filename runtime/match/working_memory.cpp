@@ -61,10 +61,10 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
   return e == 0 || e == kTombstone ? FactId() : FactId(e - 1);
 }
 
-WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag) {
+WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known) {
   assert(!fields.empty());
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index();
-  std::uint64_t h = hash_of(fields);
+  std::uint64_t h = known ? known->main : hash_of(fields);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
 
@@ -89,7 +89,7 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
   }
   if (tag == 0) tag = next_tag_++;
   else next_tag_ = std::max(next_tag_, tag + 1);
-  facts_[id.index()] = Record{offset, arity, true, tag, h};
+  facts_[id.index()] = Record{offset, arity, true, tag, h, known ? known->alt : hash_fields_alt(fields)};
   if (index_[slot] == 0) ++index_used_;
   index_[slot] = entry(id.value + 1, h);
   ++live_;

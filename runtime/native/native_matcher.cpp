@@ -22,7 +22,7 @@ std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint
   const Rule& r = m.rs_.rules[rule];
   boost::container::small_vector<FactId, 8> ids(r.levels);
   for (std::size_t l = 0; l < r.levels; ++l) ids[l] = facts[l] == FASC_NO_FACT ? FactId() : FactId(facts[l]);
-  return m.agenda_.add(make_activation(m.rs_, m.wm_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size())), r.unconditional);
+  return m.agenda_.add(m.rs_, m.wm_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
 }
 
 void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.remove(handle); }
