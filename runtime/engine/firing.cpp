@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <boost/container/small_vector.hpp>
 #include <fmt/format.h>
 
 #include "detail/network_dump.h"
 #include "engine/chain_session.h"
 #include "match/eval.h"
+#include "native/native_module.h"
 
 namespace fas {
 
@@ -31,6 +33,31 @@ Time first_tick_from(Time at, Time period, Time now) {
   return at + Time::ticks(add);
 }
 
+namespace {
+
+// The right-hand side of `a`'s firing from the generated code, into `out`'s tuples (shaped for
+// the rule) and `delay`; false when an expression cannot be computed.
+bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
+                   Value& delay) {
+  boost::container::small_vector<const Value*, 8> rows(a.facts.size(), nullptr);
+  for (std::size_t l = 0; l < a.facts.size(); ++l)
+    if (a.facts[l].valid()) rows[l] = wm.fields(a.facts[l]).data();
+  std::size_t n = 0;
+  for (const auto* ts : {&rule.adds, &rule.actions})
+    for (const Template& t : *ts) n += t.fields.size();
+  boost::container::small_vector<Value, 16> values(n, Value::integer(0));
+  if (!m.evaluate(a.rule, {rows.data(), rows.size()}, {values.data(), values.size()}, delay)) return false;
+  const Value* v = values.data();
+  for (auto [ts, into] : {std::pair{&rule.adds, &out.adds}, std::pair{&rule.actions, &out.actions}})
+    for (std::size_t i = 0; i < ts->size(); ++i) {
+      (*into)[i].assign(v, v + (*ts)[i].fields.size());
+      v += (*ts)[i].fields.size();
+    }
+  return true;
+}
+
+}  // namespace
+
 void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
   const Rule& rule = rs.rule(a.rule);
   std::span<const FactId> facts(a.facts.data(), a.facts.size());
@@ -42,7 +69,8 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
                                  expr_text(rs.exprs, rs.symbols, e)));
     return r.value;
   };
-  auto tuples = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into, std::string_view what) {
+  // Each template's tuple, as many as the rule has (their storage reused from firing to firing).
+  auto shape = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into) {
     while (into.size() > ts.size()) {
       out.spare.push_back(std::move(into.back()));
       into.pop_back();
@@ -55,15 +83,26 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
         out.spare.pop_back();
       }
     }
-    for (std::size_t i = 0; i < ts.size(); ++i) {
-      into[i].clear();
-      for (ExprId e : ts[i].fields) into[i].push_back(value(e, what));
-    }
+    for (auto& t : into) t.clear();
   };
-  tuples(rule.adds, out.adds, "an added fact:");
-  tuples(rule.actions, out.actions, "an action:");
+  shape(rule.adds, out.adds);
+  shape(rule.actions, out.actions);
+  Value d = Value::integer(0);
+  // With a native module the generated code computes the right-hand side; where it cannot (an
+  // expression fails), the interpreter does it again and reports the failure as always.
+  bool computed = rs.native && native_firing(*rs.native, rule, wm, a, out, d);
+  if (!computed) {
+    auto tuples = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into, std::string_view what) {
+      for (std::size_t i = 0; i < ts.size(); ++i) {
+        into[i].clear();
+        for (ExprId e : ts[i].fields) into[i].push_back(value(e, what));
+      }
+    };
+    tuples(rule.adds, out.adds, "an added fact:");
+    tuples(rule.actions, out.actions, "an action:");
+    if (rule.delay.kind == Delay::Kind::Expr) d = value(rule.delay.expr, "the delay");
+  }
   if (rule.delay.kind == Delay::Kind::Expr) {
-    Value d = value(rule.delay.expr, "the delay");
     double scale = rule.delay.plan_value();
     std::optional<Time> t = d.is_number() ? Time::from_units(d.as_number() * scale) : std::nullopt;
     if (!t || *t < Time())

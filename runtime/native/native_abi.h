@@ -13,7 +13,7 @@ extern "C" {
 #endif
 
 /* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
-#define FASC_NATIVE_ABI 1
+#define FASC_NATIVE_ABI 2
 /* A level of a match with no fact (a `not`). */
 #define FASC_NO_FACT 0xFFFFFFFFu
 /* The rule index the goal's matches are reported under (it has no activation). */
@@ -51,6 +51,12 @@ typedef struct fasc_native_module {
   void (*erase)(void* matcher, uint32_t fact);
   /* The matches of the goal's conditions that hold now. */
   uint64_t (*goal_matches)(const void* matcher);
+  /* A firing of rule `rule` evaluated (it needs no matcher): `rows` holds its match's facts'
+   * fields per level (null at a `not`). Writes the fields of its adds, then of its actions, in
+   * the order the rule writes them, into `out`, and its delay's value into `delay` when the
+   * delay is computed. 0 when an expression cannot be computed (the host's interpreter then
+   * says which and why), else 1. */
+  int (*evaluate)(uint32_t rule, const fasc_value* const* rows, fasc_value* out, fasc_value* delay);
 } fasc_native_module;
 
 typedef const fasc_native_module* (*fasc_native_entry)(void);

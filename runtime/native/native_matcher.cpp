@@ -1,15 +1,8 @@
 #include "native/native_matcher.h"
 
-#include <type_traits>
-
 #include <boost/container/small_vector.hpp>
 
 namespace fas {
-
-static_assert(sizeof(Value) == sizeof(fasc_value) && alignof(Value) == alignof(fasc_value) &&
-              std::is_trivially_copyable_v<Value>, "a fact's fields cross the seam as fasc_value");
-static_assert(static_cast<int>(ValueKind::Symbol) == 0 && static_cast<int>(ValueKind::Int) == 1 &&
-              static_cast<int>(ValueKind::Decimal) == 2 && static_cast<int>(ValueKind::String) == 3);
 
 NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda)
     : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove},
@@ -29,7 +22,7 @@ void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<Nativ
 
 void NativeMatcher::on_insert(FactId f) {
   std::span<const Value> fields = wm_.fields(f);
-  // The layouts are asserted equal above; the module copies the fields into its own rows.
+  // The layouts are asserted equal (native_module.h); the module copies the fields into its own rows.
   api_.insert(matcher_, f.value, reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size()));
 }
 

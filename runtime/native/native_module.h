@@ -9,11 +9,18 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "detail/compiled_rules.h"
 #include "native/native_abi.h"
 
 namespace fas {
+
+// Facts' fields cross the seam as fasc_value: the same layout.
+static_assert(sizeof(Value) == sizeof(fasc_value) && alignof(Value) == alignof(fasc_value) &&
+              std::is_trivially_copyable_v<Value>, "a fact's fields cross the seam as fasc_value");
+static_assert(static_cast<int>(ValueKind::Symbol) == 0 && static_cast<int>(ValueKind::Int) == 1 &&
+              static_cast<int>(ValueKind::Decimal) == 2 && static_cast<int>(ValueKind::String) == 3);
 
 class NativeModule : public std::enable_shared_from_this<NativeModule> {
  public:
@@ -30,6 +37,11 @@ class NativeModule : public std::enable_shared_from_this<NativeModule> {
   [[nodiscard]] std::shared_ptr<const CompiledRules> rules() const;
   // Throws fas::Error (ErrorKind::Load) unless `rs`'s network is the one this module matches.
   void check(const CompiledRules& rs) const;
+  // A firing of `rule` evaluated by the generated code: `rows` holds the match's fields per level
+  // (null at a `not`); `out` gets the fields of its adds, then of its actions (as many as its
+  // templates have), and `delay` its computed delay's value. False when an expression cannot be
+  // computed: the interpreter then reports which (engine/firing.cpp).
+  bool evaluate(RuleId rule, std::span<const Value* const> rows, std::span<Value> out, Value& delay) const;
 
   NativeModule(const fasc_native_module* api, std::string where, void* handle);
   NativeModule(const NativeModule&) = delete;

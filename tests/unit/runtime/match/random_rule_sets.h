@@ -12,6 +12,7 @@
 
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 
 namespace fas::test {
 
@@ -20,6 +21,7 @@ struct Generator {
   int preds = 3;
   int max_rules = 5;
   int const_percent = 30;  // of pattern fields
+  bool rhs = false;        // rules with right-hand sides (adds, actions, delays computed from the match)
   std::vector<int> arity;
   std::vector<std::string> values{"a", "b", "0", "1", "2"};
 
@@ -135,11 +137,47 @@ struct Generator {
         prefix = pattern(pick(preds), bound, false, locals);
         prefixes.emplace_back(prefix, bound);
       }
-      out += fmt::format("rule r{} {{ pre {} priority {} }}\n", r, conditions(bound, prefix), 1 + pick(3));
+      if (!rhs) {
+        out += fmt::format("rule r{} {{ pre {} priority {} }}\n", r, conditions(bound, prefix), 1 + pick(3));
+        continue;
+      }
+      std::string pre = conditions(bound, prefix);
+      std::string right = right_side(bound);
+      out += fmt::format("rule r{} {{ pre {}{} priority {} }}\n", r, pre, right, 1 + pick(3));
     }
     if (chance(50)) {
       std::vector<std::string> bound;
       out += "goal " + conditions(bound, "") + "\n";
+    }
+    return out;
+  }
+
+  // A computed field: a bound variable, a constant, or arithmetic on them that can fail (a symbol
+  // in a sum, a division by zero).
+  std::string term(const std::vector<std::string>& bound) {
+    auto var = [&] { return bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))]; };
+    switch (pick(5)) {
+      case 0: return var();
+      case 1: return value();
+      case 2: return fmt::format("({} + {})", var(), var());
+      case 3: return fmt::format("({} * 2)", var());
+      default: return fmt::format("({} / ({} - 1))", var(), var());
+    }
+  }
+  // A rule's adds, action and delay over the variables its conditions bind.
+  std::string right_side(const std::vector<std::string>& bound) {
+    if (bound.empty()) return "";
+    std::string out;
+    int q = pick(preds);
+    out += fmt::format(" add (P{}", q);
+    for (int f = 0; f < arity[static_cast<std::size_t>(q)]; ++f) out += " " + term(bound);
+    out += ")";
+    if (chance(50)) out += fmt::format(" action (emit {} {})", term(bound), term(bound));
+    if (chance(40)) {
+      // A constant delay must be a number (the checker says so); a computed one is checked when
+      // it fires.
+      std::string d = term(bound);
+      out += " delay " + (std::isalpha(static_cast<unsigned char>(d[0])) ? "1" : d);
     }
     return out;
   }
@@ -153,6 +191,22 @@ struct Generator {
                                                                  : Value::symbol(symbols.intern(v)));
     }
     return f;
+  }
+
+  // One random change to `wm`, as the differential tests make them: a live fact retracted (35% of
+  // the time, or always past 14 facts), else a random fact asserted. `erasing(f)` runs while f is
+  // still there, `inserted(f)` once a fact new to `wm` is in.
+  template <class Inserted, class Erasing>
+  void delta(WorkingMemory& wm, SymbolTable& symbols, Inserted&& inserted, Erasing&& erasing) {
+    if (wm.size() > 0 && (chance(35) || wm.size() > 14)) {
+      auto live = wm.by_tag();
+      FactId f = live[static_cast<std::size_t>(pick(static_cast<int>(live.size())))];
+      erasing(f);
+      wm.erase(f);
+      return;
+    }
+    auto r = wm.insert(fact(symbols));
+    if (r.inserted) inserted(r.id);
   }
 };
 

@@ -1,13 +1,17 @@
 // The native back end against the RETE interpreter: random rule sets (those of the RETE
 // differential test) are generated as C++, compiled together into one module, and each is then
 // driven with random asserts and retracts beside the interpreter; after every single delta the
-// agendas (every activation, in order) and the goal's matches must be the same. And a module is
+// agendas (every activation, in order) and the goal's matches must be the same, and so must every
+// activation's firing (adds, actions, delay, or the error), computed by the generated code and by
+// the interpreter. And a module is
 // refused, with a message, for a rule set it was not made for and when it is stale.
 #include <dlfcn.h>
 
 #include <doctest/doctest.h>
 
 #include "detail/artifact.h"
+#include "detail/run_error.h"
+#include "engine/firing.h"
 #include "match/rete_matcher.h"
 #include "native/build_native.h"
 #include "native/emit_native.h"
@@ -35,6 +39,7 @@ Batch build_batch() {
   std::string unity = "#define FASC_NATIVE_LINKED 1\n";
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     test::Generator gen = test::Generator::for_seed(seed);
+    gen.rhs = true;
     std::string errors;
     auto compiled = test::compile_text(gen.rule_set(), &errors);
     REQUIRE_MESSAGE(compiled, errors);
@@ -64,6 +69,41 @@ Batch build_batch() {
   return b;
 }
 
+// A firing's adds, actions and delay as text, or the error it stops with.
+std::string firing_text(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a) {
+  EvaluatedFiring e;
+  try {
+    evaluate_firing(rs, wm, a, e);
+  } catch (const RunError& err) {
+    return std::string("error: ") + err.what();
+  }
+  std::string out;
+  for (const auto* tuples : {&e.adds, &e.actions}) {
+    for (const auto& t : *tuples) {
+      out += "(";
+      for (const Value& v : t) out += " " + v.to_string(rs.symbols);
+      out += " )";
+    }
+    out += " |";
+  }
+  return out + " delay " + e.delay.text();
+}
+
+// Whether the module's generated code computes `a`'s firing (it gives up at an expression that
+// cannot be computed).
+bool evaluates_natively(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a) {
+  std::vector<const Value*> rows(a.facts.size(), nullptr);
+  for (std::size_t l = 0; l < a.facts.size(); ++l)
+    if (a.facts[l].valid()) rows[l] = wm.fields(a.facts[l]).data();
+  const Rule& rule = rs.rule(a.rule);
+  std::size_t n = 0;
+  for (const auto* ts : {&rule.adds, &rule.actions})
+    for (const Template& t : *ts) n += t.fields.size();
+  std::vector<Value> out(n, Value::integer(0));
+  Value delay = Value::integer(0);
+  return rs.native->evaluate(a.rule, rows, out, delay);
+}
+
 const Batch& batch() {
   static const Batch b = build_batch();
   return b;
@@ -73,10 +113,11 @@ const Batch& batch() {
 
 TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
   const Batch& b = batch();
-  int checked = 0, activations_seen = 0, goal_seen = 0;
+  int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0, firings_generated = 0;
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     CompiledRules rs = b.rules[seed - 1];  // a copy: the facts' symbols are interned into it
     test::Generator gen = test::Generator::for_seed(seed);
+    gen.rhs = true;
     (void)gen.rule_set();  // the same stream as when it was generated
     WorkingMemory wm;
     Agenda rete_agenda, native_agenda;
@@ -89,26 +130,40 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
       INFO("seed " << seed << " step " << step);
       REQUIRE(got == want);
       REQUIRE(native.goal_matches() == rete.goal_matches());
+      // Each activation's firing, from the generated code and from the interpreter: the same
+      // adds, actions and delay, or the same error.
+      auto module = rs.native;
+      for (Agenda::Handle h : rete_agenda.ordered()) {
+        const Activation& a = rete_agenda.get(h);
+        std::string by_native = firing_text(rs, wm, a);
+        rs.native = nullptr;
+        std::string by_interpreter = firing_text(rs, wm, a);
+        rs.native = module;
+        INFO(test::describe(rs, a));
+        REQUIRE(by_native == by_interpreter);
+        firings_seen += 1;
+        firing_errors += by_native.starts_with("error");
+        // The generated code computed it (it gives up only where the interpreter fails too).
+        bool generated = evaluates_natively(rs, wm, a);
+        if (!generated) REQUIRE(by_interpreter.starts_with("error"));
+        firings_generated += generated;
+      }
       activations_seen += static_cast<int>(rete_agenda.size());
       goal_seen += rete.goal_matches() > 0;
       ++checked;
     };
     compare(-1);
     for (int step = 0; step < 40; ++step) {
-      bool retract = wm.size() > 0 && (gen.chance(35) || wm.size() > 14);
-      if (retract) {
-        auto live = wm.by_tag();
-        FactId f = live[static_cast<std::size_t>(gen.pick(static_cast<int>(live.size())))];
-        rete.on_erase(f);
-        native.on_erase(f);
-        wm.erase(f);
-      } else {
-        auto r = wm.insert(gen.fact(rs.symbols));
-        if (r.inserted) {
-          rete.on_insert(r.id);
-          native.on_insert(r.id);
-        }
-      }
+      gen.delta(
+          wm, rs.symbols,
+          [&](FactId f) {
+            rete.on_insert(f);
+            native.on_insert(f);
+          },
+          [&](FactId f) {
+            rete.on_erase(f);
+            native.on_erase(f);
+          });
       compare(step);
     }
     for (FactId f : wm.by_tag()) {
@@ -121,6 +176,10 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
   CHECK(checked == static_cast<int>(kRuleSets) * 42);
   CHECK(activations_seen > 1000);
   CHECK(goal_seen > 50);
+  CHECK(firings_seen > 1000);
+  CHECK(firing_errors > 50);
+  CHECK(firings_seen - firing_errors > 500);
+  CHECK(firings_generated >= firings_seen - firing_errors);
 }
 
 TEST_CASE("a native module is refused for another rule set, and when it is stale") {
