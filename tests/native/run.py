@@ -94,6 +94,22 @@ def a_second_build_of_the_same_rules_is_a_cache_hit(d):
 
 
 @case
+def check_native_builds_the_module_too(d):
+    env = {"FASC_CACHE_DIR": os.path.join(d, "cache")}
+    rc, out, err = fasc("check", CELL, env=env)
+    clean_exit(rc, err, 0)
+    check("native" not in out and not os.path.exists(env["FASC_CACHE_DIR"]), out)
+    rc, out, err = fasc("check", CELL, "--native", env=env)
+    clean_exit(rc, err, 0)
+    check(out.startswith("ok: ") and "its native module built" in out, out)
+    check(len(glob.glob(os.path.join(env["FASC_CACHE_DIR"], "*.so"))) == 1, "no module in the cache")
+    # What the compiler refuses is found by check, with its exit status.
+    rc, out, err = fasc("check", CELL, "--native", env={"CXX": "/nonexistent/c++", "FASC_CACHE_DIR": os.path.join(d, "other")})
+    clean_exit(rc, err, 9)
+    check(out == "" and "CXX is '/nonexistent/c++'" in err, out + err)
+
+
+@case
 def no_cpp_compiler_names_what_to_install(d):
     rc, out, err = fasc("run", CELL, "--native", env={"CXX": "", "PATH": d, "FASC_CACHE_DIR": d})
     clean_exit(rc, err, 9)
