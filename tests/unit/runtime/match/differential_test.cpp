@@ -31,16 +31,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     split += static_cast<int>(rete.split_groups());
     NaiveMatcher naive(rs);
     for (int step = 0; step < 40; ++step) {
-      bool retract = wm.size() > 0 && (gen.chance(35) || wm.size() > 14);
-      if (retract) {
-        auto live = wm.by_tag();
-        FactId f = live[static_cast<std::size_t>(gen.pick(static_cast<int>(live.size())))];
-        rete.on_erase(f);
-        wm.erase(f);
-      } else {
-        auto r = wm.insert(gen.fact(rs.symbols));
-        if (r.inserted) rete.on_insert(r.id);
-      }
+      gen.delta(wm, rs.symbols, [&](FactId f) { rete.on_insert(f); }, [&](FactId f) { rete.on_erase(f); });
       std::vector<Activation> want = naive.activations(wm);
       std::vector<Agenda::Handle> got = agenda.ordered();
       std::string want_text, got_text;
