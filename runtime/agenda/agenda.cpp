@@ -36,16 +36,18 @@ bool fires_before(const Activation& a, const Activation& b) {
   return std::lexicographical_compare(a.facts.begin(), a.facts.end(), b.facts.begin(), b.facts.end());
 }
 
-// Priority (clamped to 16 bits) above the newest tag (clamped to 48 bits). Clamping is
-// monotone, so a greater key always fires first; equal keys are left to fires_before.
-std::uint64_t Agenda::sort_key(const Activation& a) {
-  std::int64_t p = std::clamp<std::int64_t>(a.priority, -32768, 32767) + 32768;
-  std::uint64_t tag = a.tags.empty() ? 0 : std::min<std::uint64_t>(a.tags[0], (std::uint64_t{1} << 48) - 1);
-  return (static_cast<std::uint64_t>(p) << 48) | tag;
+// The key fires_before orders by first: the priority, then the tags newest first (an activation
+// with fewer tags has 0 for the missing one, and tags start at 1, so the longer list wins, as in
+// fires_before).
+Agenda::Entry Agenda::entry(const Activation& a, Handle h) {
+  auto p = static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63);
+  return Entry{p, a.tags.empty() ? 0 : a.tags[0], a.tags.size() < 2 ? 0 : a.tags[1], h};
 }
 
 bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
-  if (a.key != b.key) return a.key > b.key;
+  if (a.priority != b.priority) return a.priority > b.priority;
+  if (a.tag0 != b.tag0) return a.tag0 > b.tag0;
+  if (a.tag1 != b.tag1) return a.tag1 > b.tag1;
   return fires_before(self->slots_[a.handle].activation, self->slots_[b.handle].activation);
 }
 
@@ -80,8 +82,12 @@ Agenda::Handle Agenda::link(Handle h) {
   Slot& slot = slots_[h];
   bool periodic = slot.periodic;
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
-  auto [at, inserted] = (periodic ? periodic_ : order_).insert(Entry{sort_key(slot.activation), h});
-  if (!inserted) throw std::logic_error("agenda: the same activation was added twice");
+  Order& order = periodic ? periodic_ : order_;
+  Entry e = entry(slot.activation, h);
+  // An activation of the newest fact most often goes first: inserted there without a descent.
+  bool first = order.empty() || order.key_comp()(e, *order.begin());
+  auto at = first ? order.insert(order.begin(), e) : order.insert(e).first;
+  if (!first && at->handle != h) throw std::logic_error("agenda: the same activation was added twice");
   slot.at = at;
   return h;
 }

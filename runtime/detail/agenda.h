@@ -73,11 +73,12 @@ class Agenda {
   [[nodiscard]] std::vector<Handle> periodic(RuleId rule) const;
 
  private:
-  // An entry of an order: the activation's handle with its sort key, priority and newest tag
-  // packed in one integer (greater fires first; fires_before breaks its ties). Most
-  // comparisons end at the key, without reading the activations' tag lists.
+  // An entry of an order: the activation's handle with its sort key, the priority (biased so
+  // that it compares unsigned) and the two newest tags (0: none), each whole: greater fires
+  // first, as fires_before orders them, which breaks the key's ties. Comparisons end at the key,
+  // without reading the activations, unless two activations share their two newest facts.
   struct Entry {
-    std::uint64_t key;
+    std::uint64_t priority, tag0, tag1;
     Handle handle;
   };
   struct Before {
@@ -94,7 +95,7 @@ class Agenda {
     bool periodic = false;
     bool retired = false;
   };
-  static std::uint64_t sort_key(const Activation& a);
+  static Entry entry(const Activation& a, Handle h);
   Handle slot_for(bool periodic);  // a free slot, marked for its order
   Handle link(Handle h);           // the slot's activation into its order
   std::vector<Slot> slots_;

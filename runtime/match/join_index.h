@@ -83,6 +83,11 @@ class JoinIndex {
  public:
   using Bucket = JoinBucket;
 
+  JoinIndex() = default;
+  // `shrinks` false: the array keeps its size when keys go (for an index whose keys all go and
+  // come back again and again, where halving would rebuild it up and down each time).
+  explicit JoinIndex(bool shrinks) : shrinks_(shrinks) {}
+
   void add(std::uint64_t key, std::uint32_t item) {
     if (4 * (used_ + 1) > 3 * slots_.size()) rebuild(std::max<std::size_t>(16, 2 * slots_.size()));
     Slot& s = slots_[probe(key)];
@@ -151,7 +156,7 @@ class JoinIndex {
     --used_;
     // Half the array when an eighth is used: a quarter then, so it takes three times the keys
     // to grow again (no rebuilding back and forth as a search's keys rise and fall).
-    if (slots_.size() > 16 && 8 * used_ < slots_.size()) rebuild(slots_.size() / 2);
+    if (shrinks_ && slots_.size() > 16 && 8 * used_ < slots_.size()) rebuild(slots_.size() / 2);
   }
 
   // A new array of `size` slots (a power of two) with every bucket.
@@ -170,6 +175,7 @@ class JoinIndex {
 
   std::vector<Slot> slots_;  // a power of two in size, at most three quarters used
   std::size_t used_ = 0;     // slots holding a key (each with a non-empty bucket)
+  bool shrinks_ = true;
 };
 
 }  // namespace fas

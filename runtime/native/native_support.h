@@ -234,7 +234,9 @@ class Matcher {
   std::vector<std::uint32_t> fact_head_;    // per fact: its first link
   std::vector<std::uint32_t> free_;
   std::vector<fas::JoinIndex> indexes_;
-  fas::JoinIndex by_match_;
+  // Matches come and go by the agenda-full (every match of a rule with a `not`, say, goes when a
+  // fact blocks them all and comes back when it goes): the index keeps its size.
+  fas::JoinIndex by_match_{false};
   std::uint64_t goal_ = 0;
 };
 
