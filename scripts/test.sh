@@ -24,6 +24,8 @@ fi
 if [ "${FASC_SANITIZE:-0}" = thread ]; then
   build=${FASC_BUILD_DIR:-build-tsan}
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+  # The native modules the threads tests build are instrumented too (docs/native.md).
+  export FASC_NATIVE_CXXFLAGS=${FASC_NATIVE_CXXFLAGS:--fsanitize=thread}
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="$type" -DFASC_TSAN=ON -DFASC_WERROR="$werror" >/dev/null
   cmake --build "$build" --target fasc_unit_tests
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -R "threads"

@@ -18,6 +18,7 @@
 #include "native/native_matcher.h"
 #include "native/native_module.h"
 #include "runtime/match/random_rule_sets.h"
+#include "runtime/native/native_batch.h"
 #include "test_support.h"
 
 using namespace fas;
@@ -26,47 +27,18 @@ namespace {
 
 constexpr unsigned kRuleSets = 60;
 
-struct Batch {
-  std::vector<CompiledRules> rules;
-  void* handle = nullptr;
-};
-
 // Every rule set generated, then compiled as one source (a unity build: one compiler run).
-Batch build_batch() {
-  Batch b;
-  NativeSources all;
-  all.main = "all.cpp";
-  std::string unity = "#define FASC_NATIVE_LINKED 1\n";
+test::NativeBatch build_batch() {
+  std::vector<CompiledRules> rules;
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     test::Generator gen = test::Generator::for_seed(seed);
     gen.rhs = true;
     std::string errors;
     auto compiled = test::compile_text(gen.rule_set(), &errors);
     REQUIRE_MESSAGE(compiled, errors);
-    NativeSources one = emit_native(*compiled, save_rule_set(*compiled, {}), fmt::format("r{}", seed));
-    if (all.files.empty()) all.files.push_back({"all.cpp", ""});
-    for (auto& f : one.files) {
-      bool support = f.name != one.main;
-      if (support && seed > 1) continue;
-      all.files.push_back(std::move(f));
-    }
-    unity += fmt::format("#include \"r{}.cpp\"\n", seed);
-    b.rules.push_back(std::move(*compiled));
+    rules.push_back(std::move(*compiled));
   }
-  all.files[0].text = unity;
-  NativeBuild built = build_native(all, "-O1");
-  REQUIRE_MESSAGE(built.error.empty(), built.error);
-  b.handle = dlopen(built.module.c_str(), RTLD_NOW | RTLD_LOCAL);
-  REQUIRE_MESSAGE(b.handle, dlerror());
-  for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
-    auto entry = reinterpret_cast<fasc_native_entry>(dlsym(b.handle, fmt::format("r{}_native", seed).c_str()));
-    REQUIRE(static_cast<bool>(entry));
-    auto module = NativeModule::linked(entry(), fmt::format("r{}", seed));
-    CompiledRules& rs = b.rules[seed - 1];
-    module->check(rs);
-    rs.native = module;
-  }
-  return b;
+  return test::build_native_batch(std::move(rules), "r");
 }
 
 // A firing's adds, actions and delay as text, or the error it stops with.
@@ -104,15 +76,15 @@ bool evaluates_natively(const CompiledRules& rs, const WorkingMemory& wm, const 
   return rs.native->evaluate(a.rule, rows, out, delay);
 }
 
-const Batch& batch() {
-  static const Batch b = build_batch();
+const test::NativeBatch& batch() {
+  static const test::NativeBatch b = build_batch();
   return b;
 }
 
 }  // namespace
 
 TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
-  const Batch& b = batch();
+  const test::NativeBatch& b = batch();
   int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0, firings_generated = 0;
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     CompiledRules rs = b.rules[seed - 1];  // a copy: the facts' symbols are interned into it
@@ -183,7 +155,7 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
 }
 
 TEST_CASE("a native module is refused for another rule set, and when it is stale") {
-  const Batch& b = batch();
+  const test::NativeBatch& b = batch();
   const CompiledRules& mine = b.rules[0];
   const CompiledRules& other = b.rules[1];
   // Another rule set's network.

@@ -1,0 +1,65 @@
+// The parallel search through native modules: each thread's environment creates its own
+// instance of the module's matcher, and the module's tables are shared read-only. Seeded random
+// cells (robots and jobs, and assembly cells with an estimate, Sort and Commute), each compiled to
+// a module, must give the interpreter's schedules: serially node for node, and in parallel the
+// same makespans and proofs. Run with ThreadSanitizer in CI, the modules built with it too
+// (scripts/test.sh, FASC_SANITIZE=thread sets FASC_NATIVE_CXXFLAGS).
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include "detail/search.h"
+#include "runtime/native/native_batch.h"
+#include "runtime/search/random_cells.h"
+#include "test_support.h"
+
+using namespace fas;
+
+TEST_CASE("threads: the parallel search through native modules gives the interpreter's schedules") {
+  std::vector<CompiledRules> rules;
+  std::vector<Time> optimum;  // of the assembly cells (the reference search's), else none
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    std::mt19937 rng(seed);
+    auto rs = test::compile_text(test::random_cell(rng, seed % 4 == 0 ? 1 : 0, seed % 3 == 0));
+    REQUIRE(rs);
+    rules.push_back(std::move(*rs));
+    optimum.push_back(Time::infinity());
+  }
+  for (unsigned seed = 1; seed <= 12; ++seed)
+    if (std::optional<test::AssemblyCase> cell = test::assembly_case(seed)) {
+      rules.push_back(std::move(cell->rules));
+      optimum.push_back(cell->optimum);
+    }
+  REQUIRE(rules.size() >= 20);
+  std::vector<CompiledRules> interpreted = rules;
+  test::NativeBatch b = test::build_native_batch(std::move(rules), "cell");
+  int split = 0;
+  for (std::size_t i = 0; i < b.rules.size(); ++i) {
+    const CompiledRules& native = b.rules[i];
+    const CompiledRules& plain = interpreted[i];
+    REQUIRE(native.native);
+    CAPTURE(i);
+    SearchOptions o = optimum[i].finite() ? SearchOptions{} : test::enhancements(0b1111);
+    o.threads = 1;
+    SearchResult want = plan_schedule(plain, o);
+    SearchResult serial = plan_schedule(native, o);
+    REQUIRE(serial.found == want.found);
+    CHECK(serial.makespan == want.makespan);
+    CHECK(serial.stats.expanded == want.stats.expanded);
+    CHECK(serial.schedule.size() == want.schedule.size());
+    for (unsigned threads : {2u, 3u}) {
+      o.threads = threads;
+      o.parallel_from = 0;  // every iteration split, so that small cells exercise the threads
+      SearchResult par = plan_schedule(native, o);
+      CAPTURE(threads);
+      REQUIRE(par.found == want.found);
+      CHECK(par.proof == want.proof);
+      CHECK(par.makespan == want.makespan);
+      if (optimum[i].finite()) CHECK(par.makespan == optimum[i]);
+      split += std::count_if(par.stats.thread_expanded.begin(), par.stats.thread_expanded.end(),
+                             [](std::uint64_t n) { return n > 0; }) > 1;
+    }
+  }
+  // Most searches had more than one thread expanding nodes.
+  CHECK(split > 10);
+}
