@@ -2,15 +2,32 @@
 
 namespace fas::cli {
 
+namespace {
+// Appended in place: a trace prints a tuple per firing and the final facts one each, so no
+// temporary strings (a symbol's text is appended from the table).
+void append_tuple(std::string& out, const SymbolTable& symbols, std::span<const Value> t) {
+  out += '(';
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i) out += ' ';
+    if (t[i].kind() == ValueKind::Symbol) out += symbols.text(t[i].as_symbol());
+    else out += t[i].to_string(symbols);
+  }
+  out += ')';
+}
+}  // namespace
+
 std::string tuple_text(const SymbolTable& symbols, std::span<const Value> t) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < t.size(); ++i) out += (i ? " " : "") + t[i].to_string(symbols);
-  return out + ")";
+  std::string out;
+  append_tuple(out, symbols, t);
+  return out;
 }
 
 std::string actions_text(const SymbolTable& symbols, const std::vector<std::vector<Value>>& actions) {
   std::string out;
-  for (const auto& a : actions) out += (out.empty() ? "" : " ") + tuple_text(symbols, a);
+  for (const auto& a : actions) {
+    if (!out.empty()) out += ' ';
+    append_tuple(out, symbols, a);
+  }
   return out.empty() ? "-" : out;
 }
 
