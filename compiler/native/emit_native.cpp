@@ -500,8 +500,8 @@ class Generator {
   // Per rule, its firing's right-hand side as straight-line code: the fields of its adds, then of
   // its actions, then its computed delay, each expression inlined; at the first that cannot be
   // computed it gives up (the host's interpreter then reports that one, as it would have).
-  // Constants are read from the rule's table (kC_K), so rules whose right-hand sides differ only
-  // in constants share one function.
+  // Constants are read from the rule's table (kC_R, R its index), so rules whose right-hand
+  // sides differ only in constants share one function.
   std::string firings() const {
     std::map<std::string, std::size_t> ids;
     std::string fns, tables;

@@ -5,6 +5,8 @@
 
 namespace fas {
 
+namespace {
+// make_activation into `a`, reusing its storage.
 void fill_activation(Activation& a, const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts) {
   a.rule = rule;
   a.priority = rs.rule(rule).priority;
@@ -15,6 +17,7 @@ void fill_activation(Activation& a, const CompiledRules& rs, const WorkingMemory
     if (f.valid()) a.tags.push_back(wm.tag(f));
   std::sort(a.tags.begin(), a.tags.end(), std::greater<>());
 }
+}  // namespace
 
 Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
                            std::span<const FactId> facts) {
