@@ -205,9 +205,53 @@ class Generator {
     return s;
   }
 
+  // A `not` that asks only whether some fact of its alpha memory has field `field` ordered `op`
+  // against a value of the match (no equality, one ordering test, e.g. `not { (junction ?_ ?b ?_
+  // ?_ ?_) ?b > ?bp }`): answered by the memory's ordered extremes instead of a scan.
+  struct OrderedNot {
+    std::uint16_t field;
+    ExprOp op;    // field op value
+    ExprId value;
+  };
+  std::optional<OrderedNot> ordered_not(const Terminal& t, std::uint16_t n) const {
+    const Level& lv = t.levels[n];
+    if (!lv.negated || lv.filters.size() != 1) return std::nullopt;
+    for (const Eq& e : t.eqs)
+      if (e.a == n || e.b == n) return std::nullopt;
+    const Expr& f = rs_.expr(lv.filters[0]);
+    ExprOp op = f.op;
+    if (op != ExprOp::Lt && op != ExprOp::Le && op != ExprOp::Gt && op != ExprOp::Ge) return std::nullopt;
+    auto own = [&](ExprId id) { return rs_.expr(id).op == ExprOp::Slot && rs_.expr(id).slot.level == n; };
+    auto reads_n = [&](ExprId id) {
+      std::set<std::uint16_t> levels;
+      slots(id, levels);
+      return levels.count(n) > 0;
+    };
+    ExprId field = f.lhs, value = f.rhs;
+    if (!own(field)) {
+      std::swap(field, value);
+      op = op == ExprOp::Lt ? ExprOp::Gt : op == ExprOp::Le ? ExprOp::Ge : op == ExprOp::Gt ? ExprOp::Lt : ExprOp::Le;
+    }
+    if (!own(field) || reads_n(value)) return std::nullopt;
+    return OrderedNot{rs_.expr(field).slot.field, op, value};
+  }
+
+  std::uint32_t extremes_of(AlphaId alpha, std::uint16_t field) {
+    auto [it, added] = extreme_ids_.emplace(std::pair(alpha, field), static_cast<std::uint32_t>(extremes_.size()));
+    if (added) extremes_.emplace_back(alpha, field);
+    return it->second;
+  }
+
   // Inline: whether a fact in the memories matches `not` n given the match in r (r[n] is
   // borrowed for the candidate and given back); on a hit, `fail`.
   std::string blocked_code(const Terminal& t, std::uint16_t n, const std::string& indent, const char* fail) {
+    if (std::optional<OrderedNot> o = ordered_not(t, n)) {
+      // The value failing to compute (or not a number) makes the test false for every fact.
+      std::uint32_t id = extremes_of(t.levels[n].alpha, o->field);
+      return fmt::format("{0}{{  // the `not` at level {1}: an ordered lookup\n{0}  const R x_{1} = {2};\n"
+                         "{0}  if (x_{1}.ok() && m.extremes({3}).any(Op::{4}, x_{1}.value)) {5};\n{0}}}\n",
+                         indent, n, expr_code(o->value), slot(id), op_name(o->op), fail);
+    }
     std::set<std::uint16_t> bound;
     for (std::uint16_t l = 0; l < n; ++l) bound.insert(l);
     std::string tests = negation_tests(t, n);
@@ -411,18 +455,21 @@ class Generator {
     for (std::size_t i = 0; i < indexes_.size(); ++i) alpha_indexes[indexes_[i].alpha.index()].push_back(static_cast<std::uint32_t>(i));
     // Tables, not code: the fields each index is keyed on; per alpha its indexes and the seeds a
     // fact of it starts (so a rule set's size adds data, and only its shapes add functions).
-    std::string fields, specs, ix, pos, neg, alphas;
-    std::size_t nfields = 0, nix = 0, npos = 0, nneg = 0;
+    std::string fields, specs, ix, pos, neg, alphas, ex;
+    std::size_t nfields = 0, nix = 0, npos = 0, nneg = 0, nex = 0;
+    std::vector<std::vector<std::uint32_t>> alpha_extremes(rs_.alphas.size());
+    for (std::size_t i = 0; i < extremes_.size(); ++i) alpha_extremes[extremes_[i].first.index()].push_back(static_cast<std::uint32_t>(i));
     for (const IndexSpec& spec : indexes_) {
       specs += fmt::format("    {{{}u, {}u}},\n", nfields, nfields + spec.fields.size());
       for (std::uint16_t f : spec.fields) fields += fmt::format("{}u, ", f), ++nfields;
     }
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
-      std::size_t ix0 = nix, pos0 = npos, neg0 = nneg;
+      std::size_t ix0 = nix, pos0 = npos, neg0 = nneg, ex0 = nex;
       for (std::uint32_t i : alpha_indexes[a]) ix += fmt::format("{}u, ", i), ++nix;
+      for (std::uint32_t i : alpha_extremes[a]) ex += fmt::format("    {{{}u, {}u}},\n", i, extremes_[i].second), ++nex;
       for (const SeedCall& c : pos_[a]) pos += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++npos;
       for (const SeedCall& c : neg_[a]) neg += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++nneg;
-      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, nix, pos0, npos, neg0, nneg);
+      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, nix, pos0, npos, neg0, nneg, ex0, nex);
     }
     s += "struct Range {\n  std::uint32_t begin, end;\n};\n";
     s += fmt::format("const std::array<std::uint16_t, {}> kKeyFields = {{{}}};\n", nfields, fields);
@@ -432,16 +479,20 @@ class Generator {
          "struct NegCall {\n  void (*fn)(fasc_native::Matcher&, const V*, bool, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
     s += fmt::format("const std::array<PosCall, {}> kPos = {{{{\n{}}}}};\n", npos, pos);
     s += fmt::format("const std::array<NegCall, {}> kNeg = {{{{\n{}}}}};\n", nneg, neg);
-    s += "struct AlphaCode {\n  bool (*test)(const V*);\n  std::uint32_t ix_begin, ix_end, pos_begin, pos_end, neg_begin, neg_end;\n};\n";
+    s += "struct Extreme {\n  std::uint32_t id, field;\n};\n";
+    s += fmt::format("const std::array<Extreme, {}> kExtremes = {{{{\n{}}}}};\n", nex, ex);
+    s += "struct AlphaCode {\n  bool (*test)(const V*);\n  std::uint32_t ix_begin, ix_end, pos_begin, pos_end, neg_begin, neg_end, ex_begin, ex_end;\n};\n";
     s += fmt::format("const std::array<AlphaCode, {}> kAlphas = {{{{\n{}}}}};\n\n", rs_.alphas.size(), alphas);
     s += "std::uint64_t key_of(std::uint32_t index, const V* x) {\n  std::uint64_t h = 0;\n"
          "  for (std::uint32_t k = kIndexFields[index].begin; k < kIndexFields[index].end; ++k) h = key(h, x[kKeyFields[k]]);\n"
          "  return h;\n}\n"
          "// A fact of alpha a in (its memory, its indexes), out, and the seeds it starts.\n"
          "void alpha_in(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n  m.alpha_add(a, f);\n"
-         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n}\n"
+         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
+         "  for (std::uint32_t k = kAlphas[a].ex_begin; k < kAlphas[a].ex_end; ++k) m.extremes_add(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
          "void alpha_out(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n"
-         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n}\n"
+         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
+         "  for (std::uint32_t k = kAlphas[a].ex_begin; k < kAlphas[a].ex_end; ++k) m.extremes_remove(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
          "void alpha_pos(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f) {\n"
          "  for (std::uint32_t k = kAlphas[a].pos_begin; k < kAlphas[a].pos_end; ++k) kPos[k].fn(m, f, kPos[k].p);\n}\n"
          "void alpha_neg(fasc_native::Matcher& m, std::uint32_t a, const V* g, bool gain) {\n"
@@ -547,7 +598,8 @@ class Generator {
     for (const Terminal& t : terminals_) levels = std::max(levels, t.levels.size());
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
     s += "void* create(const fasc_native_host* host) {\n";
-    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u);\n", levels, rs_.alphas.size(), indexes_.size());
+    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u);\n", levels, rs_.alphas.size(), indexes_.size(),
+                     extremes_.size());
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
@@ -609,6 +661,8 @@ class Generator {
   std::vector<Terminal> terminals_;
   std::map<IndexSpec, std::uint32_t> index_ids_;
   std::vector<IndexSpec> indexes_;
+  std::map<std::pair<AlphaId, std::uint16_t>, std::uint32_t> extreme_ids_;
+  std::vector<std::pair<AlphaId, std::uint16_t>> extremes_;  // the ordered fields ordered `not`s read
   std::map<std::string, std::uint32_t> filters_;  // a filter's code -> its function
   std::map<std::string, std::uint32_t> shapes_;   // a seed function's text -> its shape
   std::vector<std::string> shape_texts_;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -80,13 +81,45 @@ inline std::uint64_t key(std::uint64_t h, const V& v) {
   return mix(h ^ mix(static_cast<std::uint64_t>(v.bits) + 0x9E3779B97F4A7C15ull * (v.kind + 1u)));
 }
 
+// The numbers in one field of an alpha memory's facts, ordered (integers and decimals apart, as
+// value_ops::compare tells them apart): whether some fact's field compares true against a value
+// is then a look at the least or the greatest, where a scan would try every fact. What a `not`
+// with one ordering test and no equality asks ("no junction with a greater ?b"). Other values
+// (symbols, strings) never compare true by an ordering, and a NaN by none: they are left out.
+class Extremes {
+ public:
+  void add(const V& v) {
+    if (v.is_int()) ints_.insert(v.as_int());
+    else if (v.is_number() && v.as_decimal() == v.as_decimal()) decimals_.insert(v.as_decimal());
+  }
+  void remove(const V& v) {
+    if (v.is_int()) ints_.erase(ints_.find(v.as_int()));
+    else if (v.is_number() && v.as_decimal() == v.as_decimal()) decimals_.erase(decimals_.find(v.as_decimal()));
+  }
+  // Some field f with compare(op, f, x) true; op is Lt, Le, Gt or Ge. Each kind's extreme is its
+  // best witness (the comparison is monotone in f), tested by compare itself.
+  [[nodiscard]] bool any(Op op, const V& x) const {
+    bool up = op == Op::Gt || op == Op::Ge;
+    auto holds = [&](const V& f) {
+      ops::Error e = ops::Error::None;
+      return ops::compare(op, f, x, e) && e == ops::Error::None;
+    };
+    if (!ints_.empty() && holds(V::integer(up ? *ints_.rbegin() : *ints_.begin()))) return true;
+    return !decimals_.empty() && holds(V::decimal(up ? *decimals_.rbegin() : *decimals_.begin()));
+  }
+
+ private:
+  std::multiset<std::int64_t> ints_;
+  std::multiset<double> decimals_;
+};
+
 class Matcher {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
   Matcher(const fasc_native_host& host, std::uint32_t stride, std::uint32_t levels, std::uint32_t alphas,
-          std::uint32_t indexes)
-      : host_(host), stride_(stride), levels_(levels), alpha_items_(alphas), indexes_(indexes) {}
+          std::uint32_t indexes, std::uint32_t extremes)
+      : host_(host), stride_(stride), levels_(levels), alpha_items_(alphas), indexes_(indexes), extremes_(extremes) {}
 
   [[nodiscard]] const V* row(std::uint32_t f) const { return rows_.data() + static_cast<std::size_t>(f) * stride_; }
   [[nodiscard]] bool present(std::uint32_t f) const { return f < present_.size() && present_[f]; }
@@ -193,6 +226,9 @@ class Matcher {
   [[nodiscard]] const fas::JoinBucket* find(std::uint32_t index, std::uint64_t k) const { return indexes_[index].find(k); }
   [[gnu::noinline]] void index_add(std::uint32_t index, std::uint64_t k, std::uint32_t f) { indexes_[index].add(k, f); }
   [[gnu::noinline]] void index_erase(std::uint32_t index, std::uint64_t k, std::uint32_t f) { indexes_[index].erase(k, f); }
+  [[nodiscard]] const Extremes& extremes(std::uint32_t id) const { return extremes_[id]; }
+  [[gnu::noinline]] void extremes_add(std::uint32_t id, const V& v) { extremes_[id].add(v); }
+  [[gnu::noinline]] void extremes_remove(std::uint32_t id, const V& v) { extremes_[id].remove(v); }
 
  private:
   struct Act {
@@ -234,6 +270,7 @@ class Matcher {
   std::vector<std::uint32_t> fact_head_;    // per fact: its first link
   std::vector<std::uint32_t> free_;
   std::vector<fas::JoinIndex> indexes_;
+  std::vector<Extremes> extremes_;  // per (alpha, field) an ordered `not` reads
   // Matches come and go by the agenda-full (every match of a rule with a `not`, say, goes when a
   // fact blocks them all and comes back when it goes): the index keeps its size.
   fas::JoinIndex by_match_{false};

@@ -22,6 +22,9 @@ struct Generator {
   int max_rules = 5;
   int const_percent = 30;  // of pattern fields
   bool rhs = false;        // rules with right-hand sides (adds, actions, delays computed from the match)
+  // `not`s with one ordering test and no equality (`not { (P1 ?_ ?o) ?o > ?v0 }`), which the
+  // native back end answers by ordered extremes; facts then hold decimals too.
+  bool ordered_nots = false;
   std::vector<int> arity;
   std::vector<std::string> values{"a", "b", "0", "1", "2"};
 
@@ -99,6 +102,7 @@ struct Generator {
       }
       out += " }";
     }
+    if (ordered_nots && !bound.empty() && chance(45)) out += " " + ordered_not(bound);
     int tests = bound.empty() ? 0 : pick(3);
     for (int i = 0; i < tests; ++i) {
       std::string a = bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))];
@@ -112,6 +116,23 @@ struct Generator {
       out += fmt::format(" {} {} {}", a, ops[op], b);
     }
     return out;
+  }
+
+  // not { (Pq ...) ?o OP x }: ?o at one field, the others wildcards or constants; x a bound
+  // variable, an integer or a decimal; the test written either way round.
+  std::string ordered_not(const std::vector<std::string>& bound) {
+    int q = pick(preds);
+    int at = pick(arity[static_cast<std::size_t>(q)]);
+    std::string pat = fmt::format("(P{}", q);
+    for (int f = 0; f < arity[static_cast<std::size_t>(q)]; ++f)
+      pat += f == at ? " ?o" : chance(25) ? " " + value() : " ?_";
+    pat += ")";
+    static const char* ops[] = {"<", "<=", ">", ">="};
+    const char* op = ops[pick(4)];
+    int k = pick(4);
+    std::string x = k < 2 ? bound[static_cast<std::size_t>(pick(static_cast<int>(bound.size())))] : k == 2 ? std::to_string(pick(3)) : "1.5";
+    std::string test = chance(50) ? fmt::format("?o {} {}", op, x) : fmt::format("{} {} ?o", x, op);
+    return fmt::format("not {{ {} {} }}", pat, test);
   }
 
   std::string rule_set() {
@@ -187,8 +208,9 @@ struct Generator {
     std::vector<Value> f{Value::symbol(symbols.intern(fmt::format("P{}", p)))};
     for (int i = 0; i < arity[static_cast<std::size_t>(p)]; ++i) {
       std::string v = value();
-      f.push_back(std::isdigit(static_cast<unsigned char>(v[0])) ? Value::integer(std::stoi(v))
-                                                                 : Value::symbol(symbols.intern(v)));
+      if (v.find('.') != std::string::npos) f.push_back(Value::decimal(std::stod(v)));
+      else f.push_back(std::isdigit(static_cast<unsigned char>(v[0])) ? Value::integer(std::stoi(v))
+                                                                      : Value::symbol(symbols.intern(v)));
     }
     return f;
   }

@@ -1,10 +1,11 @@
 // The native back end against the RETE interpreter: random rule sets (those of the RETE
-// differential test) are generated as C++, compiled together into one module, and each is then
-// driven with random asserts and retracts beside the interpreter; after every single delta the
-// agendas (every activation, in order) and the goal's matches must be the same, and so must every
+// differential test, with right-hand sides and `not`s the generated code answers by ordered
+// extremes) are generated as C++, compiled together into one module, and each is then driven
+// with random asserts and retracts beside the interpreter; after every single delta the agendas
+// (every activation, in order) and the goal's matches must be the same, and so must every
 // activation's firing (adds, actions, delay, or the error), computed by the generated code and by
-// the interpreter. And a module is
-// refused, with a message, for a rule set it was not made for and when it is stale.
+// the interpreter. And a module is refused, with a message, for a rule set it was not made for
+// and when it is stale.
 #include <dlfcn.h>
 
 #include <doctest/doctest.h>
@@ -27,12 +28,21 @@ namespace {
 
 constexpr unsigned kRuleSets = 60;
 
+// The generator of the RETE differential test's rule sets, with right-hand sides, `not`s with
+// one ordering test, and decimals among the facts' values.
+test::Generator generator(unsigned seed) {
+  test::Generator gen = test::Generator::for_seed(seed);
+  gen.rhs = true;
+  gen.ordered_nots = true;
+  gen.values.push_back("1.5");
+  return gen;
+}
+
 // Every rule set generated, then compiled as one source (a unity build: one compiler run).
 test::NativeBatch build_batch() {
   std::vector<CompiledRules> rules;
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
-    test::Generator gen = test::Generator::for_seed(seed);
-    gen.rhs = true;
+    test::Generator gen = generator(seed);
     std::string errors;
     auto compiled = test::compile_text(gen.rule_set(), &errors);
     REQUIRE_MESSAGE(compiled, errors);
@@ -86,10 +96,16 @@ const test::NativeBatch& batch() {
 TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
   const test::NativeBatch& b = batch();
   int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0, firings_generated = 0;
+  // The `not`s answered by ordered extremes, in the generated code.
+  int lookups = 0;
+  for (const CompiledRules& rs : b.rules) {
+    std::string code = emit_native(rs, save_rule_set(rs, {}), "x").files[0].text;
+    for (std::size_t at = code.find("an ordered lookup"); at != std::string::npos; at = code.find("an ordered lookup", at + 1)) ++lookups;
+  }
+  CHECK(lookups > 30);
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     CompiledRules rs = b.rules[seed - 1];  // a copy: the facts' symbols are interned into it
-    test::Generator gen = test::Generator::for_seed(seed);
-    gen.rhs = true;
+    test::Generator gen = generator(seed);
     (void)gen.rule_set();  // the same stream as when it was generated
     WorkingMemory wm;
     Agenda rete_agenda, native_agenda;
