@@ -92,9 +92,9 @@ class Extremes {
     if (v.is_int()) ints_.insert(v.as_int());
     else if (v.is_number() && v.as_decimal() == v.as_decimal()) decimals_.insert(v.as_decimal());
   }
-  void remove(const V& v) {
-    if (v.is_int()) ints_.erase(ints_.find(v.as_int()));
-    else if (v.is_number() && v.as_decimal() == v.as_decimal()) decimals_.erase(decimals_.find(v.as_decimal()));
+  void remove(const V& v) {  // a value add() took (its fact leaving the memory)
+    if (v.is_int()) erase_one(ints_, v.as_int());
+    else if (v.is_number() && v.as_decimal() == v.as_decimal()) erase_one(decimals_, v.as_decimal());
   }
   // Some field f with compare(op, f, x) true; op is Lt, Le, Gt or Ge. Each kind's extreme is its
   // best witness (the comparison is monotone in f), tested by compare itself.
@@ -109,6 +109,10 @@ class Extremes {
   }
 
  private:
+  template <class S, class T>
+  static void erase_one(S& set, T x) {
+    if (auto it = set.find(x); it != set.end()) set.erase(it);
+  }
   std::multiset<std::int64_t> ints_;
   std::multiset<double> decimals_;
 };
