@@ -95,7 +95,7 @@ const test::NativeBatch& batch() {
 
 TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
   const test::NativeBatch& b = batch();
-  int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0, firings_generated = 0;
+  int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0;
   // The `not`s answered by ordered extremes, in the generated code.
   int lookups = 0;
   for (const CompiledRules& rs : b.rules) {
@@ -131,10 +131,10 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
         REQUIRE(by_native == by_interpreter);
         firings_seen += 1;
         firing_errors += by_native.starts_with("error");
-        // The generated code computed it (it gives up only where the interpreter fails too).
+        // The generated code computed it (it gives up only where the interpreter fails too), so
+        // the firings without an error (more than 500, below) all came from the generated code.
         bool generated = evaluates_natively(rs, wm, a);
         if (!generated) REQUIRE(by_interpreter.starts_with("error"));
-        firings_generated += generated;
       }
       activations_seen += static_cast<int>(rete_agenda.size());
       goal_seen += rete.goal_matches() > 0;
@@ -167,7 +167,6 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
   CHECK(firings_seen > 1000);
   CHECK(firing_errors > 50);
   CHECK(firings_seen - firing_errors > 500);
-  CHECK(firings_generated >= firings_seen - firing_errors);
 }
 
 TEST_CASE("a native module is refused for another rule set, and when it is stale") {
