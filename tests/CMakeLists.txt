@@ -7,6 +7,7 @@ add_executable(fasc_unit_tests
   unit/api/session_test.cpp
   unit/runtime/native/native_differential_test.cpp
   unit/runtime/native/native_threads_test.cpp
+  unit/runtime/native/native_walk_test.cpp
   unit/diag/diagnostic_kinds_test.cpp
   unit/diag/render_test.cpp
   unit/examples/cell_throughput_test.cpp

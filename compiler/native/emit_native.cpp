@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -34,12 +35,18 @@ struct Terminal {
   std::vector<Level> levels;
   std::vector<Eq> eqs;
   bool keyed = false;  // it has a `not`: its matches are found by their facts when one is blocked
+  // Its memo (docs/architecture.md, "the native back end"): the positive levels whose matches
+  // are kept, joined in one probe by the levels outside it. memo < 0: none.
+  int memo = -1;
+  std::vector<bool> in_memo;  // per level
 };
 
-// An index of an alpha memory on some of its fields, in field order.
+// An index on some fields, in order: of an alpha memory's facts (memo < 0, every level 0), or
+// of a memo's tuples ((level, field) pairs).
 struct IndexSpec {
   AlphaId alpha;
-  std::vector<std::uint16_t> fields;
+  int memo = -1;
+  std::vector<std::pair<std::uint16_t, std::uint16_t>> fields;
   auto operator<=>(const IndexSpec&) const = default;
 };
 
@@ -67,6 +74,7 @@ class Generator {
     for (std::size_t r = 0; r < rs_.rules.size(); ++r)
       terminals_.push_back(terminal(rs_.rules[r].terminal, static_cast<std::uint32_t>(r), fmt::format("rule {}", rs_.rules[r].name)));
     if (rs_.goal) terminals_.push_back(terminal(*rs_.goal, std::nullopt, "the goal"));
+    choose_memos();
     pos_.resize(rs_.alphas.size());
     neg_.resize(rs_.alphas.size());
     for (std::size_t t = 0; t < terminals_.size(); ++t) {
@@ -85,6 +93,7 @@ class Generator {
     out += "\nusing fasc_native::Op;\nusing fasc_native::R;\nusing fasc_native::key;\n\n";
     out += alpha_tests();
     out += filters();
+    out += "void memo_add(fasc_native::Matcher&, std::uint32_t, const std::uint32_t*, std::uint32_t, const V* const*);\n\n";
     for (const std::string& shape : shape_texts_) out += shape;
     out += params_;
     out += alpha_code();
@@ -126,8 +135,83 @@ class Generator {
     if (operand_count(e.op) == 2) slots(e.rhs, out);
   }
 
-  std::uint32_t index_of(AlphaId alpha, std::vector<std::uint16_t> fields) {
-    IndexSpec spec{alpha, std::move(fields)};
+  // A level's predicate: its alpha's constant at field 0, with its arity (none: a pattern with a
+  // variable there).
+  using Head = std::tuple<std::uint16_t, int, std::uint64_t>;
+  static std::optional<Head> head_of(std::uint16_t arity, const Value& v) {
+    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
+    return Head{arity, static_cast<int>(v.kind()), bits};
+  }
+  std::optional<Head> head(AlphaId alpha) const {
+    const AlphaNode& n = rs_.alpha(alpha);
+    for (const ConstTest& c : n.consts)
+      if (c.field == 0) return head_of(n.arity, c.value);
+    return std::nullopt;
+  }
+
+  // Each terminal's memo: the largest set (two levels at least) of its positive levels joined by
+  // equalities among them, of those before the run of often-changed ones it ends with, if a
+  // positive level is left outside it. A predicate is often changed when at least half the rules
+  // add or delete it (in a search each firing and its undo change those). The interpreter asks
+  // a rule's author for the same order (what changes most goes last), and keeps the partial
+  // matches before it in its beta memories; the memo keeps those before the run.
+  void choose_memos() {
+    std::map<Head, std::size_t> changed_by;
+    for (std::size_t k = 0; k < rs_.rules.size(); ++k) {
+      const Rule& rule = rs_.rules[k];
+      std::set<Head> heads;
+      for (std::uint16_t l : rule.deletes)
+        if (auto h = head(terminals_[k].levels[l].alpha)) heads.insert(*h);
+      for (const Template& t : rule.adds)
+        if (!t.fields.empty() && rs_.expr(t.fields[0]).op == ExprOp::Const)
+          heads.insert(*head_of(static_cast<std::uint16_t>(t.fields.size()), rs_.expr(t.fields[0]).value));
+      for (const Head& h : heads) ++changed_by[h];
+    }
+    for (Terminal& t : terminals_) {
+      auto L = static_cast<std::uint16_t>(t.levels.size());
+      t.in_memo.assign(L, false);
+      auto often = [&](std::uint16_t l) {
+        std::optional<Head> h = head(t.levels[l].alpha);
+        if (!h) return true;
+        auto it = changed_by.find(*h);
+        return it != changed_by.end() && 2 * it->second >= rs_.rules.size();
+      };
+      // The positive levels before the trailing run of often-changed ones.
+      std::uint16_t end = L;
+      while (end > 0 && (t.levels[end - 1].negated || often(static_cast<std::uint16_t>(end - 1)))) --end;
+      std::vector<std::uint16_t> stable;
+      for (std::uint16_t l = 0; l < end; ++l)
+        if (!t.levels[l].negated) stable.push_back(l);
+      // Their components by equalities among them (a memo with a cross product could hold far more
+      // than the matches it serves).
+      std::vector<std::uint16_t> comp(L);
+      for (std::uint16_t l = 0; l < L; ++l) comp[l] = l;
+      auto find = [&](std::uint16_t x) {
+        while (comp[x] != x) x = comp[x] = comp[comp[x]];
+        return x;
+      };
+      std::set<std::uint16_t> is_stable(stable.begin(), stable.end());
+      for (const Eq& e : t.eqs)
+        if (is_stable.count(e.a) && is_stable.count(e.b)) comp[find(e.a)] = find(e.b);
+      std::map<std::uint16_t, std::vector<std::uint16_t>> groups;
+      for (std::uint16_t l : stable) groups[find(l)].push_back(l);
+      const std::vector<std::uint16_t>* best = nullptr;
+      for (const auto& [root, members] : groups)
+        if (!best || members.size() > best->size()) best = &members;
+      std::size_t positives = 0;
+      for (const Level& lv : t.levels) positives += !lv.negated;
+      if (!best || best->size() < 2 || best->size() == positives) continue;
+      for (std::uint16_t l : *best) t.in_memo[l] = true;
+      t.memo = static_cast<int>(memos_++);
+    }
+  }
+
+  std::uint32_t index_of(AlphaId alpha, const std::vector<std::uint16_t>& fields) {
+    IndexSpec spec{alpha, -1, {}};
+    for (std::uint16_t f : fields) spec.fields.emplace_back(0, f);
+    return index_of(std::move(spec));
+  }
+  std::uint32_t index_of(IndexSpec spec) {
     auto [it, added] = index_ids_.emplace(spec, static_cast<std::uint32_t>(indexes_.size()));
     if (added) indexes_.push_back(spec);
     return it->second;
@@ -319,17 +403,62 @@ class Generator {
     return out;
   }
 
+  // The checks the levels in `bound` allow, not yet made; `negations` false: the `not`s wait (a
+  // memo's tuples do not depend on them).
   std::string ready(const Terminal& t, std::vector<Check>& cs, const std::set<std::uint16_t>& bound, const std::string& indent,
-                    const char* fail) {
+                    const char* fail, bool negations = true) {
     std::string s;
     for (Check& c : cs) {
       if (c.done || !std::includes(bound.begin(), bound.end(), c.deps.begin(), c.deps.end())) continue;
+      if (!negations && c.negation >= 0) continue;
       c.done = true;
       auto n = static_cast<std::uint16_t>(c.negation);
       if (c.negation < 0) s += fmt::format("{}if (!({})) {};\n", indent, c.code, fail);
       else if (c.joins) s += joins_code(t, n, indent, fail);
       else s += blocked_code(t, n, indent, fail);
     }
+    return s;
+  }
+
+  static std::uint16_t first_memo_level(const Terminal& t) {
+    return static_cast<std::uint16_t>(std::find(t.in_memo.begin(), t.in_memo.end(), true) - t.in_memo.begin());
+  }
+
+  // The tuples of t's memo given the levels in `bound`: an index probe on every memo field an
+  // equality ties to a bound level, else all of them. Opens a loop with the tuple's facts in T,
+  // its body at `in` (`close` ends it); skips the tuples that hold the seed (a seed outside the
+  // memo: those matches are the memo seed's to make).
+  std::string memo_candidates(const Terminal& t, std::uint16_t seed, const std::set<std::uint16_t>& bound, const std::string& indent,
+                              std::string& in, std::string& close) {
+    std::map<std::pair<std::uint16_t, std::uint16_t>, std::string> by_field;
+    for (const Eq& e : t.eqs) {
+      if (t.in_memo[e.b] && bound.count(e.a)) by_field.emplace(std::pair(e.b, e.fb), fmt::format("r[{}][{}]", e.a, e.fa));
+      else if (t.in_memo[e.a] && bound.count(e.b)) by_field.emplace(std::pair(e.a, e.fa), fmt::format("r[{}][{}]", e.b, e.fb));
+    }
+    std::string s;
+    if (by_field.empty()) {
+      s = fmt::format("{0}for (std::uint32_t t : m.tuples({1})) {{\n", indent, slot(static_cast<std::uint32_t>(t.memo)));
+      in = indent + "  ";
+      close = indent + "}\n";
+    } else {
+      IndexSpec spec{AlphaId{}, t.memo, {}};
+      std::string k = "0";
+      for (const auto& [at, value] : by_field) {
+        spec.fields.push_back(at);
+        k = fmt::format("key({}, {})", k, value);
+      }
+      std::uint32_t idx = index_of(std::move(spec));
+      s = fmt::format("{0}if (const fas::JoinBucket* b_t = m.find({1}, {2}))\n{0}  for (std::uint32_t t : *b_t) {{\n", indent,
+                      slot(idx), k);
+      in = indent + "    ";
+      close = indent + "  }\n";
+    }
+    s += fmt::format("{}const std::uint32_t* const T = m.tuple(t);\n", in);
+    std::string holds;
+    std::uint16_t arity = rs_.alpha(t.levels[seed].alpha).arity;
+    for (std::uint16_t l = 0; l < t.levels.size(); ++l)
+      if (t.in_memo[l] && rs_.alpha(t.levels[l].alpha).arity == arity) holds += fmt::format("{}T[{}] == seed", holds.empty() ? "" : " || ", l);
+    if (!holds.empty()) s += fmt::format("{}if ({}) continue;\n", in, holds);
     return s;
   }
 
@@ -363,34 +492,80 @@ class Generator {
         if (t.levels[l].negated && rs_.alpha(t.levels[l].alpha).arity == rs_.alpha(t.levels[seed].alpha).arity)
           s += fmt::format("  const bool acc_{} = kTests[{}](g);\n", l, slot(t.levels[l].alpha.value));
     std::vector<Check> cs = checks(ti, seed);
-    s += ready(t, cs, bound, "  ", "return");
+    // With a memo (never for a `not`'s seed, whose matches are found as without one): a seed in
+    // the memo joins the memo's other levels first and files the tuple, then the levels outside;
+    // a seed outside joins the memo's tuples as one level.
+    const bool memo = t.memo >= 0 && seed != kNoSeed && !neg_seed;
+    const bool seed_in_memo = memo && t.in_memo[seed];
+    bool memo_filed = !seed_in_memo;
+    if (memo && !seed_in_memo)
+      for (Check& c : cs)  // what the memo's tuples met when they were filed
+        if (c.negation < 0 && std::all_of(c.deps.begin(), c.deps.end(), [&](std::uint16_t l) { return t.in_memo[l]; })) c.done = true;
+    s += ready(t, cs, bound, "  ", "return", memo_filed);
     std::string close;
     std::string indent = "  ";
+    constexpr int kMemoLevel = -2;
     for (;;) {
-      // The next level: the unbound positive one most tied to the bound ones (the first such).
-      int best = -1, best_ties = -1;
-      for (std::uint16_t l = 0; l < L; ++l) {
-        if (t.levels[l].negated || bound.count(l)) continue;
-        int ties = 0;
-        for (const Eq& e : t.eqs)
-          ties += (e.b == l && bound.count(e.a) && (!t.levels[e.a].negated || e.a == seed)) ||
-                  (e.a == l && bound.count(e.b) && (!t.levels[e.b].negated || e.b == seed));
-        if (ties > best_ties) best = l, best_ties = ties;
-      }
-      if (best < 0) break;
-      auto l = static_cast<std::uint16_t>(best);
-      std::string var = fmt::format("c{}", l);
       std::set<std::uint16_t> probe_bound;
       for (std::uint16_t b : bound)
         if (!t.levels[b].negated || b == seed) probe_bound.insert(b);
+      auto ties_to_bound = [&](std::uint16_t l) {
+        int ties = 0;
+        for (const Eq& e : t.eqs) ties += (e.b == l && probe_bound.count(e.a)) || (e.a == l && probe_bound.count(e.b));
+        return ties;
+      };
+      // The next level: the unbound positive one most tied to the bound ones (the first such); a
+      // seed in the memo takes the memo's levels first, one outside takes the memo as one.
+      int best = -1, best_ties = -1;
+      for (std::uint16_t l = 0; l < L; ++l) {
+        if (t.levels[l].negated || bound.count(l)) continue;
+        if (memo && !memo_filed && !t.in_memo[l]) continue;
+        if (memo && !seed_in_memo && t.in_memo[l]) continue;
+        int ties = ties_to_bound(l);
+        if (ties > best_ties) best = l, best_ties = ties;
+      }
+      if (memo && !seed_in_memo && !bound.count(first_memo_level(t))) {
+        int ties = 0;
+        for (std::uint16_t l = 0; l < L; ++l)
+          if (t.in_memo[l]) ties += ties_to_bound(l);
+        if (ties > best_ties) best = kMemoLevel, best_ties = ties;
+      }
+      if (best == -1 && !memo_filed) {
+        // Every level of the memo bound: the tuple is filed; the `not`s waited for it.
+        s += fmt::format("{}memo_add(m, {}, F, {}u, r);\n", indent, slot(static_cast<std::uint32_t>(t.memo)), L);
+        memo_filed = true;
+        s += ready(t, cs, bound, indent, "continue");
+        continue;
+      }
+      if (best == -1) break;
+      if (best == kMemoLevel) {
+        std::string in, end;
+        s += memo_candidates(t, seed, probe_bound, indent, in, end);
+        for (std::uint16_t l = 0; l < L; ++l) {
+          if (!t.in_memo[l]) continue;
+          s += fmt::format("{0}r[{1}] = m.row(T[{1}]);\n{0}F[{1}] = T[{1}];\n", in, l);
+          bound.insert(l);
+        }
+        s += ready(t, cs, bound, in, "continue");
+        close = end + close;
+        indent = in;
+        continue;
+      }
+      auto l = static_cast<std::uint16_t>(best);
+      std::string var = fmt::format("c{}", l);
       std::string loop = candidates(t, l, probe_bound, var, indent, "m");
       bool two = loop.find("\n") != loop.size() - 1;
       s += loop;
       std::string in = indent + (two ? "    " : "  ");
-      if (!neg_seed && seed != kNoSeed && l < seed) s += fmt::format("{}if ({} == seed) continue;\n", in, var);
+      // A match with the seed at several levels is made by the seed at the first; with a memo,
+      // by the seed at the memo's first such level if there is one (the memo's seeds then take
+      // the seed at any level outside it).
+      bool skip = !neg_seed && seed != kNoSeed && l < seed;
+      if (memo && seed_in_memo && !t.in_memo[l]) skip = false;
+      if (skip) s += fmt::format("{}if ({} == seed) continue;\n", in, var);
       s += fmt::format("{0}r[{1}] = m.row({2});\n{0}F[{1}] = {2};\n", in, l, var);
       bound.insert(l);
-      s += ready(t, cs, bound, in, "continue");
+      s += ready(t, cs, bound, in, "continue", memo_filed);
       close = fmt::format("{}}}\n", indent + (two ? "  " : "")) + close;
       indent = in;
     }
@@ -452,16 +627,32 @@ class Generator {
   std::string alpha_code() {
     std::string s;
     std::vector<std::vector<std::uint32_t>> alpha_indexes(rs_.alphas.size());
-    for (std::size_t i = 0; i < indexes_.size(); ++i) alpha_indexes[indexes_[i].alpha.index()].push_back(static_cast<std::uint32_t>(i));
+    std::vector<std::vector<std::uint32_t>> memo_indexes(memos_);
+    for (std::size_t i = 0; i < indexes_.size(); ++i) {
+      if (indexes_[i].memo >= 0) memo_indexes[static_cast<std::size_t>(indexes_[i].memo)].push_back(static_cast<std::uint32_t>(i));
+      else alpha_indexes[indexes_[i].alpha.index()].push_back(static_cast<std::uint32_t>(i));
+    }
     // Tables, not code: the fields each index is keyed on; per alpha its indexes and the seeds a
     // fact of it starts (so a rule set's size adds data, and only its shapes add functions).
-    std::string fields, specs, ix, pos, neg, alphas, ex;
+    std::string fields, levels, specs, ix, pos, neg, alphas, ex, memo_ix, memos;
     std::size_t nfields = 0, nix = 0, npos = 0, nneg = 0, nex = 0;
     std::vector<std::vector<std::uint32_t>> alpha_extremes(rs_.alphas.size());
     for (std::size_t i = 0; i < extremes_.size(); ++i) alpha_extremes[extremes_[i].first.index()].push_back(static_cast<std::uint32_t>(i));
     for (const IndexSpec& spec : indexes_) {
       specs += fmt::format("    {{{}u, {}u}},\n", nfields, nfields + spec.fields.size());
-      for (std::uint16_t f : spec.fields) fields += fmt::format("{}u, ", f), ++nfields;
+      for (auto [l, f] : spec.fields) fields += fmt::format("{}u, ", f), levels += fmt::format("{}u, ", l), ++nfields;
+    }
+    std::size_t nmemo_ix = 0, nmemo_levels = 0;
+    std::string memo_levels;
+    for (std::size_t k = 0; k < memos_; ++k) {
+      const std::vector<std::uint32_t>& m = memo_indexes[k];
+      const Terminal& t = *std::find_if(terminals_.begin(), terminals_.end(), [&](const Terminal& x) { return x.memo == static_cast<int>(k); });
+      std::size_t levels0 = nmemo_levels;
+      for (std::size_t l = 0; l < t.in_memo.size(); ++l)
+        if (t.in_memo[l]) memo_levels += fmt::format("{}u, ", l), ++nmemo_levels;
+      memos += fmt::format("    {{{}u, {}u, {}u, {}u}},\n", nmemo_ix, nmemo_ix + m.size(), levels0, nmemo_levels);
+      for (std::uint32_t i : m) memo_ix += fmt::format("{}u, ", i), ++nmemo_ix;
+      max_memo_keys_ = std::max(max_memo_keys_, m.size());
     }
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
       std::size_t ix0 = nix, pos0 = npos, neg0 = nneg, ex0 = nex;
@@ -473,6 +664,7 @@ class Generator {
     }
     s += "struct Range {\n  std::uint32_t begin, end;\n};\n";
     s += fmt::format("const std::array<std::uint16_t, {}> kKeyFields = {{{}}};\n", nfields, fields);
+    s += fmt::format("[[maybe_unused]] const std::array<std::uint16_t, {}> kKeyLevels = {{{}}};  // a memo index's\n", nfields, levels);
     s += fmt::format("const std::array<Range, {}> kIndexFields = {{{{\n{}}}}};\n", indexes_.size(), specs);
     s += fmt::format("const std::array<std::uint32_t, {}> kAlphaIndexes = {{{}}};\n", nix, ix);
     s += "struct PosCall {\n  void (*fn)(fasc_native::Matcher&, std::uint32_t, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n"
@@ -497,6 +689,24 @@ class Generator {
          "  for (std::uint32_t k = kAlphas[a].pos_begin; k < kAlphas[a].pos_end; ++k) kPos[k].fn(m, f, kPos[k].p);\n}\n"
          "void alpha_neg(fasc_native::Matcher& m, std::uint32_t a, const V* g, bool gain) {\n"
          "  for (std::uint32_t k = kAlphas[a].neg_begin; k < kAlphas[a].neg_end; ++k) kNeg[k].fn(m, g, gain, kNeg[k].p);\n}\n\n";
+    // Memos: per memo its indexes and its levels; a tuple (the facts at its levels) filed under
+    // each index, keyed on the index's (level, field)s.
+    s += "struct Memo {\n  std::uint32_t ix_begin, ix_end, levels_begin, levels_end;\n};\n";
+    s += fmt::format("[[maybe_unused]] const std::array<Memo, {}> kMemos = {{{{\n{}}}}};\n", memos_, memos);
+    s += fmt::format("[[maybe_unused]] const std::array<std::uint16_t, {}> kMemoLevels = {{{}}};\n", nmemo_levels, memo_levels);
+    s += fmt::format("[[maybe_unused]] const std::array<std::uint32_t, {}> kMemoIndexes = {{{}}};\n", nmemo_ix, memo_ix);
+    s += fmt::format("constexpr std::uint32_t kMemoKeys = {};\n", max_memo_keys_);
+    s += fmt::format("constexpr std::uint32_t kLevels = {};\n", max_levels());
+    s += "// A tuple of `memo`: the facts F holds at its levels (F's others are the last match's).\n"
+         "[[maybe_unused]] void memo_add(fasc_native::Matcher& m, std::uint32_t memo, const std::uint32_t* F, std::uint32_t levels, const V* const* r) {\n"
+         "  std::array<std::uint32_t, kLevels> T;\n  T.fill(FASC_NO_FACT);\n"
+         "  for (std::uint32_t k = kMemos[memo].levels_begin; k < kMemos[memo].levels_end; ++k) T[kMemoLevels[k]] = F[kMemoLevels[k]];\n"
+         "  std::array<std::uint32_t, kMemoKeys + 1> index;\n  std::array<std::uint64_t, kMemoKeys + 1> keys;\n  std::uint32_t n = 0;\n"
+         "  for (std::uint32_t k = kMemos[memo].ix_begin; k < kMemos[memo].ix_end; ++k, ++n) {\n"
+         "    std::uint32_t i = kMemoIndexes[k];\n    std::uint64_t h = 0;\n"
+         "    for (std::uint32_t j = kIndexFields[i].begin; j < kIndexFields[i].end; ++j) h = key(h, r[kKeyLevels[j]][kKeyFields[j]]);\n"
+         "    index[n] = i;\n    keys[n] = h;\n  }\n"
+         "  m.memo_add(memo, T.data(), levels, index.data(), keys.data(), n);\n}\n\n";
     // Discrimination: by arity, then by field 0's constant (a sorted table), then the rest.
     std::map<std::uint16_t, std::vector<std::pair<std::pair<int, std::uint64_t>, std::uint32_t>>> by_head;
     std::map<std::uint16_t, std::vector<std::uint32_t>> rest;
@@ -592,14 +802,19 @@ class Generator {
         kVersion, name_);
   }
 
-  std::string entry() {
-    std::string s;
+  std::size_t max_levels() const {
     std::size_t levels = 1;
     for (const Terminal& t : terminals_) levels = std::max(levels, t.levels.size());
+    return levels;
+  }
+
+  std::string entry() {
+    std::string s;
+    std::size_t levels = max_levels();
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
     s += "void* create(const fasc_native_host* host) {\n";
-    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u);\n", levels, rs_.alphas.size(), indexes_.size(),
-                     extremes_.size());
+    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u, {}u, kMemoKeys);\n", levels, rs_.alphas.size(),
+                     indexes_.size(), extremes_.size(), memos_);
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
@@ -671,6 +886,7 @@ class Generator {
   std::vector<std::vector<SeedCall>> pos_, neg_;  // per alpha: the seeds a fact of it starts
   std::vector<SeedCall> inits_;
   std::size_t stride_ = 1, max_accept_ = 1;
+  std::size_t memos_ = 0, max_memo_keys_ = 0;
 };
 
 }  // namespace

@@ -3,10 +3,12 @@
 // generated sources (as fasc_native_support.h, with fasc_join_index.h, fasc_value_ops.h and
 // fasc_native_abi.h), so a module compiles with the standard library alone.
 //
-// The matcher keeps no beta memories (docs/architecture.md, "the native back end"): each fact's
-// row, the facts of each alpha memory, hash indexes on the fields each join probes, and the
-// matches that made activations, linked from each of their facts so that a fact's going takes
-// its matches with it without a search.
+// The matcher keeps each fact's row, the facts of each alpha memory, hash indexes on the fields
+// each join probes, and the matches that made activations, linked from each of their facts so
+// that a fact's going takes its matches with it without a search. Of beta memories it keeps one
+// kind (docs/architecture.md, "the native back end"): a rule's memo, the matches of its stable
+// conditions (those before the run of often-changed ones it ends with), which the changing ones
+// join in one probe instead of joining every condition again.
 #pragma once
 
 #include <cstdint>
@@ -121,9 +123,17 @@ class Matcher {
  public:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
+  // `memo_keys`: the most indexes any memo has.
   Matcher(const fasc_native_host& host, std::uint32_t stride, std::uint32_t levels, std::uint32_t alphas,
-          std::uint32_t indexes, std::uint32_t extremes)
-      : host_(host), stride_(stride), levels_(levels), alpha_items_(alphas), indexes_(indexes), extremes_(extremes) {}
+          std::uint32_t indexes, std::uint32_t extremes, std::uint32_t memos, std::uint32_t memo_keys)
+      : host_(host),
+        stride_(stride),
+        levels_(levels),
+        memo_keys_(memo_keys),
+        alpha_items_(alphas),
+        indexes_(indexes),
+        extremes_(extremes),
+        memo_items_(memos) {}
 
   [[nodiscard]] const V* row(std::uint32_t f) const { return rows_.data() + static_cast<std::size_t>(f) * stride_; }
   [[nodiscard]] bool present(std::uint32_t f) const { return f < present_.size() && present_[f]; }
@@ -172,38 +182,39 @@ class Matcher {
   // A new match of `rule` (facts per level). `keyed`: its rule has a `not`, so a fact coming
   // may block it later and it must be found by its facts (lose()).
   [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels, bool keyed) {
-    std::uint32_t a;
-    if (!free_.empty()) {
-      a = free_.back();
-      free_.pop_back();
-    } else {
-      a = static_cast<std::uint32_t>(acts_.size());
-      acts_.emplace_back();
-      act_facts_.resize(act_facts_.size() + levels_);
-      next_.resize(next_.size() + levels_, kNone);
-      prev_.resize(prev_.size() + levels_, kNone);
-    }
+    std::uint32_t a = record(facts, levels);
     Act& act = acts_[a];
     act.rule = rule;
-    act.levels = levels;
     act.keyed = keyed;
-    std::uint32_t* mine = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
-    std::memcpy(mine, facts, levels * sizeof(std::uint32_t));
     if (rule == FASC_GOAL_RULE) {
       act.handle = kNone;
       ++goal_;
     } else {
       act.handle = host_.add(host_.ctx, rule, facts);
     }
-    for (std::uint32_t l = 0; l < levels; ++l) {
-      if (facts[l] == FASC_NO_FACT) continue;
-      std::uint32_t link = a * levels_ + l, &head = fact_head_[facts[l]];
-      next_[link] = head;
-      prev_[link] = kNone;
-      if (head != kNone) prev_[head] = link;
-      head = link;
+    if (keyed) by_match_.add(match_key(rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, levels), a);
+  }
+
+  // A memo's tuples (ids for tuple()), and one's facts per level (FASC_NO_FACT at the levels
+  // the memo does not hold). Valid until the next record is made.
+  [[nodiscard]] const std::vector<std::uint32_t>& tuples(std::uint32_t memo) const { return memo_items_[memo]; }
+  [[nodiscard]] const std::uint32_t* tuple(std::uint32_t t) const { return act_facts_.data() + static_cast<std::size_t>(t) * levels_; }
+
+  // A new tuple of `memo`, filed under each of its indexes (index[i], key[i]): it reports no
+  // activation, and goes, like a match, when one of its facts does.
+  [[gnu::noinline]] void memo_add(std::uint32_t memo, const std::uint32_t* facts, std::uint32_t levels, const std::uint32_t* index,
+                                  const std::uint64_t* key, std::uint32_t keys) {
+    std::uint32_t a = record(facts, levels);
+    Act& act = acts_[a];
+    act.memo = memo;
+    act.handle = static_cast<std::uint32_t>(memo_items_[memo].size());
+    act.keys = keys;
+    memo_items_[memo].push_back(a);
+    auto* mine = memo_index_keys_.data() + static_cast<std::size_t>(a) * memo_keys_;
+    for (std::uint32_t i = 0; i < keys; ++i) {
+      mine[i] = {index[i], key[i]};
+      indexes_[index[i]].add(key[i], a);
     }
-    if (keyed) by_match_.add(match_key(rule, mine, levels), a);
   }
 
   // A match of `rule` that a fact coming blocks: its activation goes.
@@ -235,8 +246,10 @@ class Matcher {
   [[gnu::noinline]] void extremes_remove(std::uint32_t id, const V& v) { extremes_[id].remove(v); }
 
  private:
+  // A match (memo kNone; handle: its activation's) or a memo's tuple (handle: its place in the
+  // memo's items; keys: how many indexes it is filed under).
   struct Act {
-    std::uint32_t rule = 0, handle = 0, levels = 0;
+    std::uint32_t rule = 0, handle = 0, levels = 0, memo = kNone, keys = 0;
     bool keyed = false;
   };
 
@@ -244,6 +257,35 @@ class Matcher {
     std::uint64_t h = mix(rule + 0x9E3779B97F4A7C15ull);
     for (std::uint32_t l = 0; l < levels; ++l) h = mix(h ^ (facts[l] + 0x632BE59BD9B4E019ull * (l + 1)));
     return h;
+  }
+
+  // A free record (a match's or a memo tuple's) with these facts, linked from each of them.
+  std::uint32_t record(const std::uint32_t* facts, std::uint32_t levels) {
+    std::uint32_t a;
+    if (!free_.empty()) {
+      a = free_.back();
+      free_.pop_back();
+    } else {
+      a = static_cast<std::uint32_t>(acts_.size());
+      acts_.emplace_back();
+      act_facts_.resize(act_facts_.size() + levels_);
+      next_.resize(next_.size() + levels_, kNone);
+      prev_.resize(prev_.size() + levels_, kNone);
+      memo_index_keys_.resize(memo_index_keys_.size() + memo_keys_);
+    }
+    acts_[a] = Act{};
+    acts_[a].levels = levels;
+    std::uint32_t* mine = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
+    std::memcpy(mine, facts, levels * sizeof(std::uint32_t));
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      if (facts[l] == FASC_NO_FACT) continue;
+      std::uint32_t link = a * levels_ + l, &head = fact_head_[facts[l]];
+      next_[link] = head;
+      prev_[link] = kNone;
+      if (head != kNone) prev_[head] = link;
+      head = link;
+    }
+    return a;
   }
 
   [[gnu::noinline]] void kill(std::uint32_t a) {
@@ -256,14 +298,24 @@ class Matcher {
       else fact_head_[facts[l]] = next_[link];
       if (next_[link] != kNone) prev_[next_[link]] = prev_[link];
     }
-    if (act.keyed) by_match_.erase(match_key(act.rule, facts, act.levels), a);
-    if (act.rule == FASC_GOAL_RULE) --goal_;
-    else host_.remove(host_.ctx, act.handle);
+    if (act.memo != kNone) {
+      const auto* mine = memo_index_keys_.data() + static_cast<std::size_t>(a) * memo_keys_;
+      for (std::uint32_t i = 0; i < act.keys; ++i) indexes_[mine[i].first].erase(mine[i].second, a);
+      auto& items = memo_items_[act.memo];
+      std::uint32_t moved = items.back();
+      items[act.handle] = moved;
+      acts_[moved].handle = act.handle;
+      items.pop_back();
+    } else {
+      if (act.keyed) by_match_.erase(match_key(act.rule, facts, act.levels), a);
+      if (act.rule == FASC_GOAL_RULE) --goal_;
+      else host_.remove(host_.ctx, act.handle);
+    }
     free_.push_back(a);
   }
 
   fasc_native_host host_;
-  std::uint32_t stride_, levels_;
+  std::uint32_t stride_, levels_, memo_keys_;
   std::vector<V> rows_;
   std::vector<std::uint8_t> present_;
   std::vector<std::vector<std::uint32_t>> alpha_items_;
@@ -275,6 +327,8 @@ class Matcher {
   std::vector<std::uint32_t> free_;
   std::vector<fas::JoinIndex> indexes_;
   std::vector<Extremes> extremes_;  // per (alpha, field) an ordered `not` reads
+  std::vector<std::vector<std::uint32_t>> memo_items_;                  // per memo: its tuples
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> memo_index_keys_;  // memo_keys_ per record: (index, key)
   // Matches come and go by the agenda-full (every match of a rule with a `not`, say, goes when a
   // fact blocks them all and comes back when it goes): the index keeps its size.
   fas::JoinIndex by_match_{false};

@@ -97,12 +97,15 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
   const test::NativeBatch& b = batch();
   int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0;
   // The `not`s answered by ordered extremes, in the generated code.
-  int lookups = 0;
+  int lookups = 0, memos = 0;
   for (const CompiledRules& rs : b.rules) {
     std::string code = emit_native(rs, save_rule_set(rs, {}), "x").files[0].text;
     for (std::size_t at = code.find("an ordered lookup"); at != std::string::npos; at = code.find("an ordered lookup", at + 1)) ++lookups;
+    for (std::size_t at = code.find("memo_add(m, "); at != std::string::npos; at = code.find("memo_add(m, ", at + 1)) ++memos;
   }
   CHECK(lookups > 30);
+  MESSAGE("memo seeds " << memos);
+  CHECK(memos > 30);
   for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
     CompiledRules rs = b.rules[seed - 1];  // a copy: the facts' symbols are interned into it
     test::Generator gen = generator(seed);
