@@ -34,7 +34,7 @@ void Estimator::reset(Counts& counts) const {
   if (rs_.heuristic.unit_field) return;  // units come as their facts do
   for (std::size_t gi = 0; gi < rs_.graphs.size(); ++gi)
     counts.push_back(Product{Value::integer(0), static_cast<std::uint32_t>(gi), true, 0, 0,
-                             std::vector<int>(rs_.graphs[gi].nodes.size(), 0)});
+                             std::vector<int>(rs_.graphs[gi].nodes.size(), 0), false, Time(), Time()});
 }
 
 void Estimator::count(std::span<const Value> fields, int delta) {
@@ -43,18 +43,26 @@ void Estimator::count(std::span<const Value> fields, int delta) {
 
 Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
   if (zero()) return Time();
-  for (FactId d : firing.deletes) add(counts_, wm.fields(d), -1);
-  for (const auto& fields : firing.adds) add(counts_, fields, 1);
+  saved_.clear();
+  for (FactId d : firing.deletes) add(counts_, wm.fields(d), -1, &saved_);
+  for (const auto& fields : firing.adds) add(counts_, fields, 1, &saved_);
   Time h = combine(counts_);
   for (const auto& fields : firing.adds) add(counts_, fields, -1);
   for (FactId d : firing.deletes) add(counts_, wm.fields(d), 1);
+  // The counts are back as they were, and so are the caches of the products they changed.
+  for (const Saved& s : saved_) {
+    const Product& p = counts_[s.product];
+    p.fresh = s.fresh;
+    p.work = s.work;
+    p.path = s.path;
+  }
   return h;
 }
 
 Estimator::Product& Estimator::product(Counts& counts, const Value& unit, std::uint32_t graph) const {
   for (Product& q : counts)
     if (q.graph == graph && q.unit == unit) return q;
-  return counts.emplace_back(Product{unit, graph, false, 0, 0, std::vector<int>(rs_.graphs[graph].nodes.size(), 0)});
+  return counts.emplace_back(Product{unit, graph, false, 0, 0, std::vector<int>(rs_.graphs[graph].nodes.size(), 0), false, Time(), Time()});
 }
 
 namespace {
@@ -68,13 +76,22 @@ bool passes(const AlphaNode& a, std::span<const Value> fields) {
 }
 }  // namespace
 
-void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) const {
+void Estimator::add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const {
   const Heuristic& h = rs_.heuristic;
+  auto changing = [&](Product& p) {
+    if (saved) {
+      auto at = static_cast<std::size_t>(&p - counts.data());
+      if (std::none_of(saved->begin(), saved->end(), [&](const Saved& s) { return s.product == at; }))
+        saved->push_back({at, p.fresh, p.work, p.path});
+    }
+    p.fresh = false;
+  };
   if (h.units && passes(*h.units, fields)) {
     const Value& g = fields[h.units_graph];
     if (g.kind() == ValueKind::Symbol && g.as_symbol().index() < graph_by_name_.size())
-      if (std::int32_t gi = graph_by_name_[g.as_symbol().index()]; gi >= 0)
-        product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi)).registered += delta;
+      if (std::int32_t gi = graph_by_name_[g.as_symbol().index()]; gi >= 0) {
+        product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi)).registered += delta;  // not in its cost
+      }
   }
   if (!passes(h.held, fields)) return;
   const Value& v = fields[h.field];
@@ -84,6 +101,7 @@ void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) co
   const std::optional<std::uint16_t>& unit = rs_.heuristic.unit_field;
   for (auto [g, n] : nodes_by_name_[sym]) {
     Product* p = unit ? &product(counts, fields[*unit], g) : &counts[g];
+    changing(*p);
     p->counts[n] += delta;
     p->total += delta;
   }
@@ -92,41 +110,49 @@ void Estimator::add(Counts& counts, std::span<const Value> fields, int delta) co
 Time Estimator::combine(const Counts& present) const {
   const Heuristic& h = rs_.heuristic;
   Time path, work;
-  std::vector<Time>& w = work_;
-  std::vector<Time>& p = path_;
   for (const Product& product : present) {
     if (!product.always && product.total <= 0 && product.registered <= 0) continue;
-    std::size_t gi = product.graph;
-    const andor::Graph& g = rs_.graphs[gi];
-    w.assign(g.nodes.size(), Time());
-    p.assign(g.nodes.size(), Time());
-    for (std::size_t i : graphs_[gi].order) {
-      const andor::Node& n = g.nodes[i];
-      if (product.counts[i] > 0) continue;  // at a robot (or on its way): nothing more
-      if (n.is_part) {
-        w[i] = p[i] = fetch_;
-        continue;
-      }
-      Time best_w = Time::infinity(), best_p = best_w;
-      for (andor::OpId o : n.made_by) {
-        const andor::Op& op = g.op(o);
-        Time t = graphs_[gi].op_time[o.index()];
-        Time sw = t, sp;
-        for (andor::NodeId c : op.children) {
-          sw += w[c.index()];
-          sp = std::max(sp, p[c.index()]);
-        }
-        best_w = std::min(best_w, sw);
-        best_p = std::min(best_p, t + sp);
-      }
-      w[i] = best_w;
-      p[i] = best_p;
+    if (!product.fresh) {
+      std::tie(product.work, product.path) = root_cost(product);
+      product.fresh = true;
     }
     // A product no op sequence can make bounds nothing.
-    if (w[g.root.index()].finite()) work += w[g.root.index()];
-    if (p[g.root.index()].finite()) path = std::max(path, p[g.root.index()]);
+    if (product.work.finite()) work += product.work;
+    if (product.path.finite()) path = std::max(path, product.path);
   }
   return std::max(path, work.div_ceil(h.robots));
+}
+
+std::pair<Time, Time> Estimator::root_cost(const Product& product) const {
+  std::vector<Time>& w = work_;
+  std::vector<Time>& p = path_;
+  std::size_t gi = product.graph;
+  const andor::Graph& g = rs_.graphs[gi];
+  w.assign(g.nodes.size(), Time());
+  p.assign(g.nodes.size(), Time());
+  for (std::size_t i : graphs_[gi].order) {
+    const andor::Node& n = g.nodes[i];
+    if (product.counts[i] > 0) continue;  // at a robot (or on its way): nothing more
+    if (n.is_part) {
+      w[i] = p[i] = fetch_;
+      continue;
+    }
+    Time best_w = Time::infinity(), best_p = best_w;
+    for (andor::OpId o : n.made_by) {
+      const andor::Op& op = g.op(o);
+      Time t = graphs_[gi].op_time[o.index()];
+      Time sw = t, sp;
+      for (andor::NodeId c : op.children) {
+        sw += w[c.index()];
+        sp = std::max(sp, p[c.index()]);
+      }
+      best_w = std::min(best_w, sw);
+      best_p = std::min(best_p, t + sp);
+    }
+    w[i] = best_w;
+    p[i] = best_p;
+  }
+  return {w[g.root.index()], p[g.root.index()]};
 }
 
 }  // namespace fas::search

@@ -65,16 +65,30 @@ class Estimator final : public FactCounter {
     int total = 0;       // held facts
     int registered = 0;  // `units` facts
     std::vector<int> counts;
+    // Its root's work and path as combine() last computed them, while `fresh` (its counts have
+    // not changed since): a firing changes one product's counts, so only that one is computed
+    // again.
+    mutable bool fresh = false;
+    mutable Time work, path;
   };
   using Counts = std::vector<Product>;
+  // A product's cache as it was before after() changed its counts, to put back with them.
+  struct Saved {
+    std::size_t product;
+    bool fresh;
+    Time work, path;
+  };
   void reset(Counts& counts) const;
   Product& product(Counts& counts, const Value& unit, std::uint32_t graph) const;
   struct GraphInfo {
     std::vector<std::size_t> order;  // bottom-up
     std::vector<Time> op_time;       // per op: the time the estimate gives it
   };
-  void add(Counts& counts, std::span<const Value> fields, int delta) const;
+  // `saved`: each product changed is saved there first (once).
+  void add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved = nullptr) const;
   Time combine(const Counts& present) const;
+  // A product's root: its work and its path (infinite: no op sequence makes it).
+  std::pair<Time, Time> root_cost(const Product& product) const;
 
   const CompiledRules& rs_;
   std::vector<GraphInfo> graphs_;
@@ -85,6 +99,7 @@ class Estimator final : public FactCounter {
   Counts counts_;
   mutable Counts scratch_;
   mutable std::vector<Time> work_, path_;  // scratch for combine(), reused
+  std::vector<Saved> saved_;               // scratch for after(), reused
 };
 
 }  // namespace fas::search
