@@ -39,14 +39,8 @@ namespace {
 // the rule) and `delay`; false when an expression cannot be computed.
 bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
                    Value& delay) {
-  boost::container::small_vector<const Value*, 8> rows(a.facts.size(), nullptr);
-  for (std::size_t l = 0; l < a.facts.size(); ++l)
-    if (a.facts[l].valid()) rows[l] = wm.fields(a.facts[l]).data();
-  std::size_t n = 0;
-  for (const auto* ts : {&rule.adds, &rule.actions})
-    for (const Template& t : *ts) n += t.fields.size();
-  boost::container::small_vector<Value, 16> values(n, Value::integer(0));
-  if (!m.evaluate(a.rule, {rows.data(), rows.size()}, {values.data(), values.size()}, delay)) return false;
+  boost::container::small_vector<Value, 16> values(rhs_fields(rule), Value::integer(0));
+  if (!m.evaluate(a, wm, {values.data(), values.size()}, delay)) return false;
   const Value* v = values.data();
   for (auto [ts, into] : {std::pair{&rule.adds, &out.adds}, std::pair{&rule.actions, &out.actions}})
     for (std::size_t i = 0; i < ts->size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include <boost/container/small_vector.hpp>
 #include <fmt/format.h>
 
 #include "detail/artifact.h"
@@ -87,6 +88,20 @@ bool NativeModule::evaluate(RuleId rule, std::span<const Value* const> rows, std
   auto* d = reinterpret_cast<fasc_value*>(&delay);
   return api_->evaluate(static_cast<std::uint32_t>(rule.index()), reinterpret_cast<const fasc_value* const*>(rows.data()),
                         reinterpret_cast<fasc_value*>(out.data()), d) != 0;
+}
+
+bool NativeModule::evaluate(const Activation& a, const WorkingMemory& wm, std::span<Value> out, Value& delay) const {
+  boost::container::small_vector<const Value*, 8> rows(a.facts.size(), nullptr);
+  for (std::size_t l = 0; l < a.facts.size(); ++l)
+    if (a.facts[l].valid()) rows[l] = wm.fields(a.facts[l]).data();
+  return evaluate(a.rule, {rows.data(), rows.size()}, out, delay);
+}
+
+std::size_t rhs_fields(const Rule& rule) {
+  std::size_t n = 0;
+  for (const auto* ts : {&rule.adds, &rule.actions})
+    for (const Template& t : *ts) n += t.fields.size();
+  return n;
 }
 
 NativeModule::NativeModule(const fasc_native_module* api, std::string where, void* handle)

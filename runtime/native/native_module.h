@@ -11,7 +11,9 @@
 #include <string_view>
 #include <type_traits>
 
+#include "detail/agenda.h"
 #include "detail/compiled_rules.h"
+#include "detail/working_memory.h"
 #include "native/native_abi.h"
 
 namespace fas {
@@ -42,6 +44,8 @@ class NativeModule : public std::enable_shared_from_this<NativeModule> {
   // templates have), and `delay` its computed delay's value. False when an expression cannot be
   // computed: the interpreter then reports which (engine/firing.cpp).
   bool evaluate(RuleId rule, std::span<const Value* const> rows, std::span<Value> out, Value& delay) const;
+  // The same for activation `a` over `wm`'s facts (`out` as many as rhs_fields(its rule)).
+  bool evaluate(const Activation& a, const WorkingMemory& wm, std::span<Value> out, Value& delay) const;
 
   NativeModule(const fasc_native_module* api, std::string where, void* handle);
   NativeModule(const NativeModule&) = delete;
@@ -55,6 +59,9 @@ class NativeModule : public std::enable_shared_from_this<NativeModule> {
   // module is small, and loaded once a rule set).
   void* handle_;
 };
+
+// The fields of a rule's adds and actions, all told: what NativeModule::evaluate writes.
+std::size_t rhs_fields(const Rule& rule);
 
 // `rs` with `module` attached (after module->check(rs)): its environments match natively.
 std::shared_ptr<const CompiledRules> with_native(CompiledRules rs, std::shared_ptr<const NativeModule> module);

@@ -74,16 +74,9 @@ std::string firing_text(const CompiledRules& rs, const WorkingMemory& wm, const 
 // Whether the module's generated code computes `a`'s firing (it gives up at an expression that
 // cannot be computed).
 bool evaluates_natively(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a) {
-  std::vector<const Value*> rows(a.facts.size(), nullptr);
-  for (std::size_t l = 0; l < a.facts.size(); ++l)
-    if (a.facts[l].valid()) rows[l] = wm.fields(a.facts[l]).data();
-  const Rule& rule = rs.rule(a.rule);
-  std::size_t n = 0;
-  for (const auto* ts : {&rule.adds, &rule.actions})
-    for (const Template& t : *ts) n += t.fields.size();
-  std::vector<Value> out(n, Value::integer(0));
+  std::vector<Value> out(rhs_fields(rs.rule(a.rule)), Value::integer(0));
   Value delay = Value::integer(0);
-  return rs.native->evaluate(a.rule, rows, out, delay);
+  return rs.native->evaluate(a, wm, out, delay);
 }
 
 const test::NativeBatch& batch() {
