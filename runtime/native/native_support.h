@@ -192,7 +192,10 @@ class Matcher {
     } else {
       act.handle = host_.add(host_.ctx, rule, facts);
     }
-    if (keyed) by_match_.add(match_key(rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, levels), a);
+    if (keyed) {
+      act.key = match_key(rule, facts, levels);
+      by_match_.add(act.key, a);
+    }
   }
 
   // A memo's tuples (ids for tuple()), and one's facts per level (FASC_NO_FACT at the levels
@@ -251,12 +254,18 @@ class Matcher {
   struct Act {
     std::uint32_t rule = 0, handle = 0, levels = 0, memo = kNone, keys = 0;
     bool keyed = false;
+    std::uint64_t key = 0;  // keyed: its key in by_match_
   };
 
+  // Mixed once at the end: a level's fact is folded in by one multiply (equal keys are told
+  // apart by their facts in lose()).
   static std::uint64_t match_key(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
-    std::uint64_t h = mix(rule + 0x9E3779B97F4A7C15ull);
-    for (std::uint32_t l = 0; l < levels; ++l) h = mix(h ^ (facts[l] + 0x632BE59BD9B4E019ull * (l + 1)));
-    return h;
+    std::uint64_t h = rule + 0x9E3779B97F4A7C15ull;
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      h = (h + facts[l] + 1) * 0x632BE59BD9B4E019ull;
+      h ^= h >> 29;
+    }
+    return mix(h);
   }
 
   // A free record (a match's or a memo tuple's) with these facts, linked from each of them.
@@ -307,7 +316,7 @@ class Matcher {
       acts_[moved].handle = act.handle;
       items.pop_back();
     } else {
-      if (act.keyed) by_match_.erase(match_key(act.rule, facts, act.levels), a);
+      if (act.keyed) by_match_.erase(act.key, a);
       if (act.rule == FASC_GOAL_RULE) --goal_;
       else host_.remove(host_.ctx, act.handle);
     }
