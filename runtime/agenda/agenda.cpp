@@ -43,14 +43,15 @@ bool fires_before(const Activation& a, const Activation& b) {
 // with fewer tags has 0 for the missing one, and tags start at 1, so the longer list wins, as in
 // fires_before).
 Agenda::Entry Agenda::entry(const Activation& a, Handle h) {
-  auto p = static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63);
-  return Entry{p, a.tags.empty() ? 0 : a.tags[0], a.tags.size() < 2 ? 0 : a.tags[1], h};
+  Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};
+  for (std::size_t i = 0; i < kKeyTags; ++i) e.tags[i] = i < a.tags.size() ? a.tags[i] : 0;
+  return e;
 }
 
 bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
   if (a.priority != b.priority) return a.priority > b.priority;
-  if (a.tag0 != b.tag0) return a.tag0 > b.tag0;
-  if (a.tag1 != b.tag1) return a.tag1 > b.tag1;
+  for (std::size_t i = 0; i < kKeyTags; ++i)
+    if (a.tags[i] != b.tags[i]) return a.tags[i] > b.tags[i];
   return fires_before(self->slots_[a.handle].activation, self->slots_[b.handle].activation);
 }
 

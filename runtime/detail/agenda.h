@@ -8,6 +8,7 @@
 // matcher and every run gives the same order.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -74,11 +75,15 @@ class Agenda {
 
  private:
   // An entry of an order: the activation's handle with its sort key, the priority (biased so
-  // that it compares unsigned) and the two newest tags (0: none), each whole: greater fires
+  // that it compares unsigned) and the six newest tags (0: none), each whole: greater fires
   // first, as fires_before orders them, which breaks the key's ties. Comparisons end at the key,
-  // without reading the activations, unless two activations share their two newest facts.
+  // without reading the activations, unless two activations share their six newest facts (a
+  // rule's matches at one step of a chain run share the step's facts: Manners' find_seating
+  // matches share four of their five, and with two tags in the key fires_before was 9% of the run).
+  static constexpr std::size_t kKeyTags = 6;
   struct Entry {
-    std::uint64_t priority, tag0, tag1;
+    std::uint64_t priority;
+    std::array<std::uint64_t, kKeyTags> tags;
     Handle handle;
   };
   struct Before {
