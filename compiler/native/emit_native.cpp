@@ -35,7 +35,7 @@ struct Terminal {
   std::vector<Level> levels;
   std::vector<Eq> eqs;
   bool keyed = false;  // it has a `not`: its matches are found by their facts when one is blocked
-  // Its memo (docs/architecture.md, "the native back end"): the positive levels whose matches
+  // Its memo (docs/architecture.md, "Two back ends, one seam"): the positive levels whose matches
   // are kept, joined in one probe by the levels outside it. memo < 0: none.
   int memo = -1;
   std::vector<bool> in_memo;  // per level
@@ -135,13 +135,13 @@ class Generator {
     if (operand_count(e.op) == 2) slots(e.rhs, out);
   }
 
-  // A level's predicate: its alpha's constant at field 0, with its arity (none: a pattern with a
-  // variable there).
+  // A predicate: the constant at field 0, with the arity.
   using Head = std::tuple<std::uint16_t, int, std::uint64_t>;
-  static std::optional<Head> head_of(std::uint16_t arity, const Value& v) {
+  static Head head_of(std::uint16_t arity, const Value& v) {
     std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
     return Head{arity, static_cast<int>(v.kind()), bits};
   }
+  // A level's predicate (none: its pattern has a variable at field 0).
   std::optional<Head> head(AlphaId alpha) const {
     const AlphaNode& n = rs_.alpha(alpha);
     for (const ConstTest& c : n.consts)
@@ -164,7 +164,7 @@ class Generator {
         if (auto h = head(terminals_[k].levels[l].alpha)) heads.insert(*h);
       for (const Template& t : rule.adds)
         if (!t.fields.empty() && rs_.expr(t.fields[0]).op == ExprOp::Const)
-          heads.insert(*head_of(static_cast<std::uint16_t>(t.fields.size()), rs_.expr(t.fields[0]).value));
+          heads.insert(head_of(static_cast<std::uint16_t>(t.fields.size()), rs_.expr(t.fields[0]).value));
       for (const Head& h : heads) ++changed_by[h];
     }
     for (Terminal& t : terminals_) {
@@ -202,7 +202,8 @@ class Generator {
       for (const Level& lv : t.levels) positives += !lv.negated;
       if (!best || best->size() < 2 || best->size() == positives) continue;
       for (std::uint16_t l : *best) t.in_memo[l] = true;
-      t.memo = static_cast<int>(memos_++);
+      t.memo = static_cast<int>(memo_terminal_.size());
+      memo_terminal_.push_back(static_cast<std::uint32_t>(&t - terminals_.data()));
     }
   }
 
@@ -627,7 +628,7 @@ class Generator {
   std::string alpha_code() {
     std::string s;
     std::vector<std::vector<std::uint32_t>> alpha_indexes(rs_.alphas.size());
-    std::vector<std::vector<std::uint32_t>> memo_indexes(memos_);
+    std::vector<std::vector<std::uint32_t>> memo_indexes(memo_terminal_.size());
     for (std::size_t i = 0; i < indexes_.size(); ++i) {
       if (indexes_[i].memo >= 0) memo_indexes[static_cast<std::size_t>(indexes_[i].memo)].push_back(static_cast<std::uint32_t>(i));
       else alpha_indexes[indexes_[i].alpha.index()].push_back(static_cast<std::uint32_t>(i));
@@ -644,9 +645,9 @@ class Generator {
     }
     std::size_t nmemo_ix = 0, nmemo_levels = 0;
     std::string memo_levels;
-    for (std::size_t k = 0; k < memos_; ++k) {
+    for (std::size_t k = 0; k < memo_terminal_.size(); ++k) {
       const std::vector<std::uint32_t>& m = memo_indexes[k];
-      const Terminal& t = *std::find_if(terminals_.begin(), terminals_.end(), [&](const Terminal& x) { return x.memo == static_cast<int>(k); });
+      const Terminal& t = terminals_[memo_terminal_[k]];
       std::size_t levels0 = nmemo_levels;
       for (std::size_t l = 0; l < t.in_memo.size(); ++l)
         if (t.in_memo[l]) memo_levels += fmt::format("{}u, ", l), ++nmemo_levels;
@@ -692,7 +693,7 @@ class Generator {
     // Memos: per memo its indexes and its levels; a tuple (the facts at its levels) filed under
     // each index, keyed on the index's (level, field)s.
     s += "struct Memo {\n  std::uint32_t ix_begin, ix_end, levels_begin, levels_end;\n};\n";
-    s += fmt::format("[[maybe_unused]] const std::array<Memo, {}> kMemos = {{{{\n{}}}}};\n", memos_, memos);
+    s += fmt::format("[[maybe_unused]] const std::array<Memo, {}> kMemos = {{{{\n{}}}}};\n", memo_terminal_.size(), memos);
     s += fmt::format("[[maybe_unused]] const std::array<std::uint16_t, {}> kMemoLevels = {{{}}};\n", nmemo_levels, memo_levels);
     s += fmt::format("[[maybe_unused]] const std::array<std::uint32_t, {}> kMemoIndexes = {{{}}};\n", nmemo_ix, memo_ix);
     s += fmt::format("constexpr std::uint32_t kMemoKeys = {};\n", max_memo_keys_);
@@ -814,7 +815,7 @@ class Generator {
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
     s += "void* create(const fasc_native_host* host) {\n";
     s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u, {}u, kMemoKeys);\n", levels, rs_.alphas.size(),
-                     indexes_.size(), extremes_.size(), memos_);
+                     indexes_.size(), extremes_.size(), memo_terminal_.size());
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
@@ -886,7 +887,8 @@ class Generator {
   std::vector<std::vector<SeedCall>> pos_, neg_;  // per alpha: the seeds a fact of it starts
   std::vector<SeedCall> inits_;
   std::size_t stride_ = 1, max_accept_ = 1;
-  std::size_t memos_ = 0, max_memo_keys_ = 0;
+  std::vector<std::uint32_t> memo_terminal_;  // per memo: its terminal
+  std::size_t max_memo_keys_ = 0;
 };
 
 }  // namespace
