@@ -6,7 +6,7 @@
 // The matcher keeps each fact's row, the facts of each alpha memory, hash indexes on the fields
 // each join probes, and the matches that made activations, linked from each of their facts so
 // that a fact's going takes its matches with it without a search. Of beta memories it keeps one
-// kind (docs/architecture.md, "the native back end"): a rule's memo, the matches of its stable
+// kind (docs/architecture.md, "Two back ends, one seam"): a rule's memo, the matches of its stable
 // conditions (those before the run of often-changed ones it ends with), which the changing ones
 // join in one probe instead of joining every condition again.
 #pragma once
