@@ -50,10 +50,13 @@ struct IndexSpec {
   auto operator<=>(const IndexSpec&) const = default;
 };
 
+// A value's 64 bits as fasc_value holds them (a decimal's IEEE bits, else the integer or id).
+std::uint64_t value_bits(const Value& v) {
+  return v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
+}
+
 std::string value_code(const Value& v) {
-  std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                      : static_cast<std::uint64_t>(v.as_int());
-  return fmt::format("V{{static_cast<std::int64_t>(0x{:x}ull), {}}}", bits, static_cast<int>(v.kind()));
+  return fmt::format("V{{static_cast<std::int64_t>(0x{:x}ull), {}}}", value_bits(v), static_cast<int>(v.kind()));
 }
 
 const char* op_name(ExprOp op) {
@@ -137,10 +140,7 @@ class Generator {
 
   // A predicate: the constant at field 0, with the arity.
   using Head = std::tuple<std::uint16_t, int, std::uint64_t>;
-  static Head head_of(std::uint16_t arity, const Value& v) {
-    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
-    return Head{arity, static_cast<int>(v.kind()), bits};
-  }
+  static Head head_of(std::uint16_t arity, const Value& v) { return Head{arity, static_cast<int>(v.kind()), value_bits(v)}; }
   // A level's predicate (none: its pattern has a variable at field 0).
   std::optional<Head> head(AlphaId alpha) const {
     const AlphaNode& n = rs_.alpha(alpha);
@@ -190,9 +190,10 @@ class Generator {
         while (comp[x] != x) x = comp[x] = comp[comp[x]];
         return x;
       };
-      std::set<std::uint16_t> is_stable(stable.begin(), stable.end());
+      std::vector<char> is_stable(L, 0);
+      for (std::uint16_t l : stable) is_stable[l] = 1;
       for (const Eq& e : t.eqs)
-        if (is_stable.count(e.a) && is_stable.count(e.b)) comp[find(e.a)] = find(e.b);
+        if (is_stable[e.a] && is_stable[e.b]) comp[find(e.a)] = find(e.b);
       std::map<std::uint16_t, std::vector<std::uint16_t>> groups;
       for (std::uint16_t l : stable) groups[find(l)].push_back(l);
       const std::vector<std::uint16_t>* best = nullptr;
@@ -218,7 +219,7 @@ class Generator {
     return it->second;
   }
 
-  // A probe of index `idx` from (level, field) pairs, in the index's field order: the key.
+  // A probe's key from its (field, value) pairs, in the index's order.
   static std::string key_code(const std::vector<std::pair<std::uint16_t, std::string>>& by_field) {
     std::string k = "0";
     for (const auto& [field, value] : by_field) k = fmt::format("key({}, {})", k, value);
@@ -260,19 +261,28 @@ class Generator {
   // The candidates of level `l` of terminal `t` given the levels in `bound`: an index probe on
   // every field an equality ties to a bound level, else the whole alpha memory. Opens a loop
   // over `var`; `indent` is the loop's.
+  // The (level, field)s of the levels `in` that an equality ties to a level in `bound`, each with
+  // the bound value it is probed by, in (level, field) order.
+  template <class In>
+  static std::map<std::pair<std::uint16_t, std::uint16_t>, std::string> probe_values(const Terminal& t, In in,
+                                                                                     const std::set<std::uint16_t>& bound) {
+    std::map<std::pair<std::uint16_t, std::uint16_t>, std::string> by_field;
+    for (const Eq& e : t.eqs) {
+      if (in(e.b) && bound.count(e.a)) by_field.emplace(std::pair(e.b, e.fb), fmt::format("r[{}][{}]", e.a, e.fa));
+      else if (in(e.a) && bound.count(e.b)) by_field.emplace(std::pair(e.a, e.fa), fmt::format("r[{}][{}]", e.b, e.fb));
+    }
+    return by_field;
+  }
+
   std::string candidates(const Terminal& t, std::uint16_t l, const std::set<std::uint16_t>& bound, const std::string& var,
                          const std::string& indent, const char* matcher) {
-    std::map<std::uint16_t, std::string> by_field;
-    for (const Eq& e : t.eqs) {
-      if (e.b == l && bound.count(e.a)) by_field.emplace(e.fb, fmt::format("r[{}][{}]", e.a, e.fa));
-      else if (e.a == l && bound.count(e.b)) by_field.emplace(e.fa, fmt::format("r[{}][{}]", e.b, e.fb));
-    }
+    auto by_field = probe_values(t, [&](std::uint16_t x) { return x == l; }, bound);
     AlphaId alpha = t.levels[l].alpha;
     if (by_field.empty())
       return fmt::format("{}for (std::uint32_t {} : {}.items({})) {{\n", indent, var, matcher, slot(alpha.value));
     std::vector<std::uint16_t> fields;
     std::vector<std::pair<std::uint16_t, std::string>> probe;
-    for (auto& [f, v] : by_field) fields.push_back(f), probe.emplace_back(f, v);
+    for (auto& [at, v] : by_field) fields.push_back(at.second), probe.emplace_back(at.second, v);
     std::uint32_t idx = index_of(alpha, fields);
     return fmt::format("{0}if (const fas::JoinBucket* b_{1} = {2}.find({3}, {4}))\n{0}  for (std::uint32_t {1} : *b_{1}) {{\n",
                        indent, var, matcher, slot(idx), key_code(probe));
@@ -421,21 +431,13 @@ class Generator {
     return s;
   }
 
-  static std::uint16_t first_memo_level(const Terminal& t) {
-    return static_cast<std::uint16_t>(std::find(t.in_memo.begin(), t.in_memo.end(), true) - t.in_memo.begin());
-  }
-
   // The tuples of t's memo given the levels in `bound`: an index probe on every memo field an
   // equality ties to a bound level, else all of them. Opens a loop with the tuple's facts in T,
   // its body at `in` (`close` ends it); skips the tuples that hold the seed (a seed outside the
   // memo: those matches are the memo seed's to make).
   std::string memo_candidates(const Terminal& t, std::uint16_t seed, const std::set<std::uint16_t>& bound, const std::string& indent,
                               std::string& in, std::string& close) {
-    std::map<std::pair<std::uint16_t, std::uint16_t>, std::string> by_field;
-    for (const Eq& e : t.eqs) {
-      if (t.in_memo[e.b] && bound.count(e.a)) by_field.emplace(std::pair(e.b, e.fb), fmt::format("r[{}][{}]", e.a, e.fa));
-      else if (t.in_memo[e.a] && bound.count(e.b)) by_field.emplace(std::pair(e.a, e.fa), fmt::format("r[{}][{}]", e.b, e.fb));
-    }
+    auto by_field = probe_values(t, [&](std::uint16_t x) { return t.in_memo[x]; }, bound);
     std::string s;
     if (by_field.empty()) {
       s = fmt::format("{0}for (std::uint32_t t : m.tuples({1})) {{\n", indent, slot(static_cast<std::uint32_t>(t.memo)));
@@ -443,14 +445,11 @@ class Generator {
       close = indent + "}\n";
     } else {
       IndexSpec spec{AlphaId{}, t.memo, {}};
-      std::string k = "0";
-      for (const auto& [at, value] : by_field) {
-        spec.fields.push_back(at);
-        k = fmt::format("key({}, {})", k, value);
-      }
+      std::vector<std::pair<std::uint16_t, std::string>> probe;
+      for (const auto& [at, value] : by_field) spec.fields.push_back(at), probe.emplace_back(at.second, value);
       std::uint32_t idx = index_of(std::move(spec));
       s = fmt::format("{0}if (const fas::JoinBucket* b_t = m.find({1}, {2}))\n{0}  for (std::uint32_t t : *b_t) {{\n", indent,
-                      slot(idx), k);
+                      slot(idx), key_code(probe));
       in = indent + "    ";
       close = indent + "  }\n";
     }
@@ -499,6 +498,7 @@ class Generator {
     const bool memo = t.memo >= 0 && seed != kNoSeed && !neg_seed;
     const bool seed_in_memo = memo && t.in_memo[seed];
     bool memo_filed = !seed_in_memo;
+    bool memo_joined = false;  // a seed outside: the memo's tuples are bound
     if (memo && !seed_in_memo)
       for (Check& c : cs)  // what the memo's tuples met when they were filed
         if (c.negation < 0 && std::all_of(c.deps.begin(), c.deps.end(), [&](std::uint16_t l) { return t.in_memo[l]; })) c.done = true;
@@ -525,7 +525,7 @@ class Generator {
         int ties = ties_to_bound(l);
         if (ties > best_ties) best = l, best_ties = ties;
       }
-      if (memo && !seed_in_memo && !bound.count(first_memo_level(t))) {
+      if (memo && !seed_in_memo && !memo_joined) {
         int ties = 0;
         for (std::uint16_t l = 0; l < L; ++l)
           if (t.in_memo[l]) ties += ties_to_bound(l);
@@ -547,6 +547,7 @@ class Generator {
           s += fmt::format("{0}r[{1}] = m.row(T[{1}]);\n{0}F[{1}] = T[{1}];\n", in, l);
           bound.insert(l);
         }
+        memo_joined = true;
         s += ready(t, cs, bound, in, "continue");
         close = end + close;
         indent = in;
@@ -602,10 +603,8 @@ class Generator {
       const AlphaNode& n = rs_.alphas[a];
       std::string cond;
       for (const ConstTest& c : n.consts) {
-        std::uint64_t bits = c.value.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(c.value.as_decimal())
-                                                                  : static_cast<std::uint64_t>(c.value.as_int());
         cond += fmt::format("{}x[{}].kind == {} && x[{}].bits == static_cast<std::int64_t>(0x{:x}ull)", cond.empty() ? "" : " && ",
-                            c.field, static_cast<int>(c.value.kind()), c.field, bits);
+                            c.field, static_cast<int>(c.value.kind()), c.field, value_bits(c.value));
       }
       for (const SameTest& t : n.sames) cond += fmt::format("{}x[{}] == x[{}]", cond.empty() ? "" : " && ", t.a, t.b);
       s += fmt::format("[[maybe_unused]] bool test_{}([[maybe_unused]] const V* x) {{ return {}; }}\n", a, cond.empty() ? "true" : cond);
@@ -722,9 +721,7 @@ class Generator {
         rest[n.arity].push_back(static_cast<std::uint32_t>(a));
         continue;
       }
-      std::uint64_t bits = head->value.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(head->value.as_decimal())
-                                                                    : static_cast<std::uint64_t>(head->value.as_int());
-      by_head[n.arity].push_back({{static_cast<int>(head->value.kind()), bits}, static_cast<std::uint32_t>(a)});
+      by_head[n.arity].push_back({{static_cast<int>(head->value.kind()), value_bits(head->value)}, static_cast<std::uint32_t>(a)});
     }
     stride_ = max_arity;
     s += "struct Disc {\n  std::uint8_t kind;\n  std::uint64_t bits;\n  std::uint32_t alpha;\n};\n"
