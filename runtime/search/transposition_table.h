@@ -7,12 +7,19 @@
 // hashing): an entry is four words, each read and written on its own (relaxed atomics), the first
 // holding the key xor the other three. An entry torn by two threads writing at once (words of
 // both) fails that check on reading and is a miss, so a reader sees only what one store wrote.
+//
+// The table comes from calloc: the system's pages are zero already and mapped only as they are
+// first touched, so a search (one a simulator's decision makes) pays for the entries it uses, not
+// for clearing 64 MiB up front (a memset that was 6.5% of a 30,000-node search). Entries are plain
+// words, read and written through std::atomic_ref.
 #pragma once
 
 #include <atomic>
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
+#include <new>
 #include <optional>
 
 #include "detail/search.h"
@@ -28,16 +35,17 @@ class TranspositionTable {
     if (mb == 0) return;
     std::size_t bytes = std::min(mb, kMaxTranspositionMb) << 20;
     size_ = std::bit_floor(bytes / sizeof(Entry));
-    entries_ = std::make_unique<Entry[]>(size_);  // value-initialised: every word 0, no entry
+    entries_.reset(static_cast<Entry*>(std::calloc(size_, sizeof(Entry))));  // every word 0: no entry
+    if (!entries_) throw std::bad_alloc();
   }
   // The entry of the state with hash `key` and second hash `check`: its least f beyond, when it
   // was searched with at least `slack`. A key that matches with another check is a hash
   // collision (counted in `collisions`), never a hit.
   [[nodiscard]] std::optional<Time> lookup(std::uint64_t key, std::uint64_t check, Time slack, std::uint64_t& collisions) const {
     if (!size_ || check == 0) return std::nullopt;
-    const Entry& e = entries_[key & (size_ - 1)];
-    std::uint64_t w0 = e.w[0].load(std::memory_order_relaxed), c = e.w[1].load(std::memory_order_relaxed),
-                  s = e.w[2].load(std::memory_order_relaxed), n = e.w[3].load(std::memory_order_relaxed);
+    Entry& e = entries_[key & (size_ - 1)];
+    std::uint64_t w0 = word(e, 0).load(std::memory_order_relaxed), c = word(e, 1).load(std::memory_order_relaxed),
+                  s = word(e, 2).load(std::memory_order_relaxed), n = word(e, 3).load(std::memory_order_relaxed);
     if (c == 0 || (w0 ^ c ^ s ^ n) != key) return std::nullopt;  // empty, another state, or torn
     if (c != check) {
       ++collisions;
@@ -51,17 +59,21 @@ class TranspositionTable {
     if (!size_ || check == 0) return;
     Entry& e = entries_[key & (size_ - 1)];
     auto s = static_cast<std::uint64_t>(slack.ticks()), n = static_cast<std::uint64_t>(next_f.ticks());
-    e.w[0].store(key ^ check ^ s ^ n, std::memory_order_relaxed);
-    e.w[1].store(check, std::memory_order_relaxed);
-    e.w[2].store(s, std::memory_order_relaxed);
-    e.w[3].store(n, std::memory_order_relaxed);
+    word(e, 0).store(key ^ check ^ s ^ n, std::memory_order_relaxed);
+    word(e, 1).store(check, std::memory_order_relaxed);
+    word(e, 2).store(s, std::memory_order_relaxed);
+    word(e, 3).store(n, std::memory_order_relaxed);
   }
 
  private:
   struct Entry {
-    std::atomic<std::uint64_t> w[4] = {};  // key ^ check ^ slack ^ next_f, check, slack, next_f
+    std::uint64_t w[4];  // key ^ check ^ slack ^ next_f, check, slack, next_f
   };
-  std::unique_ptr<Entry[]> entries_;
+  struct Free {
+    void operator()(Entry* p) const { std::free(p); }
+  };
+  static std::atomic_ref<std::uint64_t> word(Entry& e, int i) { return std::atomic_ref<std::uint64_t>(e.w[i]); }
+  std::unique_ptr<Entry[], Free> entries_;
   std::size_t size_ = 0;
 };
 
