@@ -839,6 +839,28 @@ class Generator {
          "  m.alpha_remove_all(f);\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, true);\n"
          "  m.forget(f);\n}\n";
+    s += "void keep_log(void* p) { static_cast<fasc_native::Matcher*>(p)->keep_log(); }\n"
+         "std::uint64_t log_mark(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->log_mark(); }\n"
+         "// The undos: the log puts the matches back; f goes out of, or back into, its memories and indexes.\n"
+         "void uninsert(void* p, std::uint32_t f, std::uint64_t mark) {\n"
+         "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
+         "  m.rewind(mark);\n"
+         "  if (!m.present(f)) return;\n"
+         "  const V* x = m.row(f);\n"
+         "  std::array<std::uint32_t, kMaxAccept> acc;\n"
+         "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
+         "  m.alpha_remove_all(f);\n"
+         "  m.forget(f);\n}\n"
+         "void unerase(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity, std::uint64_t mark) {\n"
+         "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
+         "  if (arity <= kStride) {\n"
+         "    std::array<std::uint32_t, kMaxAccept> acc;\n"
+         "    const V* x = m.store(f, fields, arity);\n"
+         "    std::uint32_t n = accept(x, arity, acc.data());\n"
+         "    for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n"
+         "  }\n"
+         "  m.rewind(mark);\n}\n";
     s += "std::uint64_t goal_matches(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->goal_matches(); }\n";
     s += "int evaluate(std::uint32_t rule, const fasc_value* const* rows, fasc_value* out, fasc_value* delay) {\n"
          "  const Fire& f = kFire[rule];\n"
@@ -855,7 +877,7 @@ class Generator {
     s += fmt::format(
         "const fasc_native_module kModule = {{\n    FASC_NATIVE_ABI, \"{}\", 0x{:x}ull, 0x{:x}ull,\n"
         "    reinterpret_cast<const unsigned char*>(kFasb), sizeof kFasb - 1, \"{}\",\n"
-        "    create, destroy, insert, erase, goal_matches, evaluate}};\n\n}}  // namespace\n}}  // namespace fasc_rules_{}\n\n",
+        "    create, destroy, insert, erase, keep_log, log_mark, uninsert, unerase, goal_matches, evaluate}};\n\n}}  // namespace\n}}  // namespace fasc_rules_{}\n\n",
         kVersion, native_support_hash(), native_network_hash(rs_), name_, name_);
     s += fmt::format(
         "// A host that compiles these sources in calls {0}_native(); a module file is found by\n"

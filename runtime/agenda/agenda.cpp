@@ -110,6 +110,14 @@ void Agenda::remove(Handle h) {
   free_.push_back(h);
 }
 
+void Agenda::suspend(Handle h) {
+  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
+}
+
+void Agenda::resume(Handle h) {
+  if (!slots_[h].retired) link(h);
+}
+
 std::optional<Agenda::Handle> Agenda::best() const {
   if (order_.empty()) return std::nullopt;
   return order_.begin()->handle;

@@ -51,6 +51,11 @@ class Agenda {
   // make_activation builds it), reusing the slot's storage.
   Handle add(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts, bool periodic);
   void remove(Handle h);
+  // An undo log's removal (a native matcher's under a search): the activation leaves its order
+  // but keeps its slot and handle, until resume() puts it back as it was (no activation built
+  // again) or remove() frees it.
+  void suspend(Handle h);
+  void resume(Handle h);
   // Refraction: a fired activation leaves the order but lives on (its match still holds) until
   // its match goes; it does not fire again.
   void retire(Handle h);

@@ -25,8 +25,10 @@ class WorkingMemory {
 
   // Adds the fact `fields` (at least one field). `tag` restores a fact's former time tag when
   // a search undoes its retraction; 0 takes the next tag. `known`: the fact's hashes, when the
-  // caller has them (fact_hash(fields)); else they are computed.
-  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr);
+  // caller has them (fact_hash(fields)); else they are computed. `id`, when valid, restores the
+  // fact's former id too: an id erase() freed and no insert has taken since (what undoing the
+  // changes since then, newest first, leaves), which a matcher's undo log refers to it by.
+  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr, FactId id = {});
   // Removes a fact that is there; returns false (and changes nothing) for one that is not.
   bool erase(FactId id);
 

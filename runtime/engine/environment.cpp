@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <stdexcept>
 
 
 namespace fas {
@@ -45,13 +46,15 @@ Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, c
       ticks_[r] = plan_period(rs.rules[r]);
   if (!start) {
     for (const auto& f : rs.init) insert(f, 0, false);
-    return;
+  } else {
+    now_ = start->time;
+    for (const auto& f : start->facts) insert(f, 0, false);
+    for (const auto& p : start->delayed) delayed_in(Key{std::max(p.at, now_), seq_++}, p.fields);
+    for (std::size_t r = 0; r < start->ticks.size() && r < ticks_.size(); ++r)
+      if (rs.rules[r].unconditional) ticks_[r] = start->ticks[r];
   }
-  now_ = start->time;
-  for (const auto& f : start->facts) insert(f, 0, false);
-  for (const auto& p : start->delayed) delayed_in(Key{std::max(p.at, now_), seq_++}, p.fields);
-  for (std::size_t r = 0; r < start->ticks.size() && r < ticks_.size(); ++r)
-    if (rs.rules[r].unconditional) ticks_[r] = start->ticks[r];
+  // What is undone is what came after the start.
+  if (trail_on_ && delta_) delta_->keep_log();
 }
 
 EnvironmentState Environment::snapshot() const {
@@ -126,8 +129,9 @@ WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::ui
   if (!r.inserted) return r;
   sums_.fact(wm_.hashes(r.id), 1);
   if (tracker_) tracker_->count(fields, 1);
+  std::size_t log = delta_ ? delta_->log_mark() : 0;
   if (delta_) delta_->on_insert(r.id);
-  if (record) this->record(Inserted{r.id});
+  if (record) this->record(Inserted{r.id, log});
   return r;
 }
 
@@ -135,11 +139,30 @@ void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
   FactHash h = wm_.hashes(f);
-  if (record && trail_on_) trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h});
+  if (record && trail_on_)
+    trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h, f, delta_ ? delta_->log_mark() : 0});
   sums_.fact(h, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (delta_) delta_->on_erase(f);
   wm_.erase(f);
+}
+
+void Environment::undo(const Inserted& x) {
+  if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone insert finds its fact gone");
+  sums_.fact(wm_.hashes(x.id), -1);
+  if (tracker_) tracker_->count(wm_.fields(x.id), -1);
+  if (delta_) delta_->undo_insert(x.id, x.log);
+  wm_.erase(x.id);
+}
+
+void Environment::undo(const Erased& x) {
+  std::span<const Value> fields(saved_.data() + x.offset, x.arity);
+  auto r = wm_.insert(fields, x.tag, &x.hash, x.id);
+  if (!r.inserted) throw std::logic_error("environment: an undone erase finds its fact there");
+  sums_.fact(x.hash, 1);
+  if (tracker_) tracker_->count(fields, 1);
+  if (delta_) delta_->undo_erase(x.id, x.log);
+  saved_.erase(saved_.begin() + x.offset, saved_.end());
 }
 
 void Environment::fire(const Activation& a, EvaluatedFiring& out) {
@@ -268,11 +291,8 @@ void Environment::undo(Mark m) {
     trail_.pop_back();
     std::visit([&](auto& x) {
       using T = std::decay_t<decltype(x)>;
-      if constexpr (std::is_same_v<T, Inserted>) {
-        erase(x.id, false);
-      } else if constexpr (std::is_same_v<T, Erased>) {
-        insert(std::span<const Value>(saved_.data() + x.offset, x.arity), x.tag, false, &x.hash);
-        saved_.erase(saved_.begin() + x.offset, saved_.end());
+      if constexpr (std::is_same_v<T, Inserted> || std::is_same_v<T, Erased>) {
+        undo(x);
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
         delayed_out(delayed_.find(x.key), false);
       } else if constexpr (std::is_same_v<T, DelayedOut>) {

@@ -150,9 +150,11 @@ class Environment {
 
  private:
   // A trail entry that must restore a fact's fields keeps them in saved_ (a stack, popped as
-  // the trail is): offset and arity, and the fact's hashes.
-  struct Inserted { FactId id; };
-  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; FactHash hash; };
+  // the trail is): offset and arity, and the fact's hashes. A fact's coming or going keeps the
+  // matcher's log mark from before it (DeltaMatcher::log_mark), and a going the fact's id, which
+  // the undo gives it back.
+  struct Inserted { FactId id; std::size_t log; };
+  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; FactHash hash; FactId id; std::size_t log; };
   struct DelayedIn { Key key; };
   struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; FactHash hash; };
   struct TimeWas { Time time; };
@@ -169,6 +171,9 @@ class Environment {
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);
   void erase(FactId f, bool record);
+  // The undos of a recorded insert and erase.
+  void undo(const Inserted& x);
+  void undo(const Erased& x);
 
   const CompiledRules& rs_;
   MatchKind kind_;

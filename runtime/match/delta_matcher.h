@@ -23,6 +23,18 @@ class DeltaMatcher {
   virtual void on_erase(FactId f) = 0;
   // The matches of the goal's conditions that hold now.
   [[nodiscard]] virtual std::size_t goal_matches() const = 0;
+
+  // Backtracking (a search's undo trail). A matcher may keep an undo log from keep_log() on, so
+  // that undoing a fact's coming or going puts back what the matcher had instead of matching
+  // again; log_mark(), taken before on_insert or on_erase, is what the undo goes back to. The
+  // undos come newest first, each with the working memory as it was right after the change. One
+  // that keeps no log (the RETE interpreter) matches the fact out or in again.
+  virtual void keep_log() {}
+  [[nodiscard]] virtual std::size_t log_mark() const { return 0; }
+  // Undoes on_insert(f); f is still in the working memory, and leaves it after.
+  virtual void undo_insert(FactId f, [[maybe_unused]] std::size_t mark) { on_erase(f); }
+  // Undoes on_erase(f); f is back in the working memory, under the same id.
+  virtual void undo_erase(FactId f, [[maybe_unused]] std::size_t mark) { on_insert(f); }
 };
 
 }  // namespace fas

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <iterator>
+#include <stdexcept>
 
 namespace fas {
 
@@ -61,13 +63,27 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
   return e == 0 || e == kTombstone ? FactId() : FactId(e - 1);
 }
 
-WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known) {
+WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
   assert(!fields.empty());
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index();
   std::uint64_t h = known ? known->main : hash_of(fields);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
 
+  FactId id;
+  if (want.valid()) {
+    // Undoing in order gives the newest free id back first: a search on the other way round.
+    auto it = std::find(free_ids_.rbegin(), free_ids_.rend(), want);
+    if (it == free_ids_.rend()) throw std::logic_error("working memory: a fact's former id is not free");
+    free_ids_.erase(std::next(it).base());
+    id = want;
+  } else if (!free_ids_.empty()) {
+    id = free_ids_.back();
+    free_ids_.pop_back();
+  } else {
+    id = FactId::from_index(facts_.size());
+    facts_.emplace_back();
+  }
   std::uint16_t arity = static_cast<std::uint16_t>(fields.size());
   std::uint32_t offset;
   if (arity < free_storage_.size() && !free_storage_[arity].empty()) {
@@ -79,14 +95,6 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
   }
   std::copy(fields.begin(), fields.end(), values_.begin() + offset);
 
-  FactId id;
-  if (!free_ids_.empty()) {
-    id = free_ids_.back();
-    free_ids_.pop_back();
-  } else {
-    id = FactId::from_index(facts_.size());
-    facts_.emplace_back();
-  }
   if (tag == 0) tag = next_tag_++;
   else next_tag_ = std::max(next_tag_, tag + 1);
   facts_[id.index()] = Record{offset, arity, true, tag, h, known ? known->alt : hash_fields_alt(fields)};

@@ -13,7 +13,7 @@ extern "C" {
 #endif
 
 /* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
-#define FASC_NATIVE_ABI 2
+#define FASC_NATIVE_ABI 3
 /* A level of a match with no fact (a `not`). */
 #define FASC_NO_FACT 0xFFFFFFFFu
 /* The rule index the goal's matches are reported under (it has no activation). */
@@ -28,11 +28,15 @@ typedef struct fasc_value {
 
 /* What the module calls: a new match of rule `rule` (its facts per level, FASC_NO_FACT at a
  * `not`) gives an activation handle; a match that goes takes its handle back. The goal's matches
- * are counted in the module and never reported. */
+ * are counted in the module and never reported. With its undo log kept (keep_log), a match that
+ * goes suspends its activation instead (out of the agenda, its handle still its own), and an
+ * undo brings it back (resume) or removes it. */
 typedef struct fasc_native_host {
   void* ctx;
   uint32_t (*add)(void* ctx, uint32_t rule, const uint32_t* facts);
   void (*remove)(void* ctx, uint32_t handle);
+  void (*suspend)(void* ctx, uint32_t handle);
+  void (*resume)(void* ctx, uint32_t handle);
 } fasc_native_host;
 
 typedef struct fasc_native_module {
@@ -49,6 +53,15 @@ typedef struct fasc_native_module {
   /* A fact entered the state list (`fields`, `arity` of them), or is about to leave it. */
   void (*insert)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity);
   void (*erase)(void* matcher, uint32_t fact);
+  /* From now on, log every change for the undos below (a search's backtracking). */
+  void (*keep_log)(void* matcher);
+  /* The log's size: taken before an insert or erase, it is what undoing that change goes back to. */
+  uint64_t (*log_mark)(const void* matcher);
+  /* Undo insert(fact) (the newest change not undone, logged from `mark`): the matches it made go,
+   * the ones it blocked come back, without matching. */
+  void (*uninsert)(void* matcher, uint32_t fact, uint64_t mark);
+  /* Undo erase(fact) likewise: the fact is back, under the same id, with these fields. */
+  void (*unerase)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity, uint64_t mark);
   /* The matches of the goal's conditions that hold now. */
   uint64_t (*goal_matches)(const void* matcher);
   /* A firing of rule `rule` evaluated (it needs no matcher): `rows` holds its match's facts'

@@ -5,7 +5,7 @@
 namespace fas {
 
 NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda)
-    : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove},
+    : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove, &NativeMatcher::suspend, &NativeMatcher::resume},
       matcher_(api_.create(&host_)) {}
 
 NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
@@ -20,6 +20,9 @@ std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint
 
 void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.remove(handle); }
 
+void NativeMatcher::suspend(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.suspend(handle); }
+void NativeMatcher::resume(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.resume(handle); }
+
 void NativeMatcher::on_insert(FactId f) {
   std::span<const Value> fields = wm_.fields(f);
   // The layouts are asserted equal (native_module.h); the module copies the fields into its own rows.
@@ -29,5 +32,16 @@ void NativeMatcher::on_insert(FactId f) {
 void NativeMatcher::on_erase(FactId f) { api_.erase(matcher_, f.value); }
 
 std::size_t NativeMatcher::goal_matches() const { return api_.goal_matches(matcher_); }
+
+void NativeMatcher::keep_log() { api_.keep_log(matcher_); }
+
+std::size_t NativeMatcher::log_mark() const { return api_.log_mark(matcher_); }
+
+void NativeMatcher::undo_insert(FactId f, std::size_t mark) { api_.uninsert(matcher_, f.value, mark); }
+
+void NativeMatcher::undo_erase(FactId f, std::size_t mark) {
+  std::span<const Value> fields = wm_.fields(f);
+  api_.unerase(matcher_, f.value, reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size()), mark);
+}
 
 }  // namespace fas

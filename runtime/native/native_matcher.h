@@ -20,10 +20,16 @@ class NativeMatcher final : public DeltaMatcher {
   void on_insert(FactId f) override;
   void on_erase(FactId f) override;
   [[nodiscard]] std::size_t goal_matches() const override;
+  void keep_log() override;
+  [[nodiscard]] std::size_t log_mark() const override;
+  void undo_insert(FactId f, std::size_t mark) override;
+  void undo_erase(FactId f, std::size_t mark) override;
 
  private:
   static std::uint32_t add(void* self, std::uint32_t rule, const std::uint32_t* facts);
   static void remove(void* self, std::uint32_t handle);
+  static void suspend(void* self, std::uint32_t handle);
+  static void resume(void* self, std::uint32_t handle);
 
   const CompiledRules& rs_;
   const WorkingMemory& wm_;

@@ -9,6 +9,12 @@
 // kind (docs/architecture.md, "Two back ends, one seam"): a rule's memo, the matches of its stable
 // conditions (those before the run of often-changed ones it ends with), which the changing ones
 // join in one probe instead of joining every condition again.
+//
+// Under a search it also keeps an undo log (keep_log()): every record made and every record gone,
+// in order. A record that goes is kept, its activation suspended in the agenda, not removed; so
+// undoing a fact's coming or going (rewind() to the log's size before it) kills what it made and
+// brings back what it took, and never joins again: backtracking costs what the links cost, not
+// what the match cost.
 #pragma once
 
 #include <cstdint>
@@ -179,6 +185,22 @@ class Matcher {
     memberships_[f].clear();
   }
 
+  // From now on, every record made and gone is logged, and one that goes is kept for rewind().
+  void keep_log() { logging_ = true; }
+  [[nodiscard]] std::uint64_t log_mark() const { return log_.size(); }
+  // Undoes the changes logged since `mark` (the log's size then), newest first: a record made
+  // goes for good, a record gone comes back as it was. The facts of every record coming back are
+  // present again under the same ids (the caller undoes the facts' comings and goings in the
+  // reverse order), so each is linked and filed again as it was, without a join.
+  [[gnu::noinline]] void rewind(std::uint64_t mark) {
+    while (log_.size() > mark) {
+      std::uint32_t e = log_.back();
+      log_.pop_back();
+      if (e & 1u) revive(e >> 1);
+      else drop(e >> 1);
+    }
+  }
+
   // A new match of `rule` (facts per level). `keyed`: its rule has a `not`, so a fact coming
   // may block it later and it must be found by its facts (lose()).
   [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels, bool keyed) {
@@ -286,7 +308,15 @@ class Matcher {
     acts_[a].levels = levels;
     std::uint32_t* mine = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
     std::memcpy(mine, facts, levels * sizeof(std::uint32_t));
-    for (std::uint32_t l = 0; l < levels; ++l) {
+    link(a);
+    if (logging_) log_.push_back(a << 1);
+    return a;
+  }
+
+  // The record into the list of each of its facts.
+  void link(std::uint32_t a) {
+    const std::uint32_t* facts = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
+    for (std::uint32_t l = 0; l < acts_[a].levels; ++l) {
       if (facts[l] == FASC_NO_FACT) continue;
       std::uint32_t link = a * levels_ + l, &head = fact_head_[facts[l]];
       next_[link] = head;
@@ -294,10 +324,37 @@ class Matcher {
       if (head != kNone) prev_[head] = link;
       head = link;
     }
-    return a;
   }
 
+  // A record goes: out of its facts' lists, its memo or the agenda. Logged, it is kept (its
+  // activation suspended) for rewind() to bring back; else it is free.
   [[gnu::noinline]] void kill(std::uint32_t a) {
+    unlink(a, logging_);
+    if (logging_) log_.push_back(a << 1 | 1u);
+    else free_.push_back(a);
+  }
+  // A record made since the mark goes for good (rewind()).
+  void drop(std::uint32_t a) {
+    unlink(a, false);
+    free_.push_back(a);
+  }
+  // A record gone since the mark comes back (rewind()), linked and filed as it was.
+  void revive(std::uint32_t a) {
+    link(a);
+    Act& act = acts_[a];
+    if (act.memo != kNone) {
+      const auto* mine = memo_index_keys_.data() + static_cast<std::size_t>(a) * memo_keys_;
+      for (std::uint32_t i = 0; i < act.keys; ++i) indexes_[mine[i].first].add(mine[i].second, a);
+      act.handle = static_cast<std::uint32_t>(memo_items_[act.memo].size());
+      memo_items_[act.memo].push_back(a);
+    } else {
+      if (act.keyed) by_match_.add(act.key, a);
+      if (act.rule == FASC_GOAL_RULE) ++goal_;
+      else host_.resume(host_.ctx, act.handle);
+    }
+  }
+  // `keep`: the activation is suspended, not removed.
+  void unlink(std::uint32_t a, bool keep) {
     Act& act = acts_[a];
     const std::uint32_t* facts = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
     for (std::uint32_t l = 0; l < act.levels; ++l) {
@@ -318,9 +375,9 @@ class Matcher {
     } else {
       if (act.keyed) by_match_.erase(act.key, a);
       if (act.rule == FASC_GOAL_RULE) --goal_;
+      else if (keep) host_.suspend(host_.ctx, act.handle);
       else host_.remove(host_.ctx, act.handle);
     }
-    free_.push_back(a);
   }
 
   fasc_native_host host_;
@@ -342,6 +399,8 @@ class Matcher {
   // fact blocks them all and comes back when it goes): the index keeps its size.
   fas::JoinIndex by_match_{false};
   std::uint64_t goal_ = 0;
+  bool logging_ = false;
+  std::vector<std::uint32_t> log_;  // record << 1, | 1 when it went (kept for rewind())
 };
 
 }  // namespace fasc_native
