@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "detail/field_pool.h"
 #include "detail/hash.h"
 #include "detail/id.h"
 #include "detail/value.h"
@@ -38,7 +39,7 @@ class WorkingMemory {
   }
   [[nodiscard]] std::span<const Value> fields(FactId id) const {
     const Record& r = facts_[id.index()];
-    return {values_.data() + r.offset, r.arity};
+    return values_.get(r.offset, r.arity);
   }
   [[nodiscard]] std::uint64_t tag(FactId id) const { return facts_[id.index()].tag; }
   // fact_hash(fields(id)), kept since the fact came in.
@@ -63,8 +64,7 @@ class WorkingMemory {
   void grow_index();
 
   std::vector<Record> facts_;
-  std::vector<Value> values_;
-  std::vector<std::vector<std::uint32_t>> free_storage_;  // by arity: offsets to reuse
+  FieldPool values_;
   std::vector<FactId> free_ids_;
   std::vector<std::uint64_t> index_;  // open addressing: hash high half | fact id + 1 (0 empty)
   std::size_t index_used_ = 0;        // live entries and tombstones

@@ -61,7 +61,10 @@ EnvironmentState Environment::snapshot() const {
   EnvironmentState s;
   s.time = now_;
   for (FactId f : wm_.by_tag()) s.facts.emplace_back(wm_.fields(f).begin(), wm_.fields(f).end());
-  for (const auto& [key, p] : delayed_) s.delayed.push_back({key.first, std::vector<Value>(p.fields.begin(), p.fields.end())});
+  for (const auto& [key, p] : delayed_) {
+    auto fields = delayed_fields_.get(p.offset, p.arity);
+    s.delayed.push_back({key.first, std::vector<Value>(fields.begin(), fields.end())});
+  }
   s.ticks = ticks_;
   return s;
 }
@@ -209,7 +212,7 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
     Key key = it->first;
-    auto arity = static_cast<std::uint16_t>(it->second.fields.size());
+    std::uint16_t arity = it->second.arity;
     FactHash h = it->second.hash;
     delayed_out(it, true);
     std::uint32_t offset = static_cast<std::uint32_t>(saved_.size() - arity);
@@ -259,22 +262,20 @@ std::uint32_t Environment::save(std::span<const Value> fields) {
   return offset;
 }
 
-// GCC 12 warns, wrongly, that copying into a small_vector may read past its inline storage.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-overread"
 void Environment::delayed_in(Key key, std::span<const Value> fields, const FactHash* known) {
   FactHash h = known ? *known : fact_hash(fields);
   sums_.delayed_fact(key.first, h, 1);
   if (tracker_) tracker_->count(fields, 1);
-  delayed_.emplace(key, Pending{Fields(fields.begin(), fields.end()), h});
+  delayed_.emplace(key, Pending{delayed_fields_.put(fields), static_cast<std::uint16_t>(fields.size()), h});
 }
-#pragma GCC diagnostic pop
 
 void Environment::delayed_out(Delayed::iterator it, bool keep) {
-  std::span<const Value> fields(it->second.fields.data(), it->second.fields.size());
-  sums_.delayed_fact(it->first.first, it->second.hash, -1);
+  const Pending& p = it->second;
+  std::span<const Value> fields = delayed_fields_.get(p.offset, p.arity);
+  sums_.delayed_fact(it->first.first, p.hash, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (keep) save(fields);
+  delayed_fields_.free(p.offset, p.arity);
   delayed_.erase(it);
 }
 
@@ -282,7 +283,7 @@ void Environment::track(FactCounter& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
     if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
-  for (const auto& [key, p] : delayed_) e.count(std::span<const Value>(p.fields.data(), p.fields.size()), 1);
+  for (const auto& [key, p] : delayed_) e.count(delayed_fields_.get(p.offset, p.arity), 1);
 }
 
 void Environment::undo(Mark m) {

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include <boost/container/flat_map.hpp>
-#include <boost/container/small_vector.hpp>
 
 #include "engine/firing.h"
 #include "detail/agenda.h"
 #include "detail/environment_state.h"
+#include "detail/field_pool.h"
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
 #include "match/naive_matcher.h"
@@ -62,32 +62,35 @@ class Environment {
   [[nodiscard]] bool pending() const { return !delayed_.empty(); }
   // The delayed list: by due time, then creation order, as a sorted vector (it holds the
   // operations in flight, a few entries; a search adds and removes one at nearly every node, and a
-  // tree's node allocation and rebalancing cost more than moving a few entries). Its facts'
-  // fields are kept inline (up to 8), so once grown, entries coming and going allocate nothing.
+  // tree's node allocation and rebalancing cost more than moving a few entries). An entry names
+  // its fact's fields in a pool (so an entry that moves moves a few words), and once grown,
+  // entries coming and going allocate nothing.
   using Key = std::pair<Time, std::uint64_t>;
-  using Fields = boost::container::small_vector<Value, 8>;
   struct Pending {
-    Fields fields;
+    std::uint32_t offset;  // of its fields in delayed_fields_
+    std::uint16_t arity;
     FactHash hash;  // fact_hash(fields)
   };
   using Delayed = boost::container::flat_map<Key, Pending>;
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
     const Delayed& m;
+    const FieldPool& fields;
     struct It {
       Delayed::const_iterator i;
-      std::span<const Value> operator*() const { return {i->second.fields.data(), i->second.fields.size()}; }
+      const FieldPool* fields;
+      std::span<const Value> operator*() const { return fields->get(i->second.offset, i->second.arity); }
       It& operator++() { ++i; return *this; }
       bool operator!=(const It& o) const { return i != o.i; }
     };
-    [[nodiscard]] It begin() const { return {m.begin()}; }
-    [[nodiscard]] It end() const { return {m.end()}; }
+    [[nodiscard]] It begin() const { return {m.begin(), &fields}; }
+    [[nodiscard]] It end() const { return {m.end(), &fields}; }
   };
-  [[nodiscard]] PendingFacts pending_facts() const { return {delayed_}; }
+  [[nodiscard]] PendingFacts pending_facts() const { return {delayed_, delayed_fields_}; }
   // f(due time, fields) for each fact on the delayed list, by due time.
   template <class F>
   void for_each_pending(F&& f) const {
-    for (const auto& [key, p] : delayed_) f(key.first, std::span<const Value>(p.fields.data(), p.fields.size()));
+    for (const auto& [key, p] : delayed_) f(key.first, delayed_fields_.get(p.offset, p.arity));
   }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
@@ -184,6 +187,7 @@ class Environment {
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
   Delayed delayed_;
+  FieldPool delayed_fields_;
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike

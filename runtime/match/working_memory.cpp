@@ -84,16 +84,8 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
     id = FactId::from_index(facts_.size());
     facts_.emplace_back();
   }
-  std::uint16_t arity = static_cast<std::uint16_t>(fields.size());
-  std::uint32_t offset;
-  if (arity < free_storage_.size() && !free_storage_[arity].empty()) {
-    offset = free_storage_[arity].back();
-    free_storage_[arity].pop_back();
-  } else {
-    offset = static_cast<std::uint32_t>(values_.size());
-    values_.resize(values_.size() + arity, Value::integer(0));
-  }
-  std::copy(fields.begin(), fields.end(), values_.begin() + offset);
+  auto arity = static_cast<std::uint16_t>(fields.size());
+  std::uint32_t offset = values_.put(fields);
 
   if (tag == 0) tag = next_tag_++;
   else next_tag_ = std::max(next_tag_, tag + 1);
@@ -110,8 +102,7 @@ bool WorkingMemory::erase(FactId id) {
   std::size_t slot = probe(fields(id), r.hash);
   index_[slot] = kTombstone;
   r.alive = false;
-  if (r.arity >= free_storage_.size()) free_storage_.resize(r.arity + 1);
-  free_storage_[r.arity].push_back(r.offset);
+  values_.free(r.offset, r.arity);
   free_ids_.push_back(id);
   --live_;
   return true;
