@@ -267,6 +267,10 @@ class IdaStar {
     std::vector<Footprint> sleep, done;
     Footprint fp;
     EvaluatedFiring fired;
+    // Per child whose f was computed (its `order` entry not kNotComputed), its firing as that
+    // evaluated it: firing the child applies it, without evaluating it again. Grows only, so
+    // the firings' buffers are kept from node to node.
+    std::vector<EvaluatedFiring> evals;
     RuleId rule;  // invalid while the child is a time update
     Time time;    // g of this node
     Time entry_f = kInf;  // f of this node when it was entered (kInf: pruned as a cycle)
@@ -284,11 +288,12 @@ class IdaStar {
   }
   Frame& frame() { return frame_at(depth_); }
 
-  // f of the child `a` makes: firing it changes no time, only which facts are held (its adds
-  // count at once, arrived or on their way), so the counts give it without firing.
-  Time child_f(const Activation& a, EvaluatedFiring& scratch) {
-    evaluate_firing(rs_, env_.facts(), a, scratch);
-    return env_.time() + estimator_.after(env_.facts(), scratch);
+  // f of the child fr.acts[i] makes: firing it changes no time, only which facts are held (its
+  // adds count at once, arrived or on their way), so the counts give it without firing.
+  Time child_f(Frame& fr, std::size_t i) {
+    if (fr.evals.size() < fr.acts.size()) fr.evals.resize(fr.acts.size());
+    evaluate_firing(rs_, env_.facts(), fr.acts[i], fr.evals[i]);
+    return env_.time() + estimator_.after(env_.facts(), fr.evals[i]);
   }
 
   // The schedule of the path to the current node: the firings of the frames above it.
@@ -337,7 +342,7 @@ class IdaStar {
     fr.done.clear();
     bool sort = o_.sort && !estimator_.zero() && fr.acts.size() > 1;
     if (sort)
-      for (auto& [f_child, i] : fr.order) f_child = child_f(fr.acts[i], fr.fired);
+      for (auto& [f_child, i] : fr.order) f_child = child_f(fr, i);
     if (commute_) wake_or_skip(fr, bound);
     if (sort)
       // Sort: the children by f, the least first (ties keep the agenda's order).
@@ -349,13 +354,19 @@ class IdaStar {
   bool next_child(Frame& fr) {
     while (fr.next < fr.order.size()) {
       fr.pos = static_cast<std::uint32_t>(fr.next);
-      std::size_t i = fr.order[fr.next++].second;
+      auto [f_child, i] = fr.order[fr.next++];
       if (fr.skip[i]) continue;
       const Activation& a = fr.acts[i];
       fr.rule = a.rule;
       fr.mark = env_.mark();
       if (commute_) fr.fp.assign(rs_, env_.facts(), a);
-      env_.fire(a, fr.fired);
+      if (f_child != kNotComputed) {
+        // Evaluated for its f, in this same environment (the siblings before it undone).
+        std::swap(fr.fired, fr.evals[i]);
+        env_.apply(a, fr.fired);
+      } else {
+        env_.fire(a, fr.fired);
+      }
       if (commute_) {
         fr.fp.set_adds(fr.fired);
         Frame& next = frame_at(depth_ + 1);
@@ -476,7 +487,7 @@ class IdaStar {
       std::size_t i = index;  // a structured binding cannot be captured before clang 16
       auto z = std::find_if(fr.sleep.begin(), fr.sleep.end(), [&](const Footprint& s) { return s.same(fr.acts[i]); });
       if (z == fr.sleep.end()) continue;
-      if (f_child == kNotComputed) f_child = child_f(fr.acts[i], fr.fired);
+      if (f_child == kNotComputed) f_child = child_f(fr, i);
       if (f_child <= bound) {
         fr.skip[i] = 1;
         ++stats_.commute_prunes;
