@@ -6,7 +6,18 @@
 
 namespace fas::search {
 
-Estimator::Estimator(const CompiledRules& rs) : rs_(rs), nodes_by_name_(rs.symbols.size()), graph_by_name_(rs.symbols.size(), -1) {
+Estimator::Head::Head(const AlphaNode* a) {
+  if (!a) return;
+  arity = a->arity;
+  if (!a->consts.empty()) {
+    field = a->consts.front().field;
+    value = a->consts.front().value;
+  }
+}
+
+Estimator::Estimator(const CompiledRules& rs)
+    : rs_(rs), nodes_by_name_(rs.symbols.size()), graph_by_name_(rs.symbols.size(), -1),
+      heads_{Head(&rs.heuristic.held), Head(rs.heuristic.units ? &*rs.heuristic.units : nullptr)} {
   for (std::size_t gi = 0; gi < rs.graphs.size(); ++gi) {
     const andor::Graph& g = rs.graphs[gi];
     if (SymbolId sym = rs.symbols.find(g.name); sym.valid()) graph_by_name_[sym.index()] = static_cast<std::int32_t>(gi);
@@ -76,7 +87,7 @@ bool passes(const AlphaNode& a, std::span<const Value> fields) {
 }
 }  // namespace
 
-void Estimator::add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const {
+void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const {
   const Heuristic& h = rs_.heuristic;
   auto changing = [&](Product& p) {
     if (saved) {

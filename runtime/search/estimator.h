@@ -16,6 +16,7 @@
 // so the work / robots rounds up: a makespan is a whole number of ticks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -84,8 +85,24 @@ class Estimator final : public FactCounter {
     std::vector<std::size_t> order;  // bottom-up
     std::vector<Time> op_time;       // per op: the time the estimate gives it
   };
-  // `saved`: each product changed is saved there first (once).
-  void add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved = nullptr) const;
+  // `saved`: each product changed is saved there first (once). Most facts are neither `held`
+  // nor `units` facts, and most of the calls (every fact in and out, four a child in Sort) are
+  // told so by the arity and first constant of each, inline (a fifth of the calls got past them
+  // on the two-robot cell).
+  void add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved = nullptr) const {
+    if (heads_[0].may_pass(fields) || heads_[1].may_pass(fields)) add_counted(counts, fields, delta, saved);
+  }
+  void add_counted(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const;
+  // What an alpha test needs first: its arity, and one of its constants (field -1: none).
+  struct Head {
+    std::uint16_t arity = 0;
+    std::int32_t field = -1;
+    Value value = Value::integer(0);
+    explicit Head(const AlphaNode* a);
+    [[nodiscard]] bool may_pass(std::span<const Value> fields) const {
+      return fields.size() == arity && arity > 0 && (field < 0 || fields[static_cast<std::size_t>(field)] == value);
+    }
+  };
   Time combine(const Counts& present) const;
   // A product's root: its work and its path (infinite: no op sequence makes it).
   std::pair<Time, Time> root_cost(const Product& product) const;
@@ -96,6 +113,7 @@ class Estimator final : public FactCounter {
   std::vector<boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 2>> nodes_by_name_;
   std::vector<std::int32_t> graph_by_name_;  // per symbol: the graph it names, or -1
   Time fetch_;
+  std::array<Head, 2> heads_;  // the heuristic's `held` and `units` tests (arity 0: none)
   Counts counts_;
   mutable Counts scratch_;
   mutable std::vector<Time> work_, path_;  // scratch for combine(), reused
