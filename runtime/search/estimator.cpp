@@ -45,7 +45,7 @@ void Estimator::reset(Counts& counts) const {
   if (rs_.heuristic.unit_field) return;  // units come as their facts do
   for (std::size_t gi = 0; gi < rs_.graphs.size(); ++gi)
     counts.push_back(Product{Value::integer(0), static_cast<std::uint32_t>(gi), true, 0, 0,
-                             std::vector<int>(rs_.graphs[gi].nodes.size(), 0), false, Time(), Time()});
+                             std::vector<int>(rs_.graphs[gi].nodes.size(), 0), false, Time(), Time(), 0});
 }
 
 void Estimator::count(std::span<const Value> fields, int delta) {
@@ -73,7 +73,7 @@ Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
 Estimator::Product& Estimator::product(Counts& counts, const Value& unit, std::uint32_t graph) const {
   for (Product& q : counts)
     if (q.graph == graph && q.unit == unit) return q;
-  return counts.emplace_back(Product{unit, graph, false, 0, 0, std::vector<int>(rs_.graphs[graph].nodes.size(), 0), false, Time(), Time()});
+  return counts.emplace_back(Product{unit, graph, false, 0, 0, std::vector<int>(rs_.graphs[graph].nodes.size(), 0), false, Time(), Time(), 0});
 }
 
 namespace {
@@ -113,8 +113,10 @@ void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int d
   for (auto [g, n] : nodes_by_name_[sym]) {
     Product* p = unit ? &product(counts, fields[*unit], g) : &counts[g];
     changing(*p);
+    bool was = p->counts[n] > 0;
     p->counts[n] += delta;
     p->total += delta;
+    if (n < 64 && was != (p->counts[n] > 0)) p->held ^= std::uint64_t{1} << n;
   }
 }
 
@@ -135,10 +137,14 @@ Time Estimator::combine(const Counts& present) const {
 }
 
 std::pair<Time, Time> Estimator::root_cost(const Product& product) const {
-  std::vector<Time>& w = work_;
-  std::vector<Time>& p = path_;
   std::size_t gi = product.graph;
   const andor::Graph& g = rs_.graphs[gi];
+  auto& known = graphs_[gi].root_costs;
+  bool keyed = g.nodes.size() <= 64;
+  if (keyed)
+    if (auto it = known.find(product.held); it != known.end()) return it->second;
+  std::vector<Time>& w = work_;
+  std::vector<Time>& p = path_;
   w.assign(g.nodes.size(), Time());
   p.assign(g.nodes.size(), Time());
   for (std::size_t i : graphs_[gi].order) {
@@ -163,7 +169,12 @@ std::pair<Time, Time> Estimator::root_cost(const Product& product) const {
     w[i] = best_w;
     p[i] = best_p;
   }
-  return {w[g.root.index()], p[g.root.index()]};
+  std::pair<Time, Time> cost{w[g.root.index()], p[g.root.index()]};
+  if (keyed) {
+    if (known.size() >= kRootCosts) known.clear();
+    known.emplace(product.held, cost);
+  }
+  return cost;
 }
 
 }  // namespace fas::search

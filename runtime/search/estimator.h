@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,8 @@ class Estimator final : public FactCounter {
     // again.
     mutable bool fresh = false;
     mutable Time work, path;
+    // Bit n: counts[n] > 0 (graphs of at most 64 nodes), all that root_cost reads of the counts.
+    std::uint64_t held = 0;
   };
   using Counts = std::vector<Product>;
   // A product's cache as it was before after() changed its counts, to put back with them.
@@ -84,7 +87,13 @@ class Estimator final : public FactCounter {
   struct GraphInfo {
     std::vector<std::size_t> order;  // bottom-up
     std::vector<Time> op_time;       // per op: the time the estimate gives it
+    // Graphs of at most 64 nodes: root_cost by the set of nodes held (Product::held). A search
+    // meets the same few sets of a product's subassemblies again and again (pump-gearbox: a
+    // root_cost was 900 instructions, 7% of a node), and the set is the whole key, so a hit is
+    // exact. At most kRootCosts entries, then it starts again.
+    mutable std::unordered_map<std::uint64_t, std::pair<Time, Time>> root_costs;
   };
+  static constexpr std::size_t kRootCosts = std::size_t{1} << 16;
   // `saved`: each product changed is saved there first (once). Most facts are neither `held`
   // nor `units` facts, and most of the calls (every fact in and out, four a child in Sort) are
   // told so by the arity and first constant of each, inline (a fifth of the calls got past them
