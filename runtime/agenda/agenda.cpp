@@ -85,6 +85,11 @@ Agenda::Handle Agenda::slot_for(bool periodic) {
 Agenda::Handle Agenda::link(Handle h) {
   Slot& slot = slots_[h];
   bool periodic = slot.periodic;
+  if (!periodic && kind_ == Kind::Flat) {
+    slot.pos = static_cast<std::uint32_t>(flat_.size());
+    flat_.push_back(entry(slot.activation, h));
+    return h;
+  }
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
   Order& order = periodic ? periodic_ : order_;
   Entry e = entry(slot.activation, h);
@@ -96,14 +101,28 @@ Agenda::Handle Agenda::link(Handle h) {
   return h;
 }
 
+void Agenda::unlink(Handle h) {
+  Slot& slot = slots_[h];
+  if (slot.periodic) {
+    periodic_.erase(slot.at);
+  } else if (kind_ == Kind::Flat) {
+    Entry moved = flat_.back();
+    flat_[slot.pos] = moved;
+    slots_[moved.handle].pos = slot.pos;
+    flat_.pop_back();
+  } else {
+    order_.erase(slot.at);
+  }
+}
+
 void Agenda::retire(Handle h) {
   if (slots_[h].retired) return;
-  (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
+  unlink(h);
   slots_[h].retired = true;
 }
 
 void Agenda::remove(Handle h) {
-  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
+  if (!slots_[h].retired) unlink(h);
   slots_[h].retired = false;
   slots_[h].activation.facts.clear();
   slots_[h].activation.tags.clear();
@@ -111,7 +130,7 @@ void Agenda::remove(Handle h) {
 }
 
 void Agenda::suspend(Handle h) {
-  if (!slots_[h].retired) (slots_[h].periodic ? periodic_ : order_).erase(slots_[h].at);
+  if (!slots_[h].retired) unlink(h);
 }
 
 void Agenda::resume(Handle h) {
@@ -119,13 +138,17 @@ void Agenda::resume(Handle h) {
 }
 
 std::optional<Agenda::Handle> Agenda::best() const {
+  if (kind_ == Kind::Flat) {
+    if (flat_.empty()) return std::nullopt;
+    return std::min_element(flat_.begin(), flat_.end(), Before{this})->handle;
+  }
   if (order_.empty()) return std::nullopt;
   return order_.begin()->handle;
 }
 
 std::vector<Agenda::Handle> Agenda::ordered() const {
   std::vector<Handle> out;
-  out.reserve(order_.size());
+  out.reserve(size());
   for_each_ordered([&](Handle h) { out.push_back(h); });
   return out;
 }

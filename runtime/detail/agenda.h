@@ -8,6 +8,7 @@
 // matcher and every run gives the same order.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -40,8 +41,14 @@ bool fires_before(const Activation& a, const Activation& b);
 class Agenda {
  public:
   using Handle = std::uint32_t;
+  // Ordered: the activations kept in order as they come and go (a chain run, the simulator: the
+  // best one is read after every firing, of agendas of thousands). Flat: kept unordered and put in
+  // order when read (the search: each node reads its whole agenda once, a few activations, and
+  // between two reads several come and go, each of which cost a tree's insert or erase and
+  // rebalancing). Both give the same order, the one fires_before defines.
+  enum class Kind { Ordered, Flat };
 
-  Agenda() = default;
+  explicit Agenda(Kind kind = Kind::Ordered) : kind_(kind) {}
   // The orders' comparator points back at this object.
   Agenda(const Agenda&) = delete;
   Agenda& operator=(const Agenda&) = delete;
@@ -62,14 +69,20 @@ class Agenda {
   [[nodiscard]] const Activation& get(Handle h) const { return slots_[h].activation; }
 
   // The ordinary (not unconditional) activations.
-  [[nodiscard]] bool empty() const { return order_.empty(); }
-  [[nodiscard]] std::size_t size() const { return order_.size(); }
+  [[nodiscard]] bool empty() const { return kind_ == Kind::Flat ? flat_.empty() : order_.empty(); }
+  [[nodiscard]] std::size_t size() const { return kind_ == Kind::Flat ? flat_.size() : order_.size(); }
   [[nodiscard]] std::optional<Handle> best() const;
   [[nodiscard]] std::vector<Handle> ordered() const;
   // The same, without building a list: f(handle) for each, in order.
   template <class F>
   void for_each_ordered(F&& f) const {
-    for (const Entry& e : order_) f(e.handle);
+    if (kind_ == Kind::Ordered) {
+      for (const Entry& e : order_) f(e.handle);
+      return;
+    }
+    sorted_.assign(flat_.begin(), flat_.end());
+    std::sort(sorted_.begin(), sorted_.end(), Before{this});
+    for (const Entry& e : sorted_) f(e.handle);
   }
   template <class F>
   void for_each_periodic(F&& f) const {
@@ -102,17 +115,22 @@ class Agenda {
   struct Slot {
     Activation activation;
     Order::iterator at;  // its entry, erased without a search (valid while in an order)
+    std::uint32_t pos = 0;  // Flat, not periodic: its entry's place in flat_
     bool periodic = false;
     bool retired = false;
   };
   static Entry entry(const Activation& a, Handle h);
   Handle slot_for(bool periodic);  // a free slot, marked for its order
   Handle link(Handle h);           // the slot's activation into its order
+  void unlink(Handle h);           // and out of it
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
   NodePool pool_;
-  Order order_{Before{this}, NodeAllocator<Entry>(&pool_)};
-  Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};
+  Kind kind_;
+  Order order_{Before{this}, NodeAllocator<Entry>(&pool_)};  // Ordered
+  std::vector<Entry> flat_;                                   // Flat: unordered
+  mutable std::vector<Entry> sorted_;                         // Flat: scratch for reading in order
+  Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};  // both kinds (few; read by rule)
 };
 
 }  // namespace fas

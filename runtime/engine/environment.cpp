@@ -37,7 +37,8 @@ std::uint64_t Environment::HashSums::check(Time now) const {
 }
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
-    : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), ticks_(rs.rules.size(), Time::infinity()) {
+    : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
+      ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
   else if (kind == MatchKind::Incremental) delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   else naive_ = std::make_unique<NaiveMatcher>(rs);

@@ -1,6 +1,8 @@
 // The RETE matcher against the naive one (seed 000's Algorithms 1 and 2) on seeded random rule
 // sets and random sequences of asserts and retracts: after every single delta the agenda (every
-// activation, in order) and the goal's matches must be the same.
+// activation, in order) and the goal's matches must be the same. A second RETE fills a Flat
+// agenda (the search's, ordered when read) from the same deltas: its order and best must be the
+// Ordered one's.
 #include <doctest/doctest.h>
 
 #include "match/naive_matcher.h"
@@ -26,19 +28,32 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     CompiledRules& rs = *compiled;
     for (const BetaNode& n : rs.nodes) shared += n.kind != NodeKind::Terminal && n.children.size() > 1;
     WorkingMemory wm;
-    Agenda agenda;
-    ReteMatcher rete(rs, wm, agenda);
+    Agenda agenda, flat(Agenda::Kind::Flat);
+    ReteMatcher rete(rs, wm, agenda), rete_flat(rs, wm, flat);
     split += static_cast<int>(rete.split_groups());
     NaiveMatcher naive(rs);
     for (int step = 0; step < 40; ++step) {
-      gen.delta(wm, rs.symbols, [&](FactId f) { rete.on_insert(f); }, [&](FactId f) { rete.on_erase(f); });
+      gen.delta(
+          wm, rs.symbols,
+          [&](FactId f) {
+            rete.on_insert(f);
+            rete_flat.on_insert(f);
+          },
+          [&](FactId f) {
+            rete.on_erase(f);
+            rete_flat.on_erase(f);
+          });
       std::vector<Activation> want = naive.activations(wm);
       std::vector<Agenda::Handle> got = agenda.ordered();
-      std::string want_text, got_text;
+      std::string want_text, got_text, flat_text;
       for (const Activation& a : want) want_text += describe(rs, a) + "\n";
       for (Agenda::Handle h : got) got_text += describe(rs, agenda.get(h)) + "\n";
+      flat.for_each_ordered([&](Agenda::Handle h) { flat_text += describe(rs, flat.get(h)) + "\n"; });
       INFO("step " << step);
       REQUIRE(got_text == want_text);
+      REQUIRE(flat_text == want_text);
+      REQUIRE(flat.size() == agenda.size());
+      if (!agenda.empty()) REQUIRE(describe(rs, flat.get(*flat.best())) == describe(rs, agenda.get(*agenda.best())));
       REQUIRE(rete.goal_matches() == naive.goal_matches(wm));
       activations_seen += static_cast<int>(want.size());
       ++checked;
@@ -46,9 +61,11 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     // Retracting everything leaves no match and no token but the root's.
     for (FactId f : wm.by_tag()) {
       rete.on_erase(f);
+      rete_flat.on_erase(f);
       wm.erase(f);
     }
     CHECK(agenda.empty());
+    CHECK(flat.empty());
     CHECK(rete.token_count() == 1);
     CHECK(rete.goal_matches() == naive.goal_matches(wm));
   }
