@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <deque>
+#include <memory>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -283,8 +283,8 @@ class IdaStar {
   };
 
   Frame& frame_at(std::size_t d) {
-    while (d >= frames_.size()) frames_.emplace_back();
-    return frames_[d];
+    while (d >= frames_.size()) frames_.push_back(std::make_unique<Frame>());
+    return *frames_[d];
   }
   Frame& frame() { return frame_at(depth_); }
 
@@ -300,8 +300,7 @@ class IdaStar {
   void record_path() {
     best_.clear();
     for (std::size_t d = 0; d < depth_; ++d)
-      if (frames_[d].rule.valid())
-        best_.push_back(PlanStep{frames_[d].time, frames_[d].rule, frames_[d].fired.actions, frames_[d].fired.delay});
+      if (const Frame& fr = *frames_[d]; fr.rule.valid()) best_.push_back(PlanStep{fr.time, fr.rule, fr.fired.actions, fr.fired.delay});
   }
 
   // Enters the node now current at depth_: its value when it is a leaf (beyond the bound, the
@@ -314,7 +313,7 @@ class IdaStar {
     ++stats_.expanded;
     Time g = env_.time();
     Time f = g + h();
-    Frame& fr = frame();  // a deque: deeper frames never move this one
+    Frame& fr = frame();  // each frame its own allocation: deeper frames never move this one
     fr.entry_f = f;
     if (f > bound) return f;
     if (depth_ > deepest_.depth || !deepest_kept_) keep_deepest();
@@ -436,7 +435,7 @@ class IdaStar {
       } else if (!leaf && depth_ == cut_) {
         // frontier(): the node is an item, its value for the searches of the items to find.
         NodePath& item = items_->emplace_back();
-        for (std::size_t d = 0; d < depth_; ++d) item.path.push_back(frames_[d].pos);
+        for (std::size_t d = 0; d < depth_; ++d) item.path.push_back(frames_[d]->pos);
         for (const Footprint& z : frame().sleep) item.sleep.push_back(z.portable(env_.facts()));
         leaf = kInf;
       }
@@ -505,7 +504,7 @@ class IdaStar {
   TranspositionTable& tt_;
   Budget budget_;
   SearchStats stats_;
-  std::deque<Frame> frames_;
+  std::vector<std::unique_ptr<Frame>> frames_;  // by depth (a deque's indexing was 1.5% of a node)
   std::size_t depth_ = 0;
   std::vector<PlanStep> best_;
   std::vector<StateKey> path_states_;
