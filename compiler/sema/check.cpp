@@ -89,6 +89,7 @@ void Checker::declare_shapes(const ast::FasFile& f) {
 
 void Checker::check_init(const ast::FasFile& f) {
   file_ = &f;
+  out_.init.reserve(out_.init.size() + f.init.size());
   for (const ast::Tuple& t : f.init) {
     if (t.fields.empty()) {
       diags_.report(DiagKind::EmptyTuple, t.loc, "a fact has at least one field");
@@ -96,7 +97,11 @@ void Checker::check_init(const ast::FasFile& f) {
     }
     Fact fact;
     fact.loc = t.loc;
-    std::vector<FieldInfo> infos;
+    // A data file admits millions of facts: each one's fields are sized once, and the field
+    // infos' buffer is the checker's, reused (growing both was eight allocations a fact).
+    fact.fields.reserve(t.fields.size());
+    std::vector<FieldInfo>& infos = init_infos_;
+    infos.clear();
     bool ground = true;
     for (ast::ExprId id : t.fields) {
       auto v = constant(id, Use::Init);

@@ -62,6 +62,9 @@ std::string Checker::tuple_text(const ast::Tuple& t) const {
 }
 
 std::optional<Value> Checker::constant(ast::ExprId id, Use use) {
+  // A literal is its value (check_expr would add it as an expression, and this drop it again):
+  // a data file's every field.
+  if (const ast::Expr& e = file_->expr(id); e.kind == ast::ExprKind::Literal) return intern(e.lit);
   std::size_t mark = out_.exprs.size();
   auto e = check_expr(id, nullptr, use);
   std::optional<Value> v;

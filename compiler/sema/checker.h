@@ -84,6 +84,7 @@ class Checker {
   std::string held_text_;               // the heuristic's held pattern as written
   bool graph_imported_ = false;         // an .aog was imported (checked or not)
   const std::vector<std::string>& only_ops_;
+  std::vector<FieldInfo> init_infos_;  // check_init's scratch, reused from fact to fact
 };
 
 }  // namespace fas::sema
