@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <string_view>
+#include <vector>
 
 namespace fas::parse {
 
@@ -70,6 +71,7 @@ class Scanner {
   }
 
   bool tuple() {
+    fields_.clear();
     ast::Tuple t;
     t.loc = here(1);
     std::size_t open = pos_;
@@ -81,6 +83,8 @@ class Scanner {
       if (c == ')') {
         if (line_ == open_line) t.loc.len = static_cast<std::uint32_t>(pos_ - open + 1);
         advance();
+        t.fields.assign(fields_.begin(), fields_.end());  // sized once
+        fields_.clear();
         out_.init.push_back(std::move(t));
         return true;
       }
@@ -102,7 +106,7 @@ class Scanner {
       }
       e.loc.len = static_cast<std::uint32_t>(pos_ - start);
       out_.exprs.push_back(std::move(e));
-      t.fields.push_back(ast::ExprId::from_index(out_.exprs.size() - 1));
+      fields_.push_back(ast::ExprId::from_index(out_.exprs.size() - 1));
     }
   }
 
@@ -212,6 +216,7 @@ class Scanner {
   std::uint32_t line_ = 1;
   bool ascii_ = true;
   ast::FasFile out_;
+  std::vector<ast::ExprId> fields_;  // the tuple being scanned: its fields, before it is sized
 };
 
 }  // namespace

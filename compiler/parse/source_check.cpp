@@ -1,5 +1,7 @@
 #include "parse/source_check.h"
 
+#include <array>
+
 #include <fmt/format.h>
 
 #include "detail/utf8.h"
@@ -7,6 +9,18 @@
 
 namespace fas::parse {
 
+
+namespace {
+// Bytes that need nothing of the loop below but a column: ASCII, printable, and none of what
+// starts a comment or a string, opens or closes a bracket, or is a blank or a minus (a run of
+// minus signs with blanks between nests). A data file is mostly these, a run at a time.
+constexpr std::array<bool, 256> kPlain = [] {
+  std::array<bool, 256> t{};
+  for (int c = 0x21; c < 0x7F; ++c) t[c] = true;
+  for (char c : {'/', '"', '(', ')', '[', ']', '{', '}', '-', '*', '\\'}) t[static_cast<unsigned char>(c)] = false;
+  return t;
+}();
+}  // namespace
 
 bool check_source(const SourceManager& sources, SourceId file, Lexicon lex, Diagnostics& diags) {
   const SourceFile& f = sources.get(file);
@@ -17,6 +31,14 @@ bool check_source(const SourceManager& sources, SourceId file, Lexicon lex, Diag
   enum class In { Code, LineComment, BlockComment, String } in = In::Code;
   Loc comment_start;
   for (std::size_t p = 0; p < text.size();) {
+    if (in == In::Code && kPlain[static_cast<unsigned char>(text[p])]) {
+      std::size_t q = p + 1;
+      while (q < text.size() && kPlain[static_cast<unsigned char>(text[q])]) ++q;
+      col += static_cast<std::uint32_t>(q - p);
+      p = q;
+      minus_run = 0;
+      continue;
+    }
     std::size_t n = utf8_sequence_length(text, p);
     if (n == 0) {
       diags.report(DiagKind::InvalidEncoding, here(),
