@@ -17,22 +17,27 @@ struct ChainSession::Impl {
 
   explicit Impl(std::shared_ptr<const CompiledRules> r) : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off) {}
 
-  ChainFiring fire(Agenda::Handle h) {
-    const Activation& a = env.agenda().get(h);
-    ChainFiring f;
+  Activation fired;  // the best activation, copied: the agenda's entry goes with its match
+
+  void fire(Agenda::Handle h, ChainFiring& f) {
+    fired = env.agenda().get(h);
     f.time = env.time();
-    f.rule = a.rule;
-    f.facts.assign(a.facts.begin(), a.facts.end());
-    for (FactId id : f.facts)
-      f.matched.push_back(id.valid() ? std::vector<Value>(env.facts().fields(id).begin(), env.facts().fields(id).end())
-                                     : std::vector<Value>{});
-    Activation fired = a;  // the agenda's entry goes with its match
+    f.rule = fired.rule;
+    f.facts.assign(fired.facts.begin(), fired.facts.end());
+    f.matched.resize(f.facts.size());
+    for (std::size_t l = 0; l < f.facts.size(); ++l) {
+      f.matched[l].clear();
+      if (f.facts[l].valid()) {
+        auto fields = env.facts().fields(f.facts[l]);
+        f.matched[l].assign(fields.begin(), fields.end());
+      }
+    }
     env.evaluate(fired, scratch);
-    f.actions = scratch.actions;
+    f.actions.resize(scratch.actions.size());
+    for (std::size_t i = 0; i < scratch.actions.size(); ++i) f.actions[i].assign(scratch.actions[i].begin(), scratch.actions[i].end());
     f.delay = scratch.delay;
     env.retire(h);
     env.apply(fired, scratch);
-    return f;
   }
 };
 
@@ -65,18 +70,27 @@ WorkingMemory::Insert ChainSession::assert_fact(std::span<const Value> fields) {
 bool ChainSession::retract_fact(FactId id) { return impl_->env.retract_fact(id); }
 
 std::optional<ChainFiring> ChainSession::step() {
+  ChainFiring f;
+  if (!step(f)) return std::nullopt;
+  return f;
+}
+
+bool ChainSession::step(ChainFiring& out) {
   Impl& s = *impl_;
   for (;;) {
     // The unconditional firings of the last tick go first (done by the time update, in order).
     if (!s.due.empty()) {
-      ChainFiring f = std::move(s.due.front());
+      out = std::move(s.due.front());
       s.due.pop_front();
-      return f;
+      return true;
     }
-    if (auto best = s.env.agenda().best()) return s.fire(*best);
+    if (auto best = s.env.agenda().best()) {
+      s.fire(*best, out);
+      return true;
+    }
     Time at = s.env.next_event();
     s.ticked.clear();
-    if (!s.env.advance(&s.ticked)) return std::nullopt;
+    if (!s.env.advance(&s.ticked)) return false;
     for (PeriodicFiring& p : s.ticked) {
       ChainFiring f;
       f.time = at;

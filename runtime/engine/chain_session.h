@@ -58,6 +58,9 @@ class ChainSession {
   // Fires the best activation; when none is enabled, first advances time to the next delayed
   // facts and unconditional firings. Nothing when nothing is enabled and nothing can come.
   std::optional<ChainFiring> step();
+  // The same into `out`, whose buffers are reused (a run of millions of firings allocates
+  // nothing for them once they have grown); false for nothing.
+  bool step(ChainFiring& out);
 
  private:
   struct Impl;

@@ -343,23 +343,23 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
               // so it costs a hash a firing and finds a loop within twice its length.
               LoopCheck loops(session);
               if (goal) out.goal(session.time());
+              ChainFiring f;  // reused from firing to firing
               while (firings < args->max_firings) {
                 if (interrupt.requested()) {
                   out.end(session, "interrupted", firings);
                   return kExitInterrupted;
                 }
-                auto f = session.step();
-                if (!f) {
+                if (!session.step(f)) {
                   if (!goal && session.goal_holds()) out.goal(session.time());
                   out.end(session, "quiescent", firings);
                   return kExitOk;
                 }
                 ++firings;
-                out.firing(*f);
+                out.firing(f);
                 if (!goal && session.goal_holds()) out.goal(session.time());
                 goal = session.goal_holds();
                 if (args->loop_check)
-                  if (std::string loop = loops.after(session, f->rule, firings); !loop.empty()) {
+                  if (std::string loop = loops.after(session, f.rule, firings); !loop.empty()) {
                     out.end(session, "loop", firings, loop);
                     return kExitBudget;
                   }
