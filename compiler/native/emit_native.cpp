@@ -707,7 +707,9 @@ class Generator {
          "    for (std::uint32_t j = kIndexFields[i].begin; j < kIndexFields[i].end; ++j) h = key(h, r[kKeyLevels[j]][kKeyFields[j]]);\n"
          "    index[n] = i;\n    keys[n] = h;\n  }\n"
          "  m.memo_add(memo, T.data(), levels, index.data(), keys.data(), n);\n}\n\n";
-    // Discrimination: by arity, then by field 0's constant (a sorted table), then the rest.
+    // Discrimination: by arity, then by field 0's constant (a switch per kind, which the compiler
+    // makes a jump table or a search tree: a sorted table's equal_range was 3% of a node), then
+    // the rest.
     std::map<std::uint16_t, std::vector<std::pair<std::pair<int, std::uint64_t>, std::uint32_t>>> by_head;
     std::map<std::uint16_t, std::vector<std::uint32_t>> rest;
     std::size_t max_arity = 1, max_accept = 1;
@@ -724,15 +726,10 @@ class Generator {
       by_head[n.arity].push_back({{static_cast<int>(head->value.kind()), value_bits(head->value)}, static_cast<std::uint32_t>(a)});
     }
     stride_ = max_arity;
-    s += "struct Disc {\n  std::uint8_t kind;\n  std::uint64_t bits;\n  std::uint32_t alpha;\n};\n"
-         "bool disc_less(const Disc& a, const Disc& b) { return a.kind != b.kind ? a.kind < b.kind : a.bits < b.bits; }\n";
     std::set<std::uint16_t> arities;
     for (auto& [ar, v] : by_head) {
       std::sort(v.begin(), v.end());
       arities.insert(ar);
-      s += fmt::format("const std::array<Disc, {}> kDisc{} = {{{{\n", v.size(), ar);
-      for (const auto& [k, a] : v) s += fmt::format("    {{{}, 0x{:x}ull, {}u}},\n", k.first, k.second, a);
-      s += "}};\n";
     }
     for (auto& [ar, v] : rest) {
       arities.insert(ar);
@@ -745,9 +742,22 @@ class Generator {
          "  std::uint32_t n = 0;\n  switch (arity) {\n";
     for (std::uint16_t ar : arities) {
       s += fmt::format("    case {}: {{\n", ar);
-      if (by_head.count(ar))
-        s += fmt::format("      auto range = std::equal_range(kDisc{0}.begin(), kDisc{0}.end(), Disc{{x[0].kind, static_cast<std::uint64_t>(x[0].bits), 0}}, disc_less);\n"
-                         "      for (auto d = range.first; d != range.second; ++d)\n        if (kAlphas[d->alpha].test(x)) out[n++] = d->alpha;\n", ar);
+      if (auto heads = by_head.find(ar); heads != by_head.end()) {
+        // Sorted by (kind, bits): one switch per kind, one case per constant.
+        const auto& v = heads->second;
+        for (std::size_t i = 0; i < v.size();) {
+          int kind = v[i].first.first;
+          s += fmt::format("      if (x[0].kind == {}) switch (static_cast<std::uint64_t>(x[0].bits)) {{\n", kind);
+          for (; i < v.size() && v[i].first.first == kind;) {
+            std::uint64_t bits = v[i].first.second;
+            s += fmt::format("        case 0x{:x}ull:\n", bits);
+            for (; i < v.size() && v[i].first.first == kind && v[i].first.second == bits; ++i)
+              s += fmt::format("          if (test_{0}(x)) out[n++] = {0};\n", v[i].second);
+            s += "          break;\n";
+          }
+          s += "        default: break;\n      }\n";
+        }
+      }
       if (rest.count(ar))
         s += fmt::format("      for (std::uint32_t a : kRest{})\n        if (kAlphas[a].test(x)) out[n++] = a;\n", ar);
       s += "      break;\n    }\n";
