@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "detail/field_pool.h"
+#include "detail/array_pool.h"
 #include "detail/hash.h"
 #include "detail/id.h"
 #include "detail/value.h"
@@ -64,7 +64,7 @@ class WorkingMemory {
   void grow_index();
 
   std::vector<Record> facts_;
-  FieldPool values_;
+  FieldPool values_{Value::integer(0)};
   std::vector<FactId> free_ids_;
   std::vector<std::uint64_t> index_;  // open addressing: hash high half | fact id + 1 (0 empty)
   std::size_t index_used_ = 0;        // live entries and tombstones

@@ -18,7 +18,7 @@
 #include "engine/firing.h"
 #include "detail/agenda.h"
 #include "detail/environment_state.h"
-#include "detail/field_pool.h"
+#include "detail/array_pool.h"
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
 #include "match/naive_matcher.h"
@@ -187,7 +187,7 @@ class Environment {
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
   Delayed delayed_;
-  FieldPool delayed_fields_;
+  FieldPool delayed_fields_{Value::integer(0)};
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike

@@ -146,14 +146,7 @@ ReteMatcher::TokenId ReteMatcher::make_token(NodeId node, TokenId parent, FactId
   }
   const BetaNode& n = rs_.node(node);
   std::uint16_t level = n.kind == NodeKind::Terminal ? rs_.node(n.parent).level : n.level;
-  std::uint32_t facts;
-  if (level < free_token_facts_.size() && !free_token_facts_[level].empty()) {
-    facts = free_token_facts_[level].back();
-    free_token_facts_[level].pop_back();
-  } else {
-    facts = static_cast<std::uint32_t>(token_facts_.size());
-    token_facts_.resize(token_facts_.size() + level);
-  }
+  std::uint32_t facts = token_facts_.take(level);
   Token& tok = tokens_[t];
   tok = Token{};
   tok.node = node;
@@ -249,7 +242,7 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
         break;
       }
       const Rule& r = rs_.rule(n.rule);
-      std::span<const FactId> facts(token_facts_.data() + tokens_[t].facts, r.levels);
+      std::span<const FactId> facts = token_facts_.get(tokens_[t].facts, r.levels);
       tokens_[t].activation = agenda_.add(rs_, wm_, n.rule, facts, r.unconditional);
       break;
     }
@@ -303,8 +296,7 @@ void ReteMatcher::remove_token(TokenId t) {
   tokens_[moved].pos = tok.pos;
   ns.tokens.pop_back();
   std::uint16_t level = n.kind == NodeKind::Terminal ? rs_.node(n.parent).level : n.level;
-  if (level >= free_token_facts_.size()) free_token_facts_.resize(level + 1);
-  free_token_facts_[level].push_back(tok.facts);
+  token_facts_.free(tok.facts, level);
   tok.activation = kNoActivation;
   free_tokens_.push_back(t);
   --live_tokens_;

@@ -11,6 +11,7 @@
 
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
+#include "detail/array_pool.h"
 #include "detail/working_memory.h"
 #include "match/delta_matcher.h"
 #include "match/join_index.h"
@@ -91,8 +92,7 @@ class ReteMatcher final : public DeltaMatcher {
   std::vector<TokenId> fact_tokens_;  // per fact: head of its token list
   std::vector<Token> tokens_;
   std::vector<TokenId> free_tokens_;
-  std::vector<FactId> token_facts_;
-  std::vector<std::vector<std::uint32_t>> free_token_facts_;  // by level
+  ArrayPool<FactId> token_facts_;  // each token's facts, level-long
   // The alpha network's discrimination: a fact reaches only the alpha memories whose constant
   // tests can hold. Alphas are grouped by (arity, field 0's constant); a large group is split
   // again on the field most of its alphas test with a constant (a rule set of 10,000 rules
