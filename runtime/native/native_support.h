@@ -17,6 +17,7 @@
 // what the match cost.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <set>
@@ -149,10 +150,12 @@ class Matcher {
   // The fact's row, kept until it is erased (its first `arity` fields; arity <= stride).
   [[gnu::noinline]] const V* store(std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {
     if (f >= present_.size()) {
-      present_.resize(f + 1, 0);
-      rows_.resize(static_cast<std::size_t>(f + 1) * stride_);
-      memberships_.resize(f + 1);
-      fact_head_.resize(f + 1, kNone);
+      // Ids come in order as a data file loads: grown by doubling, not one id at a time.
+      std::size_t n = std::max<std::size_t>(f + 1, present_.size() * 2);
+      present_.resize(n, 0);
+      rows_.resize(n * stride_);
+      member_head_.resize(n, kNone);
+      fact_head_.resize(n, kNone);
     }
     std::memcpy(static_cast<void*>(rows_.data() + static_cast<std::size_t>(f) * stride_), fields, arity * sizeof(V));
     present_[f] = 1;
@@ -162,27 +165,42 @@ class Matcher {
 
   [[gnu::noinline]] void alpha_add(std::uint32_t alpha, std::uint32_t f) {
     auto& items = alpha_items_[alpha];
-    memberships_[f].emplace_back(alpha, static_cast<std::uint32_t>(items.size()));
+    std::uint32_t m;
+    if (free_member_ != kNone) {
+      m = free_member_;
+      free_member_ = members_[m].next;
+    } else {
+      m = static_cast<std::uint32_t>(members_.size());
+      members_.emplace_back();
+    }
+    members_[m] = Member{alpha, static_cast<std::uint32_t>(items.size()), member_head_[f]};
+    member_head_[f] = m;
     items.push_back(f);
   }
-  // The alphas f is in, into out; how many.
+  // The alphas f is in, into out, in the order it joined them; how many.
   std::uint32_t alphas_of(std::uint32_t f, std::uint32_t* out) const {
     std::uint32_t n = 0;
-    for (auto [alpha, pos] : memberships_[f]) out[n++] = alpha;
+    for (std::uint32_t m = member_head_[f]; m != kNone; m = members_[m].next) out[n++] = members_[m].alpha;
+    std::reverse(out, out + n);
     return n;
   }
   // Takes f out of every alpha memory it is in.
   [[gnu::noinline]] void alpha_remove_all(std::uint32_t f) {
-    for (auto [alpha, pos] : memberships_[f]) {
-      auto& items = alpha_items_[alpha];
+    std::uint32_t m = member_head_[f];
+    while (m != kNone) {
+      const Member mine = members_[m];
+      auto& items = alpha_items_[mine.alpha];
       std::uint32_t moved = items.back();
-      items[pos] = moved;
+      items[mine.pos] = moved;
       items.pop_back();
       if (moved != f)
-        for (auto& m : memberships_[moved])
-          if (m.first == alpha) m.second = pos;
+        for (std::uint32_t k = member_head_[moved]; k != kNone; k = members_[k].next)
+          if (members_[k].alpha == mine.alpha) members_[k].pos = mine.pos;
+      members_[m].next = free_member_;
+      free_member_ = m;
+      m = mine.next;
     }
-    memberships_[f].clear();
+    member_head_[f] = kNone;
   }
 
   // From now on, every record made and gone is logged, and one that goes is kept for rewind().
@@ -385,7 +403,14 @@ class Matcher {
   std::vector<V> rows_;
   std::vector<std::uint8_t> present_;
   std::vector<std::vector<std::uint32_t>> alpha_items_;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> memberships_;  // per fact: (alpha, position)
+  // Per fact, the alpha memories it is in: a list of members (its alpha and its position there)
+  // in one pool, newest first, so a fact's first membership allocates nothing.
+  struct Member {
+    std::uint32_t alpha = 0, pos = 0, next = kNone;
+  };
+  std::vector<Member> members_;
+  std::vector<std::uint32_t> member_head_;  // per fact
+  std::uint32_t free_member_ = kNone;
   std::vector<Act> acts_;
   std::vector<std::uint32_t> act_facts_;  // levels_ per match
   std::vector<std::uint32_t> next_, prev_;  // per (match, level): the links of its fact's list
