@@ -826,6 +826,13 @@ class Generator {
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
+    // A fact into and out of its memories and indexes, without its matches: the part of a fact's
+    // coming and going that undoing it repeats (the log puts the matches back).
+    s += "void memories_in(fasc_native::Matcher& m, const std::uint32_t* acc, std::uint32_t n, std::uint32_t f, const V* x) {\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n}\n"
+         "void memories_out(fasc_native::Matcher& m, const std::uint32_t* acc, std::uint32_t n, std::uint32_t f, const V* x) {\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
+         "  m.alpha_remove_all(f);\n}\n";
     s += "void insert(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {\n"
          "  if (arity > kStride) return;  // no condition has so many fields\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
@@ -835,7 +842,7 @@ class Generator {
          "  // The matches f blocks go first, found in the memories without it; then f goes in, and\n"
          "  // the matches it makes come.\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, false);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n"
+         "  memories_in(m, acc.data(), n, f, x);\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_pos(m, acc[i], f);\n}\n";
     s += "void erase(void* p, std::uint32_t f) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
@@ -845,8 +852,7 @@ class Generator {
          "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
          "  // f's matches go, then f; then the matches it blocked come, found in the memories without it.\n"
          "  m.drop_matches_of(f);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
-         "  m.alpha_remove_all(f);\n"
+         "  memories_out(m, acc.data(), n, f, x);\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, true);\n"
          "  m.forget(f);\n}\n";
     s += "void keep_log(void* p) { static_cast<fasc_native::Matcher*>(p)->keep_log(); }\n"
@@ -856,19 +862,15 @@ class Generator {
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  m.rewind(mark);\n"
          "  if (!m.present(f)) return;\n"
-         "  const V* x = m.row(f);\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
-         "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
-         "  m.alpha_remove_all(f);\n"
+         "  memories_out(m, acc.data(), m.alphas_of(f, acc.data()), f, m.row(f));\n"
          "  m.forget(f);\n}\n"
          "void unerase(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity, std::uint64_t mark) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (arity <= kStride) {\n"
          "    std::array<std::uint32_t, kMaxAccept> acc;\n"
          "    const V* x = m.store(f, fields, arity);\n"
-         "    std::uint32_t n = accept(x, arity, acc.data());\n"
-         "    for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n"
+         "    memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
          "  }\n"
          "  m.rewind(mark);\n}\n";
     s += "std::uint64_t goal_matches(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->goal_matches(); }\n";

@@ -17,7 +17,7 @@ namespace {
 constexpr std::array<bool, 256> kPlain = [] {
   std::array<bool, 256> t{};
   for (int c = 0x21; c < 0x7F; ++c) t[c] = true;
-  for (char c : {'/', '"', '(', ')', '[', ']', '{', '}', '-', '*', '\\'}) t[static_cast<unsigned char>(c)] = false;
+  for (char c : {'/', '"', '(', ')', '[', ']', '{', '}', '-'}) t[static_cast<unsigned char>(c)] = false;
   return t;
 }();
 }  // namespace

@@ -23,10 +23,15 @@ void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<Nativ
 void NativeMatcher::suspend(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.suspend(handle); }
 void NativeMatcher::resume(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.resume(handle); }
 
-void NativeMatcher::on_insert(FactId f) {
+std::pair<const fasc_value*, std::uint32_t> NativeMatcher::row(FactId f) const {
   std::span<const Value> fields = wm_.fields(f);
   // The layouts are asserted equal (native_module.h); the module copies the fields into its own rows.
-  api_.insert(matcher_, f.value, reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size()));
+  return {reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size())};
+}
+
+void NativeMatcher::on_insert(FactId f) {
+  auto [fields, arity] = row(f);
+  api_.insert(matcher_, f.value, fields, arity);
 }
 
 void NativeMatcher::on_erase(FactId f) { api_.erase(matcher_, f.value); }
@@ -40,8 +45,8 @@ std::size_t NativeMatcher::log_mark() const { return api_.log_mark(matcher_); }
 void NativeMatcher::undo_insert(FactId f, std::size_t mark) { api_.uninsert(matcher_, f.value, mark); }
 
 void NativeMatcher::undo_erase(FactId f, std::size_t mark) {
-  std::span<const Value> fields = wm_.fields(f);
-  api_.unerase(matcher_, f.value, reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size()), mark);
+  auto [fields, arity] = row(f);
+  api_.unerase(matcher_, f.value, fields, arity, mark);
 }
 
 }  // namespace fas

@@ -4,6 +4,8 @@
 // exactly as the RETE interpreter does (match/rete_matcher.h).
 #pragma once
 
+#include <utility>
+
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
@@ -30,6 +32,8 @@ class NativeMatcher final : public DeltaMatcher {
   static void remove(void* self, std::uint32_t handle);
   static void suspend(void* self, std::uint32_t handle);
   static void resume(void* self, std::uint32_t handle);
+  // A fact's fields as the module reads them, and how many.
+  [[nodiscard]] std::pair<const fasc_value*, std::uint32_t> row(FactId f) const;
 
   const CompiledRules& rs_;
   const WorkingMemory& wm_;

@@ -1,5 +1,7 @@
 #include "search/estimator.h"
 
+#include "detail/hash.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,6 +35,7 @@ Estimator::Estimator(const CompiledRules& rs)
     // Rounded as a rule's delay of the same value is (the estimate stays admissible).
     for (const andor::Op& op : g.ops)
       info.op_time.push_back(Time::from_units(rs.heuristic.op_time ? *rs.heuristic.op_time : op.time.mean()).value_or(Time()));
+    if (g.nodes.size() <= 64) info.root_costs.resize(kRootCosts);
     graphs_.push_back(std::move(info));
   }
   reset(counts_);
@@ -140,9 +143,8 @@ std::pair<Time, Time> Estimator::root_cost(const Product& product) const {
   std::size_t gi = product.graph;
   const andor::Graph& g = rs_.graphs[gi];
   auto& known = graphs_[gi].root_costs;
-  bool keyed = g.nodes.size() <= 64;
-  if (keyed)
-    if (auto it = known.find(product.held); it != known.end()) return it->second;
+  GraphInfo::RootCost* slot = known.empty() ? nullptr : &known[avalanche(product.held) & (known.size() - 1)];
+  if (slot && slot->valid && slot->held == product.held) return {slot->work, slot->path};
   std::vector<Time>& w = work_;
   std::vector<Time>& p = path_;
   w.assign(g.nodes.size(), Time());
@@ -169,12 +171,8 @@ std::pair<Time, Time> Estimator::root_cost(const Product& product) const {
     w[i] = best_w;
     p[i] = best_p;
   }
-  std::pair<Time, Time> cost{w[g.root.index()], p[g.root.index()]};
-  if (keyed) {
-    if (known.size() >= kRootCosts) known.clear();
-    known.emplace(product.held, cost);
-  }
-  return cost;
+  if (slot) *slot = {product.held, true, w[g.root.index()], p[g.root.index()]};
+  return {w[g.root.index()], p[g.root.index()]};
 }
 
 }  // namespace fas::search

@@ -18,7 +18,6 @@
 
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -90,10 +89,16 @@ class Estimator final : public FactCounter {
     // Graphs of at most 64 nodes: root_cost by the set of nodes held (Product::held). A search
     // meets the same few sets of a product's subassemblies again and again (pump-gearbox: a
     // root_cost was 900 instructions, 7% of a node), and the set is the whole key, so a hit is
-    // exact. At most kRootCosts entries, then it starts again.
-    mutable std::unordered_map<std::uint64_t, std::pair<Time, Time>> root_costs;
+    // exact. Direct-mapped, as the transposition table is: a set takes its slot from whatever
+    // was there, and the search allocates nothing for it.
+    struct RootCost {
+      std::uint64_t held = 0;
+      bool valid = false;
+      Time work, path;
+    };
+    mutable std::vector<RootCost> root_costs;  // kRootCosts, or none (a larger graph)
   };
-  static constexpr std::size_t kRootCosts = std::size_t{1} << 16;
+  static constexpr std::size_t kRootCosts = 1024;
   // `saved`: each product changed is saved there first (once). Most facts are neither `held`
   // nor `units` facts, and most of the calls (every fact in and out, four a child in Sort) are
   // told so by the arity and first constant of each, inline (a fifth of the calls got past them
