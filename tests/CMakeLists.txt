@@ -15,6 +15,7 @@ add_executable(fasc_unit_tests
   unit/examples/waltz_test.cpp
   unit/examples/two_robot_cell_test.cpp
   unit/examples/workstation_test.cpp
+  unit/instance/instance_facts_test.cpp
   unit/load/load_test.cpp
   unit/parse/fact_scanner_test.cpp
   unit/parse/parse_test.cpp

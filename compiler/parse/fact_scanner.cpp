@@ -16,18 +16,20 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_ident_start(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
 bool is_ident(char c) { return is_ident_start(c) || is_digit(c); }
 
+// Reads a file of init blocks and hands each tuple's fields, literals and places, to `sink`:
+// sink.tuple(loc, literals, places) returns false to stop. Sink::kAscii: decline a file with a
+// byte outside ASCII (a sink that reports columns, which ANTLR counts in code points).
+template <class Sink>
 class Scanner {
  public:
-  Scanner(std::string_view text, SourceId file) : text_(text), file_(file) {
-    out_.file = file;
-    reserve();
-  }
+  Scanner(std::string_view text, SourceId file, Sink& sink) : text_(text), file_(file), sink_(sink) {}
 
-  // The file's tree, or false when any of it is outside the fast path.
+  // True when the whole file was read and the sink took every tuple.
   bool scan() {
+    reserve();
     for (;;) {
       if (!skip_space()) return false;
-      if (at_end()) return true;
+      if (at_end()) return !Sink::kAscii || ascii_;
       if (!is_ident_start(peek())) return false;
       std::size_t start = pos_;
       while (!at_end() && is_ident(peek())) advance();
@@ -37,9 +39,6 @@ class Scanner {
       if (!init_block()) return false;
     }
   }
-
-  ast::FasFile take() { return std::move(out_); }
-  [[nodiscard]] bool ascii() const { return ascii_; }
 
  private:
   // Room for every tuple and field at once: a million facts grown by doubling would hold the
@@ -54,8 +53,7 @@ class Scanner {
       else if (gap && !space && c != ')') ++words;
       gap = space || c == '(';
     }
-    out_.init.reserve(tuples);
-    out_.exprs.reserve(words);
+    sink_.reserve(tuples, words);
   }
 
   bool init_block() {
@@ -71,9 +69,8 @@ class Scanner {
   }
 
   bool tuple() {
-    fields_.clear();
-    ast::Tuple t;
-    t.loc = here(1);
+    std::size_t n = 0;
+    Loc loc = here(1);
     std::size_t open = pos_;
     std::uint32_t open_line = line_;
     advance();
@@ -81,32 +78,35 @@ class Scanner {
       if (!skip_space() || at_end()) return false;
       char c = peek();
       if (c == ')') {
-        if (line_ == open_line) t.loc.len = static_cast<std::uint32_t>(pos_ - open + 1);
+        if (line_ == open_line) loc.len = static_cast<std::uint32_t>(pos_ - open + 1);
         advance();
-        t.fields.assign(fields_.begin(), fields_.end());  // sized once
-        fields_.clear();
-        out_.init.push_back(std::move(t));
-        return true;
+        return sink_.tuple(loc, std::span<const ast::Literal>(lits_.data(), n), std::span<const Loc>(locs_.data(), n));
       }
-      ast::Expr e;
-      e.kind = ast::ExprKind::Literal;
-      e.loc = here(0);
+      if (n == lits_.size()) {
+        lits_.emplace_back();
+        locs_.emplace_back();
+      }
+      ast::Literal& lit = lits_[n];
+      Loc& at = locs_[n];
+      at = here(0);
+      lit.text.clear();  // as the grammar's literal: the fields of other kinds empty
+      lit.i = 0;
+      lit.d = 0;
       std::size_t start = pos_;
       if (is_ident_start(c)) {
         while (!at_end() && is_ident(peek())) advance();
         if (!at_end() && peek() == '(') return false;  // a call
-        e.lit.kind = ast::LitKind::Symbol;
-        e.lit.text.assign(text_.substr(start, pos_ - start));
+        lit.kind = ast::LitKind::Symbol;
+        lit.text.assign(text_.substr(start, pos_ - start));
       } else if (is_digit(c) || (c == '-' && pos_ + 1 < text_.size() && is_digit(text_[pos_ + 1]))) {
-        if (!number(e.lit)) return false;
+        if (!number(lit)) return false;
       } else if (c == '"') {
-        if (!string(e.lit)) return false;
+        if (!string(lit)) return false;
       } else {
         return false;  // a variable, a nested tuple, an operator: the full grammar's
       }
-      e.loc.len = static_cast<std::uint32_t>(pos_ - start);
-      out_.exprs.push_back(std::move(e));
-      fields_.push_back(ast::ExprId::from_index(out_.exprs.size() - 1));
+      at.len = static_cast<std::uint32_t>(pos_ - start);
+      ++n;
     }
   }
 
@@ -193,8 +193,8 @@ class Scanner {
   [[nodiscard]] bool at_end() const { return pos_ >= text_.size(); }
   [[nodiscard]] char peek() const { return text_[pos_]; }
 
-  // One byte on. A non-ASCII byte stops the fast path at the next check: ANTLR counts columns
-  // in code points, this scanner in bytes.
+  // One byte on. A non-ASCII byte stops a sink that reports columns at the end (kAscii): ANTLR
+  // counts columns in code points, this scanner in bytes.
   void advance() {
     char c = text_[pos_++];
     if (c == '\n') {
@@ -211,20 +211,61 @@ class Scanner {
 
   std::string_view text_;
   SourceId file_;
+  Sink& sink_;
   std::size_t pos_ = 0;
   std::size_t line_start_ = 0;
   std::uint32_t line_ = 1;
   bool ascii_ = true;
-  ast::FasFile out_;
-  std::vector<ast::ExprId> fields_;  // the tuple being scanned: its fields, before it is sized
+  // The tuple being scanned: its fields so far (a literal's text keeps its room between tuples).
+  std::vector<ast::Literal> lits_;
+  std::vector<Loc> locs_;
+};
+
+// The syntax tree FasBuilder would build.
+struct TreeSink {
+  static constexpr bool kAscii = true;
+  ast::FasFile out;
+
+  void reserve(std::size_t tuples, std::size_t words) {
+    out.init.reserve(tuples);
+    out.exprs.reserve(words);
+  }
+  bool tuple(Loc loc, std::span<const ast::Literal> lits, std::span<const Loc> locs) {
+    ast::Tuple t;
+    t.loc = loc;
+    t.fields.reserve(lits.size());  // sized once
+    for (std::size_t i = 0; i < lits.size(); ++i) {
+      ast::Expr& e = out.exprs.emplace_back();
+      e.kind = ast::ExprKind::Literal;
+      e.loc = locs[i];
+      e.lit = lits[i];
+      t.fields.push_back(ast::ExprId::from_index(out.exprs.size() - 1));
+    }
+    out.init.push_back(std::move(t));
+    return true;
+  }
+};
+
+struct VisitorSink {
+  static constexpr bool kAscii = false;
+  FactVisitor& visitor;
+
+  void reserve(std::size_t tuples, std::size_t words) { visitor.reserve(tuples, words); }
+  bool tuple(Loc, std::span<const ast::Literal> lits, std::span<const Loc>) { return visitor.fact(lits); }
 };
 
 }  // namespace
 
 std::optional<ast::FasFile> scan_fact_file(const SourceFile& source, SourceId file) {
-  Scanner scanner(source.text, file);
-  if (!scanner.scan() || !scanner.ascii()) return std::nullopt;
-  return scanner.take();
+  TreeSink sink;
+  sink.out.file = file;
+  if (!Scanner<TreeSink>(source.text, file, sink).scan()) return std::nullopt;
+  return std::move(sink.out);
+}
+
+bool scan_fact_literals(const SourceFile& source, FactVisitor& visitor) {
+  VisitorSink sink{visitor};
+  return Scanner<VisitorSink>(source.text, SourceId(), sink).scan();
 }
 
 }  // namespace fas::parse

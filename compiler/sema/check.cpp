@@ -15,15 +15,17 @@ std::optional<VarId> Scope::find(const std::string& name) const {
   return std::nullopt;
 }
 
-Value Checker::intern(const ast::Literal& lit) {
+Value literal_value(const ast::Literal& lit, SymbolTable& symbols) {
   switch (lit.kind) {
-    case ast::LitKind::Symbol: return Value::symbol(out_.symbols.intern(lit.text));
-    case ast::LitKind::String: return Value::string(out_.symbols.intern(lit.text));
+    case ast::LitKind::Symbol: return Value::symbol(symbols.intern(lit.text));
+    case ast::LitKind::String: return Value::string(symbols.intern(lit.text));
     case ast::LitKind::Int: return Value::integer(lit.i);
     case ast::LitKind::Decimal: return Value::decimal(lit.d);
   }
   return Value::integer(0);
 }
+
+Value Checker::intern(const ast::Literal& lit) { return literal_value(lit, out_.symbols); }
 
 namespace {
 std::optional<Type> parse_type(const std::string& t) {
@@ -113,9 +115,12 @@ void Checker::check_init(const ast::FasFile& f) {
       infos.push_back(FieldInfo{true, *v, type_of(*v), f.expr(id).loc});
     }
     if (!ground) continue;
-    auto admitting = index_->admit(infos, t.loc, [&] { return tuple_text(t); }, diags_);
-    if (admitting.empty()) continue;
-    fact.shape = admitting[0];
+    auto shape = index_->first(infos);
+    if (!shape) {
+      index_->admit(infos, t.loc, [&] { return tuple_text(t); }, diags_);  // the diagnostic
+      continue;
+    }
+    fact.shape = *shape;
     out_.init.push_back(std::move(fact));
   }
 }

@@ -20,4 +20,7 @@ std::optional<Program> check(const ast::Program& program, const SourceManager& s
 std::optional<std::vector<Fact>> check_facts(const ast::Program& program, std::vector<Shape> shapes,
                                              SymbolTable& symbols, const SourceManager& sources, Diagnostics& diags);
 
+// The value of a literal, its symbol or string interned in `symbols`.
+Value literal_value(const ast::Literal& lit, SymbolTable& symbols);
+
 }  // namespace fas::sema

@@ -68,7 +68,25 @@ std::string kind_word(const Value& v) {
 }  // namespace
 
 ShapeIndex::ShapeIndex(const std::vector<Shape>& shapes, const SymbolTable& symbols)
-    : shapes_(shapes), symbols_(symbols), used_(shapes.size(), false) {}
+    : shapes_(shapes), symbols_(symbols), used_(shapes.size(), false) {
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    std::size_t arity = shapes[i].slots.size();
+    if (arity >= by_arity_.size()) by_arity_.resize(arity + 1);
+    by_arity_[arity].push_back(ShapeId::from_index(i));
+  }
+}
+
+std::optional<ShapeId> ShapeIndex::first(std::span<const FieldInfo> fields) {
+  if (fields.size() >= by_arity_.size()) return std::nullopt;
+  std::optional<ShapeId> found;
+  for (ShapeId id : by_arity_[fields.size()]) {
+    std::size_t bad = 0;
+    if (fit(shapes_[id.index()], fields, &bad) != Fit::Yes) continue;
+    used_[id.index()] = true;
+    if (!found) found = id;
+  }
+  return found;
+}
 
 std::optional<SymbolId> ShapeIndex::head(const Shape& s) const {
   if (s.slots.empty() || !s.slots[0].is_const || s.slots[0].constant.kind() != ValueKind::Symbol)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ class ShapeIndex {
   std::vector<ShapeId> admit(std::span<const FieldInfo> fields, Loc loc,
                              const std::function<std::string()>& describe, Diagnostics& diags);
 
+  // The first state that admits `fields`, every admitting one marked used, as admit() does;
+  // nothing, and no diagnostic, when none does (admit() then explains). Allocates nothing:
+  // a data file's every fact.
+  std::optional<ShapeId> first(std::span<const FieldInfo> fields);
+
   [[nodiscard]] bool used(ShapeId id) const { return used_[id.index()]; }
   [[nodiscard]] std::string text(ShapeId id) const;
 
@@ -50,6 +56,7 @@ class ShapeIndex {
   const std::vector<Shape>& shapes_;
   const SymbolTable& symbols_;
   std::vector<bool> used_;
+  std::vector<std::vector<ShapeId>> by_arity_;  // in declaration order
 };
 
 }  // namespace fas::sema

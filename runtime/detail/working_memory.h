@@ -53,10 +53,11 @@ class WorkingMemory {
  private:
   struct Record {
     std::uint32_t offset = 0;
-    std::uint16_t arity = 0;
-    bool alive = false;
+    std::uint32_t slot = 0;  // its entry in index_: erase() writes there without a probe
     std::uint64_t tag = 0;
     std::uint64_t hash = 0, alt = 0;
+    std::uint16_t arity = 0;
+    bool alive = false;
   };
 
   static std::uint64_t hash_of(std::span<const Value> fields);
@@ -66,7 +67,9 @@ class WorkingMemory {
   std::vector<Record> facts_;
   FieldPool values_{Value::integer(0)};
   std::vector<FactId> free_ids_;
-  std::vector<std::uint64_t> index_;  // open addressing: hash high half | fact id + 1 (0 empty)
+  // Open addressing with linear probing, at most 3/4 full with tombstones: hash high half |
+  // fact id + 1 (0 empty)
+  std::vector<std::uint64_t> index_;
   std::size_t index_used_ = 0;        // live entries and tombstones
   std::size_t live_ = 0;
   std::uint64_t next_tag_ = 1;

@@ -52,6 +52,7 @@ void WorkingMemory::grow_index() {
     std::size_t i = facts_[id].hash & mask;
     while (index_[i] != 0) i = (i + 1) & mask;
     index_[i] = entry(static_cast<std::uint32_t>(id + 1), facts_[id].hash);
+    facts_[id].slot = static_cast<std::uint32_t>(i);
     ++index_used_;
   }
 }
@@ -89,7 +90,7 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
 
   if (tag == 0) tag = next_tag_++;
   else next_tag_ = std::max(next_tag_, tag + 1);
-  facts_[id.index()] = Record{offset, arity, true, tag, h, known ? known->alt : hash_fields_alt(fields)};
+  facts_[id.index()] = Record{offset, static_cast<std::uint32_t>(slot), tag, h, known ? known->alt : hash_fields_alt(fields), arity, true};
   if (index_[slot] == 0) ++index_used_;
   index_[slot] = entry(id.value + 1, h);
   ++live_;
@@ -99,8 +100,7 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
 bool WorkingMemory::erase(FactId id) {
   if (!alive(id)) return false;
   Record& r = facts_[id.index()];
-  std::size_t slot = probe(fields(id), r.hash);
-  index_[slot] = kTombstone;
+  index_[r.slot] = kTombstone;
   r.alive = false;
   values_.free(r.offset, r.arity);
   free_ids_.push_back(id);

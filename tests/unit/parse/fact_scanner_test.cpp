@@ -32,15 +32,48 @@ std::string facts_text(const ast::FasFile& f) {
   return out;
 }
 
+// The literals scan_fact_literals hands over, one line a fact, as facts_text prints a tree's.
+struct LiteralsText final : parse::FactVisitor {
+  std::string out;
+  void reserve(std::size_t, std::size_t) override {}
+  bool fact(std::span<const ast::Literal> fields) override {
+    out += "(";
+    for (const ast::Literal& l : fields)
+      out += fmt::format(" [{} {} {} {} {:.17g}]", static_cast<int>(ast::ExprKind::Literal), static_cast<int>(l.kind),
+                         l.text, l.i, l.d);
+    out += ")\n";
+    return true;
+  }
+};
+
+std::string tree_literals_text(const ast::FasFile& f) {
+  std::string out;
+  for (const ast::Tuple& t : f.init) {
+    out += "(";
+    for (ast::ExprId id : t.fields) {
+      const ast::Literal& l = f.expr(id).lit;
+      out += fmt::format(" [{} {} {} {} {:.17g}]", static_cast<int>(f.expr(id).kind), static_cast<int>(l.kind), l.text,
+                         l.i, l.d);
+    }
+    out += ")\n";
+  }
+  return out;
+}
+
 struct Both {
   SourceManager sources;
   Diagnostics diags;
   std::optional<ast::FasFile> fast;
   ast::FasFile full;
+  bool literals_taken = false;
+  std::string literals;
   explicit Both(const std::string& text) {
     SourceId id = sources.add("t.fas", text);
     fast = parse::scan_fact_file(sources.get(id), id);
     full = parse_fas_with_grammar(sources, id, diags);
+    LiteralsText v;
+    literals_taken = parse::scan_fact_literals(sources.get(id), v);
+    literals = v.out;
   }
 };
 
@@ -51,12 +84,22 @@ void check_taken(const std::string& text) {
   REQUIRE_FALSE(b.diags.has_errors());
   CHECK(facts_text(*b.fast) == facts_text(b.full));
   CHECK(b.fast->rules.empty());
+  // Without the tree: the same literals, fact by fact.
+  CHECK(b.literals_taken);
+  CHECK(b.literals == tree_literals_text(b.full));
 }
 
-void check_declined(const std::string& text) {
+// `literals`: whether scan_fact_literals takes it (it reports no column, so it takes a file with
+// bytes outside ASCII, and must then agree with the grammar).
+void check_declined(const std::string& text, bool literals = false) {
   CAPTURE(text);
   Both b(text);
   CHECK_FALSE(b.fast.has_value());
+  CHECK(b.literals_taken == literals);
+  if (literals) {
+    REQUIRE_FALSE(b.diags.has_errors());
+    CHECK(b.literals == tree_literals_text(b.full));
+  }
 }
 
 }  // namespace
@@ -93,7 +136,8 @@ TEST_CASE("the fact scanner leaves everything else to the grammar") {
   check_declined("initial { (a) }");
   check_declined("/* unterminated comment init { (a) }");
   check_declined("init { (caf\xc3\xa9 1) }");  // columns after it are code points in the grammar
-  check_declined("// \xc3\xa9\ninit { (a) }");
+  check_declined("// \xc3\xa9\ninit { (a) }", true);
+  check_declined("init { (s \"caf\xc3\xa9\") (t 2) }", true);
   check_declined("init { (a) } goal (a)");
 }
 
