@@ -14,6 +14,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(FASC_ANTLR_INCLUDE ${_shim} ${ANTLR4_INCLUDE_DIR})
 endif()
 
+set(_fasc_antlr_lazy ${CMAKE_CURRENT_LIST_DIR}/FascAntlrLazy.cmake)
+
 function(fasc_antlr_grammar target)
   cmake_parse_arguments(A "" "GRAMMAR;NAMESPACE" "" ${ARGN})
   get_filename_component(name ${A_GRAMMAR} NAME_WE)
@@ -25,7 +27,9 @@ function(fasc_antlr_grammar target)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out}
     COMMAND ${FASC_ANTLR4} -Dlanguage=Cpp -visitor -no-listener -Werror -package ${A_NAMESPACE}
             -Xexact-output-dir -o ${out} ${A_GRAMMAR}
-    DEPENDS ${A_GRAMMAR}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${out}/${name}Lexer.cpp -DCLASS=${name}Lexer -P ${_fasc_antlr_lazy}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${out}/${name}Parser.cpp -DCLASS=${name}Parser -P ${_fasc_antlr_lazy}
+    DEPENDS ${A_GRAMMAR} ${_fasc_antlr_lazy}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "ANTLR ${name}.g4"
     VERBATIM)

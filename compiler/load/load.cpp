@@ -24,10 +24,26 @@ std::optional<std::string> read_file(const std::filesystem::path& path, std::siz
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read into a string of the file's size when it is known (a 30 MB data file, read once and
+  // not copied); a file whose size is not known ahead (a pipe) is read to its end.
+  std::string text;
+  if (!ec) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) return std::nullopt;
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (in.peek() == std::char_traits<char>::eof()) return text;
+    in.clear();
+  }
+  std::ostringstream rest;
+  rest << in.rdbuf();
   if (in.bad()) return std::nullopt;
-  return ss.str();
+  text += rest.str();
+  if (text.size() > limit) {
+    too_large = text.size();
+    return std::nullopt;
+  }
+  return text;
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "source/source_manager.h"
 
+#include <cstring>
+
 namespace fas {
 
 std::string_view SourceFile::line_text(std::uint32_t line) const {
@@ -17,8 +19,12 @@ SourceId SourceManager::add(std::string path, std::string text, bool from_stdlib
   f.text = std::move(text);
   f.from_stdlib = from_stdlib;
   f.line_starts.push_back(0);
-  for (std::uint32_t i = 0; i < f.text.size(); ++i)
-    if (f.text[i] == '\n' && i + 1 < f.text.size()) f.line_starts.push_back(i + 1);
+  const char* begin = f.text.data();
+  const char* end = begin + f.text.size();
+  for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p))));) {
+    if (++p == end) break;
+    f.line_starts.push_back(static_cast<std::uint32_t>(p - begin));
+  }
   files_.push_back(std::move(f));
   return SourceId::from_index(files_.size() - 1);
 }

@@ -39,6 +39,8 @@ class ArrayPool {
     if (length >= free_.size()) free_.resize(length + 1);
     free_[length].push_back(offset);
   }
+  // Room for `more` items beyond those taken, without growing.
+  void reserve(std::size_t more) { items_.reserve(items_.size() + more); }
   [[nodiscard]] std::span<const T> get(std::uint32_t offset, std::size_t length) const { return {items_.data() + offset, length}; }
   [[nodiscard]] const T& operator[](std::size_t i) const { return items_[i]; }
   T& operator[](std::size_t i) { return items_[i]; }

@@ -33,6 +33,14 @@ class WorkingMemory {
   // Removes a fact that is there; returns false (and changes nothing) for one that is not.
   bool erase(FactId id);
 
+  // Room for `facts` facts of `values` fields in all without growing (a data file's facts).
+  void reserve(std::size_t facts, std::size_t values);
+  // Starts bringing the index entry an insert of a fact with hash `main` probes first into the
+  // cache, so that its miss overlaps other work (the next facts' hashing, a firing's deletes).
+  void prefetch(std::uint64_t main) const {
+    if (!index_.empty()) __builtin_prefetch(&index_[main & (index_.size() - 1)]);
+  }
+
   [[nodiscard]] FactId find(std::span<const Value> fields) const;
   [[nodiscard]] bool alive(FactId id) const {
     return id.index() < facts_.size() && facts_[id.index()].alive;
@@ -62,7 +70,7 @@ class WorkingMemory {
 
   static std::uint64_t hash_of(std::span<const Value> fields);
   std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
-  void grow_index();
+  void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full
 
   std::vector<Record> facts_;
   FieldPool values_{Value::integer(0)};

@@ -5,9 +5,11 @@
 #include "native/native_matcher.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <stdexcept>
 
+#include <boost/container/small_vector.hpp>
 
 namespace fas {
 
@@ -46,10 +48,10 @@ Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, c
     if (rs.rules[r].unconditional)
       ticks_[r] = plan_period(rs.rules[r]);
   if (!start) {
-    for (const auto& f : rs.init) insert(f, 0, false);
+    insert_initial(rs.init);
   } else {
     now_ = start->time;
-    for (const auto& f : start->facts) insert(f, 0, false);
+    insert_initial(start->facts);
     for (const auto& p : start->delayed) delayed_in(Key{std::max(p.at, now_), seq_++}, p.fields);
     for (std::size_t r = 0; r < start->ticks.size() && r < ticks_.size(); ++r)
       if (rs.rules[r].unconditional) ticks_[r] = start->ticks[r];
@@ -128,6 +130,27 @@ std::uint64_t Environment::relative_hash() const {
 
 std::uint64_t Environment::check() const { return sums_.check(now_); }
 
+template <class Facts>
+void Environment::insert_initial(const Facts& facts) {
+  std::size_t values = 0;
+  for (const auto& f : facts) values += f.size();
+  wm_.reserve(facts.size(), values);
+  // A million facts probe a 32 MiB index at random: each probe's miss is started kAhead facts
+  // before the insert that needs it.
+  constexpr std::size_t kAhead = 8;
+  std::array<FactHash, kAhead> ahead;
+  auto fetch = [&](std::size_t i) {
+    ahead[i % kAhead] = fact_hash(facts[i]);
+    wm_.prefetch(ahead[i % kAhead].main);
+  };
+  for (std::size_t i = 0; i < std::min(kAhead, facts.size()); ++i) fetch(i);
+  for (std::size_t i = 0; i < facts.size(); ++i) {
+    FactHash h = ahead[i % kAhead];
+    if (i + kAhead < facts.size()) fetch(i + kAhead);
+    insert(facts[i], 0, false, &h);
+  }
+}
+
 WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known) {
   auto r = wm_.insert(fields, tag, known);
   if (!r.inserted) return r;
@@ -177,10 +200,18 @@ void Environment::fire(const Activation& a, EvaluatedFiring& out) {
 void Environment::evaluate(const Activation& a, EvaluatedFiring& out) const { evaluate_firing(rs_, wm_, a, out); }
 
 void Environment::apply(const Activation& a, const EvaluatedFiring& out) {
+  // The adds' index entries are fetched while the deletes run.
+  boost::container::small_vector<FactHash, 4> hashes;
+  if (out.delay == Time())
+    for (const auto& fields : out.adds) {
+      hashes.push_back(fact_hash(fields));
+      wm_.prefetch(hashes.back().main);
+    }
   for (FactId d : out.deletes) erase(d, true);
-  for (const auto& fields : out.adds) {
+  for (std::size_t i = 0; i < out.adds.size(); ++i) {
+    const auto& fields = out.adds[i];
     if (out.delay == Time()) {
-      insert(fields, 0, true);
+      insert(fields, 0, true, &hashes[i]);
       continue;
     }
     auto key = std::pair(arrival_time(rs_.rule(a.rule), now_, out.delay), seq_++);

@@ -170,6 +170,10 @@ class Environment {
   }
   // `known`: the fact's hashes when the caller has them.
   WorkingMemory::Insert insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known = nullptr);
+  // The facts a run starts from, in order (each a range of values), unrecorded: room made
+  // once, and each fact's index entry fetched a few facts ahead.
+  template <class Facts>
+  void insert_initial(const Facts& facts);
   void delayed_in(Key key, std::span<const Value> fields, const FactHash* known = nullptr);
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);

@@ -41,9 +41,9 @@ std::size_t WorkingMemory::probe(std::span<const Value> fields, std::uint64_t h)
   }
 }
 
-void WorkingMemory::grow_index() {
+void WorkingMemory::grow_index(std::size_t live) {
   std::size_t size = std::max<std::size_t>(64, index_.size());
-  while (live_ * 2 + 2 > size) size *= 2;  // load at most 1/2, tombstones dropped on rebuild
+  while (live * 2 + 2 > size) size *= 2;  // load at most 1/2, tombstones dropped on rebuild
   index_.assign(size, 0);
   index_used_ = 0;
   for (std::size_t id = 0; id < facts_.size(); ++id) {
@@ -57,6 +57,12 @@ void WorkingMemory::grow_index() {
   }
 }
 
+void WorkingMemory::reserve(std::size_t facts, std::size_t values) {
+  facts_.reserve(facts_.size() + facts);
+  values_.reserve(values);
+  if ((live_ + facts) * 2 + 2 > index_.size()) grow_index(live_ + facts);
+}
+
 FactId WorkingMemory::find(std::span<const Value> fields) const {
   if (index_.empty()) return {};
   std::size_t slot = probe(fields, hash_of(fields));
@@ -66,7 +72,7 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
 
 WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
   assert(!fields.empty());
-  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index();
+  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_);
   std::uint64_t h = known ? known->main : hash_of(fields);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};

@@ -12,6 +12,8 @@
 namespace fas::cli {
 
 std::string tuple_text(const SymbolTable& symbols, std::span<const Value> t);
+// The same text appended to `out` (a trace's line, built without temporaries).
+void append_tuple(std::string& out, const SymbolTable& symbols, std::span<const Value> t);
 std::string actions_text(const SymbolTable& symbols, const std::vector<std::vector<Value>>& actions);
 
 }  // namespace fas::cli

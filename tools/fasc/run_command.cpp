@@ -101,9 +101,20 @@ class Printer {
       std::cout << j.dump() << "\n";
       return;
     }
-    std::string actions = actions_text(rs_.symbols, f.actions);
-    std::cout << fmt::format("{:>8}  {:<14} {}{}\n", f.time.text(), rule.name, actions,
-                             f.delay != Time() ? "  delay " + f.delay.text() : "");
+    // The line is built in one buffer and written at once: a trace is a line per firing.
+    // `{:>8}  {:<14} `: a time and a rule name are ASCII, so bytes are columns.
+    line_.clear();
+    std::string time = f.time.text();
+    line_.append(time.size() < 8 ? 8 - time.size() : 0, ' ').append(time).append("  ").append(rule.name);
+    line_.append(rule.name.size() < 14 ? 14 - rule.name.size() : 0, ' ') += ' ';
+    if (f.actions.empty()) line_ += '-';
+    for (std::size_t i = 0; i < f.actions.size(); ++i) {
+      if (i) line_ += ' ';
+      append_tuple(line_, rs_.symbols, f.actions[i]);
+    }
+    if (f.delay != Time()) line_.append("  delay ").append(f.delay.text());
+    line_ += '\n';
+    std::cout.write(line_.data(), static_cast<std::streamsize>(line_.size()));
     if (!matches) return;
     for (std::size_t i = 0; i < rule.pattern_level.size(); ++i) {
       const auto& m = f.matched[rule.pattern_level[i]];
@@ -137,13 +148,17 @@ class Printer {
     std::cout << fmt::format("end at {}: {}; {} firing{}\n", s.time().text(), text, firings, firings == 1 ? "" : "s");
     if (!args_.facts && !args_.all_facts) return;
     std::vector<FactId> shown = shown_facts(s);
-    std::size_t left_out = s.facts().by_tag().size() - shown.size();
+    std::size_t left_out = s.facts().size() - shown.size();
     std::cout << fmt::format("facts at {} ({}{}):\n", s.time().text(), shown.size(),
                              left_out ? fmt::format("; {} static left out, --all-facts shows them", left_out) : "");
+    line_.clear();
     for (FactId f : shown) {
-      auto fields = s.facts().fields(f);
-      std::cout << "  " << tuple_text(rs_.symbols, fields) << "\n";
+      line_ += "  ";
+      append_tuple(line_, rs_.symbols, s.facts().fields(f));
+      line_ += '\n';
+      if (line_.size() >= (std::size_t{1} << 16)) flush_line();
     }
+    flush_line();
   }
 
  private:
@@ -164,9 +179,15 @@ class Printer {
     return a;
   }
 
+  void flush_line() {
+    std::cout.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+    line_.clear();
+  }
+
   const CompiledRules& rs_;
   const RunArgs& args_;
   StaticFacts static_{rs_};
+  std::string line_;  // the text being printed, its room kept from line to line
 };
 
 std::string stop_text(const std::string& why) {
