@@ -23,6 +23,7 @@ add_executable(fasc_unit_tests
   unit/runtime/base/time_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
+  unit/runtime/agenda/agenda_test.cpp
   unit/runtime/andor/solution_trees_test.cpp
   unit/runtime/explain/explain_test.cpp
   unit/format/format_test.cpp

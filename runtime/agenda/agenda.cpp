@@ -8,14 +8,27 @@ namespace fas {
 namespace {
 // make_activation into `a`, reusing its storage.
 void fill_activation(Activation& a, const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts) {
+  const Rule& r = rs.rule(rule);
   a.rule = rule;
-  a.priority = rs.rule(rule).priority;
-  a.facts.assign(facts.begin(), facts.end());
-  a.written = rs.rule(rule).pattern_level;
-  a.tags.clear();
-  for (FactId f : facts)
-    if (f.valid()) a.tags.push_back(wm.tag(f));
-  std::sort(a.tags.begin(), a.tags.end(), std::greater<>());
+  a.priority = r.priority;
+  a.written = r.pattern_level;
+  // Sized without value-initialising (then written), and the tags sorted newest first by
+  // insertion: a match has a few facts, and a chain run builds an activation for each (Manners
+  // 128: 746,000), where std::sort's and the containers' set-up cost more than the work.
+  a.facts.resize(facts.size(), boost::container::default_init);
+  a.tags.resize(facts.size(), boost::container::default_init);
+  FactId* out = a.facts.data();
+  std::uint64_t* tags = a.tags.data();
+  std::size_t n = 0;
+  for (FactId f : facts) {
+    *out++ = f;
+    if (!f.valid()) continue;
+    std::uint64_t t = wm.tag(f);
+    std::size_t i = n++;
+    for (; i > 0 && tags[i - 1] < t; --i) tags[i] = tags[i - 1];
+    tags[i] = t;
+  }
+  a.tags.resize(n);
 }
 }  // namespace
 
@@ -93,6 +106,17 @@ Agenda::Handle Agenda::link(Handle h) {
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
   Order& order = periodic ? periodic_ : order_;
   Entry e = entry(slot.activation, h);
+  slot.in_stack = false;
+  if (!periodic) {
+    Before before{this};
+    if (stack_.empty() || before(e, stack_.back())) {
+      slot.in_stack = true;
+      slot.pos = static_cast<std::uint32_t>(stack_.size());
+      stack_.push_back(e);
+      return h;
+    }
+    if (!before(stack_.back(), e)) throw std::logic_error("agenda: the same activation was added twice");
+  }
   // An activation of the newest fact most often goes first: inserted there without a descent.
   bool first = order.empty() || order.key_comp()(e, *order.begin());
   auto at = first ? order.insert(order.begin(), e) : order.insert(e).first;
@@ -110,9 +134,32 @@ void Agenda::unlink(Handle h) {
     flat_[slot.pos] = moved;
     slots_[moved.handle].pos = slot.pos;
     flat_.pop_back();
-  } else {
+  } else if (!slot.in_stack) {
     order_.erase(slot.at);
+  } else if (slot.pos + 1 == stack_.size()) {
+    stack_.pop_back();
+    drop_gone();
+  } else {
+    stack_[slot.pos].handle = kGone;
+    ++stack_gone_;
+    drop_gone();
   }
+}
+
+void Agenda::drop_gone() {
+  while (!stack_.empty() && stack_.back().handle == kGone) {
+    stack_.pop_back();
+    --stack_gone_;
+  }
+  if (stack_gone_ < 64 || stack_gone_ * 2 < stack_.size()) return;
+  std::size_t kept = 0;
+  for (const Entry& e : stack_) {
+    if (e.handle == kGone) continue;
+    slots_[e.handle].pos = static_cast<std::uint32_t>(kept);
+    stack_[kept++] = e;
+  }
+  stack_.resize(kept);
+  stack_gone_ = 0;
 }
 
 void Agenda::retire(Handle h) {
@@ -142,7 +189,8 @@ std::optional<Agenda::Handle> Agenda::best() const {
     if (flat_.empty()) return std::nullopt;
     return std::min_element(flat_.begin(), flat_.end(), Before{this})->handle;
   }
-  if (order_.empty()) return std::nullopt;
+  if (stack_.empty()) return order_.empty() ? std::nullopt : std::optional<Handle>(order_.begin()->handle);
+  if (order_.empty() || Before{this}(stack_.back(), *order_.begin())) return stack_.back().handle;  // the back is never gone
   return order_.begin()->handle;
 }
 

@@ -69,16 +69,26 @@ class Agenda {
   [[nodiscard]] const Activation& get(Handle h) const { return slots_[h].activation; }
 
   // The ordinary (not unconditional) activations.
-  [[nodiscard]] bool empty() const { return kind_ == Kind::Flat ? flat_.empty() : order_.empty(); }
-  [[nodiscard]] std::size_t size() const { return kind_ == Kind::Flat ? flat_.size() : order_.size(); }
+  [[nodiscard]] bool empty() const { return size() == 0; }
+  [[nodiscard]] std::size_t size() const {
+    return kind_ == Kind::Flat ? flat_.size() : order_.size() + stack_.size() - stack_gone_;
+  }
   [[nodiscard]] std::optional<Handle> best() const;
   [[nodiscard]] std::vector<Handle> ordered() const;
   // The same, without building a list: f(handle) for each, in order.
   template <class F>
   void for_each_ordered(F&& f) const {
     if (kind_ == Kind::Ordered) {
-      for (const Entry& e : order_) f(e.handle);
-      return;
+      // The stack from its back and the tree, merged.
+      auto s = stack_.rbegin();
+      auto t = order_.begin();
+      Before before{this};
+      for (;;) {
+        while (s != stack_.rend() && s->handle == kGone) ++s;
+        if (s == stack_.rend() && t == order_.end()) return;
+        if (t == order_.end() || (s != stack_.rend() && before(*s, *t))) f((s++)->handle);
+        else f((t++)->handle);
+      }
     }
     sorted_.assign(flat_.begin(), flat_.end());
     std::sort(sorted_.begin(), sorted_.end(), Before{this});
@@ -114,10 +124,11 @@ class Agenda {
   using Order = std::set<Entry, Before, NodeAllocator<Entry>>;
   struct Slot {
     Activation activation;
-    Order::iterator at;  // its entry, erased without a search (valid while in an order)
-    std::uint32_t pos = 0;  // Flat, not periodic: its entry's place in flat_
+    Order::iterator at;  // its entry, erased without a search (valid while in a tree)
+    std::uint32_t pos = 0;  // not periodic: its entry's place in flat_ (Flat) or stack_ (Ordered, in_stack)
     bool periodic = false;
     bool retired = false;
+    bool in_stack = false;
   };
   static Entry entry(const Activation& a, Handle h);
   Handle slot_for(bool periodic);  // a free slot, marked for its order
@@ -127,7 +138,17 @@ class Agenda {
   std::vector<Handle> free_;
   NodePool pool_;
   Kind kind_;
-  Order order_{Before{this}, NodeAllocator<Entry>(&pool_)};  // Ordered
+  // Ordered: an activation that goes before all of the stack's when it comes (most do: it has the
+  // newest fact) is pushed on stack_, whose back is its best; the others go in the tree order_.
+  // The best is the better of the two fronts. An entry leaving the stack from below its back is
+  // marked gone (its handle kGone) and dropped when it reaches the back, or when gone entries
+  // outnumber the others. So the common activation costs a comparison and a push, not a
+  // tree's insert and rebalancing.
+  static constexpr Handle kGone = 0xFFFFFFFFu;
+  Order order_{Before{this}, NodeAllocator<Entry>(&pool_)};
+  std::vector<Entry> stack_;
+  std::size_t stack_gone_ = 0;
+  void drop_gone();  // gone entries at the stack's back popped; all of them, when they are many
   std::vector<Entry> flat_;                                   // Flat: unordered
   mutable std::vector<Entry> sorted_;                         // Flat: scratch for reading in order
   Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};  // both kinds (few; read by rule)
