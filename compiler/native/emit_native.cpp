@@ -245,9 +245,33 @@ class Generator {
     return fmt::format("fasc_native::{}(Op::{}, {}, {})", fn, op_name(e.op), a, b);
   }
 
+  // A slot or a constant: a value that is there, with no error to carry (else nothing).
+  std::optional<std::string> atom_code(ExprId id) const {
+    const Expr& e = rs_.expr(id);
+    if (e.op == ExprOp::Const) return value_code(e.value);
+    if (e.op == ExprOp::Slot) return fmt::format("r[{}][{}]", e.slot.level, e.slot.field);
+    return std::nullopt;
+  }
+
+  // What a filter returns: a comparison of two slots or constants (most tests: `?a != ?b`,
+  // `?x > 3`) as the value comparison itself, inline; anything else through the Result of
+  // its expression, as the interpreter computes it.
+  std::string filter_body(ExprId id) const {
+    const Expr& e = rs_.expr(id);
+    if (is_comparison(e.op)) {
+      auto a = atom_code(e.lhs), b = atom_code(e.rhs);
+      if (a && b) {
+        if (e.op == ExprOp::Eq) return fmt::format("{} == {}", *a, *b);
+        if (e.op == ExprOp::Ne) return fmt::format("!({} == {})", *a, *b);
+        return fmt::format("fasc_native::order(Op::{}, {}, {})", op_name(e.op), *a, *b);
+      }
+    }
+    return fmt::format("fasc_native::truth({})", expr_code(id));
+  }
+
   // A filter's function, one for each distinct expression (rules that test alike share it).
   std::string filter_call(ExprId id) {
-    auto [it, added] = filters_.emplace(expr_code(id), static_cast<std::uint32_t>(filters_.size()));
+    auto [it, added] = filters_.emplace(filter_body(id), static_cast<std::uint32_t>(filters_.size()));
     return fmt::format("filter_{}(r)", it->second);
   }
 
@@ -618,7 +642,7 @@ class Generator {
   std::string filters() const {
     std::string s;
     for (const auto& [code, id] : filters_)
-      s += fmt::format("bool filter_{}(const V* const* r) {{ return fasc_native::truth({}); }}\n", id, code);
+      s += fmt::format("bool filter_{}(const V* const* r) {{ return {}; }}\n", id, code);
     return s + "\n";
   }
 
