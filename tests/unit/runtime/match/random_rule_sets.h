@@ -26,7 +26,7 @@ struct Generator {
   // native back end answers by ordered extremes; facts then hold decimals too.
   bool ordered_nots = false;
   std::vector<int> arity;
-  std::vector<std::string> values{"a", "b", "0", "1", "2"};
+  std::vector<std::string> values{"a", "b", "0", "1", "2", "1.5"};
 
   explicit Generator(unsigned seed) : rng(seed) {
     for (int p = 0; p < preds; ++p) arity.push_back(1 + pick(3));
