@@ -66,21 +66,11 @@ inline R cmp(Op op, const R& a, const R& b) {
   bool t = ops::compare(op, a.value, b.value, e);
   return {V::integer(t ? 1 : 0), e};
 }
-// truth(cmp(op, a, b)) for an ordering of two values that are there (slots, constants): without
-// the Result and the call. False unless both are numbers, as compare() fails then.
+// truth(cmp(op, a, b)) for a comparison of two values that are there (slots, constants),
+// without the Results: compare() is false where it fails (not two numbers), as truth() is.
 inline bool order(Op op, const V& a, const V& b) {
-  auto holds = [op](auto x, auto y) {
-    switch (op) {
-      case Op::Lt: return x < y;
-      case Op::Le: return x <= y;
-      case Op::Gt: return x > y;
-      case Op::Ge: return x >= y;
-      default: return false;
-    }
-  };
-  if (a.is_int() && b.is_int()) return holds(a.as_int(), b.as_int());
-  if (!a.is_number() || !b.is_number()) return false;
-  return holds(a.as_number(), b.as_number());
+  ops::Error e = ops::Error::None;
+  return ops::compare(op, a, b, e);
 }
 inline R arith(Op op, const R& a, const R& b) {
   if (!a.ok()) return a;
