@@ -56,8 +56,8 @@ bool fires_before(const Activation& a, const Activation& b) {
 // with fewer tags has 0 for the missing one, and tags start at 1, so the longer list wins, as in
 // fires_before).
 Agenda::Entry Agenda::entry(const Activation& a, Handle h) {
-  Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};
-  for (std::size_t i = 0; i < kKeyTags; ++i) e.tags[i] = i < a.tags.size() ? a.tags[i] : 0;
+  Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};  // tags zeroed
+  std::copy_n(a.tags.data(), std::min(a.tags.size(), kKeyTags), e.tags.data());
   return e;
 }
 

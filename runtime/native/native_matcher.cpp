@@ -1,5 +1,8 @@
 #include "native/native_matcher.h"
 
+#include <cstring>
+#include <type_traits>
+
 #include <boost/container/small_vector.hpp>
 
 namespace fas {
@@ -13,8 +16,12 @@ NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
 std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint32_t* facts) {
   auto& m = *static_cast<NativeMatcher*>(self);
   const Rule& r = m.rs_.rules[rule];
-  boost::container::small_vector<FactId, 8> ids(r.levels);
-  for (std::size_t l = 0; l < r.levels; ++l) ids[l] = facts[l] == FASC_NO_FACT ? FactId() : FactId(facts[l]);
+  // FASC_NO_FACT is an invalid FactId's value, and a FactId is its word: the ids are the
+  // module's words, copied as they are.
+  static_assert(FactId::kInvalid == FASC_NO_FACT && sizeof(FactId) == sizeof(std::uint32_t) &&
+                std::is_trivially_copyable_v<FactId>);
+  boost::container::small_vector<FactId, 8> ids(r.levels, boost::container::default_init);
+  std::memcpy(ids.data(), facts, r.levels * sizeof(FactId));
   return m.agenda_.add(m.rs_, m.wm_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
 }
 
