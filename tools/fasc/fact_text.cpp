@@ -11,12 +11,14 @@ void append_tuple(std::string& out, const SymbolTable& symbols, std::span<const 
   out += '(';
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (i) out += ' ';
-    if (t[i].kind() == ValueKind::Symbol) out += symbols.text(t[i].as_symbol());
-    else if (t[i].kind() == ValueKind::Int) {
+    if (t[i].kind() == ValueKind::Symbol) {
+      out += symbols.text(t[i].as_symbol());
+    } else if (t[i].kind() == ValueKind::Int) {
       fmt::format_int digits(t[i].as_int());
       out.append(digits.data(), digits.size());
+    } else {
+      out += t[i].to_string(symbols);
     }
-    else out += t[i].to_string(symbols);
   }
   out += ')';
 }
