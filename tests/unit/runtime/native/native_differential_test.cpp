@@ -186,6 +186,9 @@ TEST_CASE("a native module is refused for another rule set, and when it is stale
   api = mine.native->api();
   api.support_hash ^= 1;
   CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("for another runtime"), Error);
+  // One version on both sides: the message names the two runtimes' code hashes, not the version twice.
+  const std::string named = fmt::format("its runtime code (hash {:016x}) is not this one's", api.support_hash);
+  CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains(named.c_str()), Error);
   api = mine.native->api();
   api.insert = nullptr;
   CHECK_THROWS_WITH_AS(NativeModule::linked(&api, "m"), doctest::Contains("incomplete"), Error);
