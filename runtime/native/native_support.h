@@ -338,15 +338,20 @@ class Matcher {
   }
 
   // The record into the list of each of its facts.
+  // (The lists' arrays are uint32_t, as a record's level count and facts are: read once into
+  // locals, so that a store to a list does not make the compiler read them again.)
   void link(std::uint32_t a) {
-    const std::uint32_t* facts = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
-    for (std::uint32_t l = 0; l < acts_[a].levels; ++l) {
-      if (facts[l] == FASC_NO_FACT) continue;
-      std::uint32_t link = a * levels_ + l, &head = fact_head_[facts[l]];
-      next_[link] = head;
-      prev_[link] = kNone;
-      if (head != kNone) prev_[head] = link;
-      head = link;
+    const std::uint32_t width = levels_, levels = acts_[a].levels, first = a * width;
+    const std::uint32_t* facts = act_facts_.data() + first;
+    std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data();
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      const std::uint32_t f = facts[l];
+      if (f == FASC_NO_FACT) continue;
+      const std::uint32_t link = first + l, head = heads[f];
+      next[link] = head;
+      prev[link] = kNone;
+      if (head != kNone) prev[head] = link;
+      heads[f] = link;
     }
   }
 
@@ -380,13 +385,18 @@ class Matcher {
   // `keep`: the activation is suspended, not removed.
   void unlink(std::uint32_t a, bool keep) {
     Act& act = acts_[a];
-    const std::uint32_t* facts = act_facts_.data() + static_cast<std::size_t>(a) * levels_;
-    for (std::uint32_t l = 0; l < act.levels; ++l) {
-      if (facts[l] == FASC_NO_FACT) continue;
-      std::uint32_t link = a * levels_ + l;
-      if (prev_[link] != kNone) next_[prev_[link]] = next_[link];
-      else fact_head_[facts[l]] = next_[link];
-      if (next_[link] != kNone) prev_[next_[link]] = prev_[link];
+    {
+      const std::uint32_t width = levels_, levels = act.levels, first = a * width;
+      const std::uint32_t* facts = act_facts_.data() + first;
+      std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data();
+      for (std::uint32_t l = 0; l < levels; ++l) {
+        const std::uint32_t f = facts[l];
+        if (f == FASC_NO_FACT) continue;
+        const std::uint32_t link = first + l, n = next[link], p = prev[link];
+        if (p != kNone) next[p] = n;
+        else heads[f] = n;
+        if (n != kNone) prev[n] = p;
+      }
     }
     if (act.memo != kNone) {
       const auto* mine = memo_index_keys_.data() + static_cast<std::size_t>(a) * memo_keys_;
