@@ -1,5 +1,7 @@
 #include "instance_facts.h"
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <set>
 
@@ -31,27 +33,49 @@ std::vector<sema::Shape> declared_shapes(const CompiledRules& rules) {
 // that is empty or that no state admits.
 class FactValues final : public parse::FactVisitor {
  public:
-  FactValues(const std::vector<sema::Shape>& shapes, SymbolTable& symbols, std::vector<std::vector<Value>>& out)
+  FactValues(const std::vector<sema::Shape>& shapes, SymbolTable& symbols, FactList& out)
       : index_(shapes, symbols), symbols_(symbols), out_(out) {}
 
-  void reserve(std::size_t tuples, std::size_t) override { out_.reserve(out_.size() + tuples); }
+  void reserve(std::size_t tuples, std::size_t words) override {
+    out_.reserve(out_.size() + tuples, out_.values() + words);
+  }
 
   bool fact(std::span<const ast::Literal> fields) override {
     if (fields.empty()) return false;
     infos_.clear();
-    for (const ast::Literal& lit : fields) infos_.push_back(sema::FieldInfo::constant(sema::literal_value(lit, symbols_), Loc{}));
+    for (const ast::Literal& lit : fields) infos_.push_back(sema::FieldInfo::constant(value(lit), Loc{}));
     if (!index_.first(infos_)) return false;
-    std::vector<Value>& f = out_.emplace_back();
-    f.reserve(infos_.size());
-    for (const sema::FieldInfo& i : infos_) f.push_back(i.value);
+    values_.clear();
+    for (const sema::FieldInfo& i : infos_) values_.push_back(i.value);
+    out_.push_back(values_);
     return true;
   }
 
  private:
+  // A literal's value; a symbol's or a string's id from a small cache of recent texts (a data
+  // file names the same few symbols a million times), else from the symbol table.
+  Value value(const ast::Literal& lit) {
+    if (lit.kind != ast::LitKind::Symbol && lit.kind != ast::LitKind::String) return sema::literal_value(lit, symbols_);
+    std::uint64_t h = 0xCBF29CE484222325ull;
+    for (char c : lit.text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
+    Recent& r = recent_[(h ^ (h >> 29)) % recent_.size()];
+    if (!r.id.valid() || r.text != lit.text) {
+      r.text = lit.text;
+      r.id = symbols_.intern(lit.text);
+    }
+    return lit.kind == ast::LitKind::Symbol ? Value::symbol(r.id) : Value::string(r.id);
+  }
+
+  struct Recent {
+    std::string text;
+    SymbolId id;
+  };
+  std::array<Recent, 64> recent_{};
   sema::ShapeIndex index_;
   SymbolTable& symbols_;
-  std::vector<std::vector<Value>>& out_;
+  FactList& out_;
   std::vector<sema::FieldInfo> infos_;
+  std::vector<Value> values_;
 };
 
 // The fast path: every file read and scanned straight to values, with no syntax tree and no
@@ -62,7 +86,7 @@ class FactValues final : public parse::FactVisitor {
 std::optional<CompiledRules> direct(const CompiledRules& rules, std::span<const std::string> files,
                                     const LoadOptions& options) {
   SymbolTable symbols = rules.symbols;
-  std::vector<std::vector<Value>> facts;
+  FactList facts = rules.init;  // the files' facts after the rule set's own
   std::vector<sema::Shape> shapes = declared_shapes(rules);
   FactValues values(shapes, symbols, facts);
   std::set<fs::path> seen;
@@ -79,13 +103,18 @@ std::optional<CompiledRules> direct(const CompiledRules& rules, std::span<const 
     SourceManager sources;
     Diagnostics diags;
     SourceId id = sources.add(path.string(), std::move(*text));
-    if (!parse::check_source(sources, id, parse::kFasLexicon, diags) || !diags.all().empty()) return std::nullopt;
+    // What check_source finds in a file the scanner takes is a byte that is not UTF-8 (in a
+    // string or a comment: the scanner declines one anywhere else): nesting is init { ( -1 ) }
+    // at most, and an unclosed comment the scanner declines. ASCII is UTF-8, so only a file with
+    // other bytes is checked.
+    const std::string& all = sources.get(id).text;
+    bool ascii = std::all_of(all.begin(), all.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+    if (!ascii && (!parse::check_source(sources, id, parse::kFasLexicon, diags) || !diags.all().empty())) return std::nullopt;
     if (!parse::scan_fact_literals(sources.get(id), values)) return std::nullopt;
   }
   CompiledRules out = rules;
   out.symbols = std::move(symbols);
-  out.init.reserve(out.init.size() + facts.size());
-  for (std::vector<Value>& f : facts) out.init.push_back(std::move(f));
+  out.init = std::move(facts);
   return out;
 }
 

@@ -20,6 +20,7 @@ add_executable(fasc_unit_tests
   unit/parse/fact_scanner_test.cpp
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
+  unit/runtime/base/fact_list_test.cpp
   unit/runtime/base/time_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp

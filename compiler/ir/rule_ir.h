@@ -36,7 +36,7 @@ struct Program {
   std::vector<Expr> exprs;
   std::vector<Rule> rules;
   std::optional<Rule> goal;
-  std::vector<std::vector<Value>> init;
+  FactList init;
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
   Heuristic heuristic;

@@ -32,7 +32,7 @@ class Scanner {
       if (at_end()) return !Sink::kAscii || ascii_;
       if (!is_ident_start(peek())) return false;
       std::size_t start = pos_;
-      while (!at_end() && is_ident(peek())) advance();
+      skip_ascii(is_ident);
       if (text_.substr(start, pos_ - start) != "init") return false;
       if (!skip_space() || at_end() || peek() != '{') return false;
       advance();
@@ -70,7 +70,7 @@ class Scanner {
 
   bool tuple() {
     std::size_t n = 0;
-    Loc loc = here(1);
+    Loc loc = Sink::kLocs ? here(1) : Loc{};
     std::size_t open = pos_;
     std::uint32_t open_line = line_;
     advance();
@@ -88,13 +88,13 @@ class Scanner {
       }
       ast::Literal& lit = lits_[n];
       Loc& at = locs_[n];
-      at = here(0);
+      if constexpr (Sink::kLocs) at = here(0);
       lit.text.clear();  // as the grammar's literal: the fields of other kinds empty
       lit.i = 0;
       lit.d = 0;
       std::size_t start = pos_;
       if (is_ident_start(c)) {
-        while (!at_end() && is_ident(peek())) advance();
+        skip_ascii(is_ident);
         if (!at_end() && peek() == '(') return false;  // a call
         lit.kind = ast::LitKind::Symbol;
         lit.text.assign(text_.substr(start, pos_ - start));
@@ -105,7 +105,7 @@ class Scanner {
       } else {
         return false;  // a variable, a nested tuple, an operator: the full grammar's
       }
-      at.len = static_cast<std::uint32_t>(pos_ - start);
+      if constexpr (Sink::kLocs) at.len = static_cast<std::uint32_t>(pos_ - start);
       ++n;
     }
   }
@@ -113,18 +113,18 @@ class Scanner {
   bool number(ast::Literal& lit) {
     std::size_t start = pos_;
     if (peek() == '-') advance();
-    while (!at_end() && is_digit(peek())) advance();
+    skip_ascii(is_digit);
     bool decimal = false;
     if (pos_ + 1 < text_.size() && peek() == '.' && is_digit(text_[pos_ + 1])) {
       decimal = true;
       advance();
-      while (!at_end() && is_digit(peek())) advance();
+      skip_ascii(is_digit);
       if (!at_end() && (peek() == 'e' || peek() == 'E')) {
         std::size_t e = pos_ + 1;
         if (e < text_.size() && (text_[e] == '+' || text_[e] == '-')) ++e;
         if (e < text_.size() && is_digit(text_[e])) {
-          while (pos_ < e) advance();
-          while (!at_end() && is_digit(peek())) advance();
+          pos_ = e;
+          skip_ascii(is_digit);
         }
       }
     }
@@ -169,7 +169,9 @@ class Scanner {
   bool skip_space() {
     while (!at_end()) {
       char c = peek();
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+      if (c == ' ' || c == '\t' || c == '\r') {
+        ++pos_;
+      } else if (c == '\n') {
         advance();
       } else if (c == '/' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '/') {
         while (!at_end() && peek() != '\n' && peek() != '\r') advance();
@@ -205,6 +207,16 @@ class Scanner {
     }
   }
 
+  // Past the bytes `is` takes from here on: ASCII ones, none of them a line break (letters,
+  // digits), so neither the line nor the ASCII flag changes.
+  template <class Is>
+  void skip_ascii(Is is) {
+    const char* p = text_.data() + pos_;
+    const char* end = text_.data() + text_.size();
+    while (p != end && is(*p)) ++p;
+    pos_ = static_cast<std::size_t>(p - text_.data());
+  }
+
   [[nodiscard]] Loc here(std::uint32_t len) const {
     return Loc{file_, line_, static_cast<std::uint32_t>(pos_ - line_start_ + 1), len};
   }
@@ -224,6 +236,7 @@ class Scanner {
 // The syntax tree FasBuilder would build.
 struct TreeSink {
   static constexpr bool kAscii = true;
+  static constexpr bool kLocs = true;
   ast::FasFile out;
 
   void reserve(std::size_t tuples, std::size_t words) {
@@ -248,6 +261,7 @@ struct TreeSink {
 
 struct VisitorSink {
   static constexpr bool kAscii = false;
+  static constexpr bool kLocs = false;  // the visitor takes literals only
   FactVisitor& visitor;
 
   void reserve(std::size_t tuples, std::size_t words) { visitor.reserve(tuples, words); }

@@ -239,7 +239,11 @@ std::string save_rule_set(const CompiledRules& rs, const ArtifactInfo& info) {
   write_section(out, tag("RULE"), r);
 
   Writer in;
-  list(in, rs.init, [&](const std::vector<Value>& f) { list(in, f, [&](const Value& v) { value(in, v); }); });
+  in.u32(static_cast<std::uint32_t>(rs.init.size()));
+  for (std::span<const Value> f : rs.init) {
+    in.u32(static_cast<std::uint32_t>(f.size()));
+    for (const Value& v : f) value(in, v);
+  }
   write_section(out, tag("INIT"), in);
 
   Writer g;
@@ -410,7 +414,16 @@ CompiledRules load_rule_set(std::string_view bytes, ArtifactInfo* info) {
         return x;
       });
     } else if (want == tag("INIT")) {
-      rs.init = list<std::vector<Value>>(r, 4, [&] { return list<Value>(r, 9, [&] { return value(r, syms); }); });
+      rs.init = FactList();
+      std::uint32_t facts = r.count(4);
+      std::vector<Value> fields;
+      rs.init.reserve(facts, 0);
+      for (std::uint32_t i = 0; i < facts; ++i) {
+        std::uint32_t n = r.count(9);
+        fields.clear();
+        for (std::uint32_t k = 0; k < n; ++k) fields.push_back(value(r, syms));
+        rs.init.push_back(fields);
+      }
     } else if (want == tag("GRPH")) {
       rs.graphs = list<andor::Graph>(r, 12, [&] {
         andor::Graph g;

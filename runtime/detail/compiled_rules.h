@@ -13,6 +13,7 @@
 #include "detail/graph.h"
 #include "detail/id.h"
 #include "detail/symbol_table.h"
+#include "detail/fact_list.h"
 #include "detail/value.h"
 
 namespace fas {
@@ -189,7 +190,7 @@ struct CompiledRules {
   std::vector<Expr> exprs;
   std::vector<Rule> rules;
   std::optional<NodeId> goal;   // the terminal whose matches mean the goal holds
-  std::vector<std::vector<Value>> init;
+  FactList init;
   std::int64_t priority_levels = 10;
   std::vector<andor::Graph> graphs;
   Heuristic heuristic;

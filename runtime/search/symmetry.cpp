@@ -51,11 +51,11 @@ Symmetry::Symmetry(const CompiledRules& rs) : statics_(rs), symbol_count_(rs.sym
       }
   // A pair is interchangeable when the static facts (no rule changes them) are the same set with
   // the two swapped; the others are checked at each node.
-  std::vector<const std::vector<Value>*> fixed;
+  std::vector<std::span<const Value>> fixed;
   WorkingMemory fixed_set;  // for lookups
-  for (const auto& f : rs.init)
+  for (std::span<const Value> f : rs.init)
     if (statics_.is_static(f)) {
-      fixed.push_back(&f);
+      fixed.push_back(f);
       fixed_set.insert(f);
     }
   std::vector<Value> out;
@@ -63,9 +63,9 @@ Symmetry::Symmetry(const CompiledRules& rs) : statics_(rs), symbol_count_(rs.sym
     for (std::size_t y = x + 1; y < order.size(); ++y) {
       SymbolId a = order[x], b = order[y];
       bool ok = true;
-      for (const std::vector<Value>* f : fixed) {
-        if (!mentions(*f, a, b)) continue;
-        swapped(*f, a, b, out);
+      for (std::span<const Value> f : fixed) {
+        if (!mentions(f, a, b)) continue;
+        swapped(f, a, b, out);
         if (!fixed_set.find(out).valid()) {
           ok = false;
           break;

@@ -101,6 +101,29 @@ TEST_CASE("instance facts read without a tree are the facts a source compilation
     CHECK(got.rules->symbols.text(SymbolId::from_index(i)) == rules->symbols.text(SymbolId::from_index(i)));
 }
 
+TEST_CASE("instance facts naming many symbols, again and again, get each its own id") {
+  // More texts than the fast path's cache of recent symbols holds, as symbols and as strings,
+  // in an order that brings each back after others took its place.
+  std::string data = "init {\n";
+  for (int i = 0; i < 600; ++i) {
+    int k = (i * 37) % 150;
+    data += "  (any s" + std::to_string(k) + " \"s" + std::to_string((k * 7) % 150) + "\")\n";
+  }
+  data += "}\n";
+  test::Compilation source({{"rules.fas", kRules}, {"d.fas", data}}, {"rules.fas", "d.fas"});
+  INFO(source.rendered());
+  REQUIRE(source.result.checked);
+  CompiledRules want = compile_rule_set(*source.result.checked);
+  auto rules = test::compile_text(kRules);
+  REQUIRE(rules);
+  Dir dir;
+  Loaded got;
+  load_facts(got, *rules, {dir.write("d.fas", data)});
+  REQUIRE(got.rules);
+  CHECK(texts(*got.rules) == texts(want));
+  CHECK(got.rules->symbols.size() == want.symbols.size());
+}
+
 TEST_CASE("instance facts the fast path does not take get the full path's diagnostics") {
   auto rules = test::compile_text(kRules);
   REQUIRE(rules);
@@ -118,6 +141,7 @@ TEST_CASE("instance facts the fast path does not take get the full path's diagno
       {"init { (robot 1 ready) }\nrule r { pre (robot 1 ready) delete (robot 1 ready) }", {"not-facts"}},
       {"init { (robot 1 ready) ", {"syntax-error"}},
       {"init { (label \"\xff\") }", {"invalid-encoding"}},
+      {"init { (robot 1 ready) } /* no end", {"unterminated-comment"}},
   };
   for (const Case& c : cases) {
     CAPTURE(c.text);

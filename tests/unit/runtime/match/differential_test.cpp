@@ -105,7 +105,7 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
     WorkingMemory wm_a, wm_b;
     Agenda agenda_a, agenda_b;
     ReteMatcher a(*opt, wm_a, agenda_a), b(*as_written, wm_b, agenda_b);
-    auto insert_both = [&](const std::vector<Value>& f) {
+    auto insert_both = [&](std::span<const Value> f) {
       auto ra = wm_a.insert(f), rb = wm_b.insert(f);
       if (ra.inserted) a.on_insert(ra.id);
       if (rb.inserted) b.on_insert(rb.id);

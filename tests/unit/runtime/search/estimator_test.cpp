@@ -63,7 +63,7 @@ TEST_CASE("the assembly estimate is admissible on every decision state of the wo
     for (const FactSet& facts : found) {
       // The same rules from this state, searched exhaustively with the zero estimate.
       CompiledRules from = rs;
-      from.init = facts;
+      from.init = FactList(facts);
       from.heuristic = Heuristic{};
       SearchOptions o;
       o.tt_mb = 1;

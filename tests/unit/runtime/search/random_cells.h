@@ -168,7 +168,7 @@ inline std::optional<Time> uniform_cost(const CompiledRules& rs, std::size_t max
     for (const auto& f : s.facts) wm.insert(f);
   };
   UcsState root;
-  for (const auto& f : rs.init) root.facts.insert(f);
+  for (std::span<const Value> f : rs.init) root.facts.emplace(f.begin(), f.end());
   auto cmp = [](const UcsState& a, const UcsState& b) { return b.time < a.time; };
   std::priority_queue<UcsState, std::vector<UcsState>, decltype(cmp)> open(cmp);
   // A state's time is part of it, so the first path to a state is as cheap as any: states are
