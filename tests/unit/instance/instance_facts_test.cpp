@@ -69,6 +69,21 @@ struct Loaded {
   }
 };
 
+// The rules compiled from source together with data files (name, text), in that order: the
+// facts the fast path must give.
+CompiledRules compiled_together(const std::vector<std::pair<std::string, std::string>>& data) {
+  test::Files files = {{"rules.fas", kRules}};
+  std::vector<std::string> names = {"rules.fas"};
+  for (const auto& [name, text] : data) {
+    files.emplace(name, text);
+    names.push_back(name);
+  }
+  test::Compilation source(files, names);
+  INFO(source.rendered());
+  REQUIRE(source.result.checked);
+  return compile_rule_set(*source.result.checked);
+}
+
 void load_facts(Loaded& out, const CompiledRules& rules, const std::vector<std::string>& files) {
   out.rules = with_instance_facts(rules, files, LoadOptions{}, out.sources, out.diags);
 }
@@ -80,10 +95,7 @@ TEST_CASE("instance facts read without a tree are the facts a source compilation
       "// kits\ninit {\n  (site 1 4 base 1)\n  (site 1 5 cylinder 2.5)\n  (label \"caf\xc3\xa9\")\n}\n"
       "/* more */ init { (any x -3) (any \"s\\\"q\" 1.5e3) (robot 2 ready) }\n";
   const std::string b = "init { (site 2 1 base 7) (any new_symbol 0.125) (site 1 4 base 1) }";
-  test::Compilation source({{"rules.fas", kRules}, {"a.fas", a}, {"b.fas", b}}, {"rules.fas", "a.fas", "b.fas"});
-  INFO(source.rendered());
-  REQUIRE(source.result.checked);
-  CompiledRules want = compile_rule_set(*source.result.checked);
+  CompiledRules want = compiled_together({{"a.fas", a}, {"b.fas", b}});
 
   auto rules = test::compile_text(kRules);
   REQUIRE(rules);
@@ -110,10 +122,7 @@ TEST_CASE("instance facts naming many symbols, again and again, get each its own
     data += "  (any s" + std::to_string(k) + " \"s" + std::to_string((k * 7) % 150) + "\")\n";
   }
   data += "}\n";
-  test::Compilation source({{"rules.fas", kRules}, {"d.fas", data}}, {"rules.fas", "d.fas"});
-  INFO(source.rendered());
-  REQUIRE(source.result.checked);
-  CompiledRules want = compile_rule_set(*source.result.checked);
+  CompiledRules want = compiled_together({{"d.fas", data}});
   auto rules = test::compile_text(kRules);
   REQUIRE(rules);
   Dir dir;
