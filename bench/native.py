@@ -128,7 +128,10 @@ def chaining(fasc, runs, tmp):
         tail = ["--mode", "chain", "--trace", w["trace"], "--max-firings", "100000000"] + (["--final-facts"] if w["final_facts"] else [])
         cmds = {"interpreter": [fasc, "run", os.path.join(ROOT, w["rules"]), fas_data, *tail],
                 "native": [fasc, "run", module, "--facts", fas_data, *tail],
-                "clips": ["clips", "-f2", bat]}
+                "clips": ["clips", "-f2", bat],
+                # fasc runs an input of 16 MiB or more on huge pages (tools/fasc/huge_pages.h):
+                # CLIPS is timed on them too, so the ratio is not only the pages'.
+                "clips_huge": ["env", "GLIBC_TUNABLES=glibc.malloc.hugetlb=1", "clips", "-f2", bat]}
         secs = {k: [] for k in cmds}
         peaks = {k: 0.0 for k in cmds}
         for _ in range(runs):
@@ -138,7 +141,8 @@ def chaining(fasc, runs, tmp):
                 outs[side] = out
                 secs[side].append(wall)
                 peaks[side] = max(peaks[side], peak)
-            fired = {B["fasc_firings"](outs["interpreter"]), B["fasc_firings"](outs["native"]), B["clips_firings"](outs["clips"])}
+            fired = {B["fasc_firings"](outs["interpreter"]), B["fasc_firings"](outs["native"]), B["clips_firings"](outs["clips"]),
+                     B["clips_firings"](outs["clips_huge"])}
             if len(fired) != 1:
                 raise B["CheckFailed"](f"{w['name']} {label}: firings differ: {fired}")
             if outs["interpreter"] != outs["native"]:
@@ -146,11 +150,13 @@ def chaining(fasc, runs, tmp):
             w["check"](label, fas_data, outs["native"], outs["clips"])
         m = {k: statistics.median(v) for k, v in secs.items()}
         row = {"workload": f"{w['name']} {label}", "seconds": secs, "peak_mib": peaks, "target": target,
-               "clips_over_native": m["clips"] / m["native"], "interpreter_over_native": m["interpreter"] / m["native"],
+               "clips_over_native": m["clips"] / m["native"], "clips_huge_over_native": m["clips_huge"] / m["native"],
+               "interpreter_over_native": m["interpreter"] / m["native"],
                "clips_over_interpreter": m["clips"] / m["interpreter"]}
         rows.append(row)
         print(f"chain {row['workload']}: interpreter {srng(secs['interpreter'])} s, native {srng(secs['native'])} s, "
               f"CLIPS {srng(secs['clips'])} s; CLIPS/native {row['clips_over_native']:.2f}x (target {target}x), "
+              f"CLIPS on huge pages {srng(secs['clips_huge'])} s, {row['clips_huge_over_native']:.2f}x, "
               f"interpreter/native {row['interpreter_over_native']:.2f}x", flush=True)
     return rows
 

@@ -443,5 +443,58 @@ def folding_agrees_with_run_time(d):
     check("(B 0)" in out and "(C 0)" in out, out)
 
 
+
+# --- large inputs ---
+
+@case
+def a_large_input_runs_on_huge_pages(d):
+    """Started on 16 MiB or more of input, fasc starts itself again with glibc's huge-page tunable
+    (tools/fasc/huge_pages.h), where the kernel has transparent huge pages: seen in the
+    environment of the C++ compiler a --native check starts. The user's own tunables are kept,
+    FASC_HUGE_PAGES=0 says no, and the run's output is the same either way."""
+    try:
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            available = "[never]" not in f.read()
+    except OSError:
+        available = False
+    rules = write(d, "rules.fas", "states { (A ?x) (B ?y) } init { (A 1) (A 2) }\n"
+                                  "rule r { pre (A ?x) delete (A ?x) add (B ?x) }\n")
+    big = write(d, "big.fas", "// " + "x" * (16 << 20) + "\n")
+    small = write(d, "small.fas", "// x\n")
+    seen = os.path.join(d, "tunables.txt")
+    cxx = write(d, "cxx.sh", f"#!/bin/sh\nprintf '%s' \"$GLIBC_TUNABLES\" > '{seen}'\nexit 1\n")
+    os.chmod(cxx, 0o755)
+
+    def run(args, **env):
+        e = {k: v for k, v in os.environ.items() if k not in ("GLIBC_TUNABLES", "FASC_HUGE_PAGES")}
+        e.update(env)
+        p = subprocess.run([CASES.binary, *args], env=e, capture_output=True, timeout=300)
+        return p.returncode, p.stdout.decode(errors="backslashreplace"), p.stderr.decode(errors="backslashreplace")
+
+    def tunables(data, **env):
+        if os.path.exists(seen):
+            os.remove(seen)
+        rc, _, err = run(["check", rules, data, "--native"], CXX=cxx, FASC_CACHE_DIR=os.path.join(d, "cache"), **env)
+        clean_exit(rc, err, 9)  # the stand-in compiler fails, after it wrote what it saw
+        with open(seen) as f:
+            return f.read()
+
+    on = "glibc.malloc.hugetlb=1"
+    got = tunables(big)
+    check(got == (on if available else ""), f"a large input: {got!r}")
+    got = tunables(small)
+    check(got == "", f"a small input: {got!r}")
+    got = tunables(big, FASC_HUGE_PAGES="0")
+    check(got == "", f"FASC_HUGE_PAGES=0: {got!r}")
+    got = tunables(big, GLIBC_TUNABLES="glibc.malloc.hugetlb=0")
+    check(got == "glibc.malloc.hugetlb=0", f"the user's hugetlb: {got!r}")
+    got = tunables(big, GLIBC_TUNABLES="glibc.malloc.arena_max=2")
+    check(got == ("glibc.malloc.arena_max=2:" + on if available else "glibc.malloc.arena_max=2"),
+          f"the user's other tunables: {got!r}")
+    chain = ["run", rules, big, "--mode", "chain"]
+    restarted, plain = run(chain), run(chain, FASC_HUGE_PAGES="0")
+    clean_exit(restarted[0], restarted[2], 0)
+    check(restarted == plain and "r" in restarted[1], f"{restarted} against {plain}")
+
 if __name__ == "__main__":
     sys.exit(CASES.main())

@@ -1,6 +1,7 @@
 add_executable(fasc main.cpp check_command.cpp compile_command.cpp graph_command.cpp interrupt.cpp native_rules.cpp json_shape.cpp option_checks.cpp
                     output_file.cpp rule_set_input.cpp run_command.cpp serve_command.cpp simulate_command.cpp
-                    explain_command.cpp explain_text.cpp replay_command.cpp schedule_file.cpp fmt_command.cpp fact_text.cpp)
+                    explain_command.cpp explain_text.cpp replay_command.cpp schedule_file.cpp fmt_command.cpp fact_text.cpp
+                    huge_pages.cpp)
 # serve's protocol, a library of its own so that its fuzz target links it (tests/fuzz).
 add_library(fasc_serve STATIC serve_protocol.cpp)
 target_include_directories(fasc_serve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
