@@ -1,5 +1,6 @@
 #include "huge_pages.h"
 
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -32,6 +33,9 @@ bool kernel_has_huge_pages() {
 }  // namespace
 
 void restart_for_huge_pages(int argc, char** argv) {
+  // A secure-mode process (setuid, say) has GLIBC_TUNABLES taken from it at its start: it would
+  // never see the tunable it was restarted with, and restart for ever.
+  if (getauxval(AT_SECURE) != 0) return;
   std::uintmax_t bytes = 0;
   for (int i = 1; i < argc; ++i) {
     std::error_code ec;
