@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "detail/artifact.h"
 #include "parse/fact_scanner.h"
 #include "parse/source_check.h"
 #include "sema/check.h"
@@ -56,8 +57,7 @@ class FactValues final : public parse::FactVisitor {
   // file names the same few symbols a million times), else from the symbol table.
   Value value(const ast::Literal& lit) {
     if (lit.kind != ast::LitKind::Symbol && lit.kind != ast::LitKind::String) return sema::literal_value(lit, symbols_);
-    std::uint64_t h = 0xCBF29CE484222325ull;
-    for (char c : lit.text) h = (h ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
+    std::uint64_t h = fnv1a(lit.text);
     Recent& r = recent_[(h ^ (h >> 29)) % recent_.size()];
     if (!r.id.valid() || r.text != lit.text) {
       r.text = lit.text;

@@ -85,10 +85,11 @@ void id(Writer& w, Id i) { w.u32(i.value); }
 template <class Id>
 Id id(Reader& r) { return Id(r.u32()); }
 
-template <class T, class F>
-void list(Writer& w, const std::vector<T>& v, F&& each) {
+// Any sized range: a vector, a span, the initial facts' FactList.
+template <class Range, class F>
+void list(Writer& w, const Range& v, F&& each) {
   w.u32(static_cast<std::uint32_t>(v.size()));
-  for (const T& x : v) each(x);
+  for (const auto& x : v) each(x);
 }
 
 template <class T, class F>
@@ -239,11 +240,7 @@ std::string save_rule_set(const CompiledRules& rs, const ArtifactInfo& info) {
   write_section(out, tag("RULE"), r);
 
   Writer in;
-  in.u32(static_cast<std::uint32_t>(rs.init.size()));
-  for (std::span<const Value> f : rs.init) {
-    in.u32(static_cast<std::uint32_t>(f.size()));
-    for (const Value& v : f) value(in, v);
-  }
+  list(in, rs.init, [&](std::span<const Value> f) { list(in, f, [&](const Value& v) { value(in, v); }); });
   write_section(out, tag("INIT"), in);
 
   Writer g;

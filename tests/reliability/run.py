@@ -443,7 +443,6 @@ def folding_agrees_with_run_time(d):
     check("(B 0)" in out and "(C 0)" in out, out)
 
 
-
 # --- large inputs ---
 
 @case
@@ -495,6 +494,7 @@ def a_large_input_runs_on_huge_pages(d):
     restarted, plain = run(chain), run(chain, FASC_HUGE_PAGES="0")
     clean_exit(restarted[0], restarted[2], 0)
     check(restarted == plain and "r" in restarted[1], f"{restarted} against {plain}")
+
 
 if __name__ == "__main__":
     sys.exit(CASES.main())
