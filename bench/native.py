@@ -129,9 +129,9 @@ def chaining(fasc, runs, tmp):
         cmds = {"interpreter": [fasc, "run", os.path.join(ROOT, w["rules"]), fas_data, *tail],
                 "native": [fasc, "run", module, "--facts", fas_data, *tail],
                 "clips": ["clips", "-f2", bat],
-                # fasc runs an input of 16 MiB or more on huge pages (tools/fasc/huge_pages.h):
-                # CLIPS is timed on them too, so the ratio is not only the pages'.
-                "clips_huge": ["env", "GLIBC_TUNABLES=glibc.malloc.hugetlb=1", "clips", "-f2", bat]}
+                # fasc runs rules on huge pages with a padded heap (tools/fasc/huge_pages.h):
+                # CLIPS is timed under the same malloc tunables too, so the ratio is not only malloc's.
+                "clips_huge": ["env", f"GLIBC_TUNABLES={B['FASC_TUNABLES']}", "clips", "-f2", bat]}
         secs = {k: [] for k in cmds}
         peaks = {k: 0.0 for k in cmds}
         for _ in range(runs):

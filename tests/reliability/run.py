@@ -447,15 +447,17 @@ def folding_agrees_with_run_time(d):
 
 @case
 def a_large_input_runs_on_huge_pages(d):
-    """Started on 16 MiB or more of input, fasc starts itself again with glibc's huge-page tunable
-    (tools/fasc/huge_pages.h), where the kernel has transparent huge pages: seen in the
-    environment of the C++ compiler a --native check starts. The user's own tunables are kept,
-    FASC_HUGE_PAGES=0 says no, and the run's output is the same either way."""
+    """Started to run rules, or on 16 MiB or more of input, fasc starts itself again with glibc's
+    huge-page and top-pad tunables (tools/fasc/huge_pages.h), where the kernel has transparent
+    huge pages: seen in the environment of the C++ compiler a --native check or run starts. The
+    user's own tunables are kept, FASC_HUGE_PAGES=0 says no, and the run's output is the same
+    either way."""
     try:
         with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
             available = "[never]" not in f.read()
     except OSError:
         available = False
+    available = available and not CASES.sanitized  # a sanitizer's malloc reads no glibc tunable: no restart
     rules = write(d, "rules.fas", "states { (A ?x) (B ?y) } init { (A 1) (A 2) }\n"
                                   "rule r { pre (A ?x) delete (A ?x) add (B ?x) }\n")
     big = write(d, "big.fas", "// " + "x" * (16 << 20) + "\n")
@@ -470,30 +472,39 @@ def a_large_input_runs_on_huge_pages(d):
         p = subprocess.run([CASES.binary, *args], env=e, capture_output=True, timeout=300)
         return p.returncode, p.stdout.decode(errors="backslashreplace"), p.stderr.decode(errors="backslashreplace")
 
-    def tunables(data, **env):
+    def tunables(data, command="check", before=(), **env):
         if os.path.exists(seen):
             os.remove(seen)
-        rc, _, err = run(["check", rules, data, "--native"], CXX=cxx, FASC_CACHE_DIR=os.path.join(d, "cache"), **env)
+        rc, _, err = run([*before, command, rules, data, "--native"], CXX=cxx, FASC_CACHE_DIR=os.path.join(d, "cache"), **env)
         clean_exit(rc, err, 9)  # the stand-in compiler fails, after it wrote what it saw
         with open(seen) as f:
             return f.read()
 
-    on = "glibc.malloc.hugetlb=1"
+    on = "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864"
     got = tunables(big)
     check(got == (on if available else ""), f"a large input: {got!r}")
     got = tunables(small)
     check(got == "", f"a small input: {got!r}")
+    got = tunables(small, "run")
+    check(got == (on if available else ""), f"a run of a small input: {got!r}")
+    got = tunables(small, "run", before=("--error-limit", "5"))
+    check(got == (on if available else ""), f"a run after a global option: {got!r}")
     got = tunables(big, FASC_HUGE_PAGES="0")
     check(got == "", f"FASC_HUGE_PAGES=0: {got!r}")
+    got = tunables(small, "run", FASC_HUGE_PAGES="0")
+    check(got == "", f"FASC_HUGE_PAGES=0 on a run: {got!r}")
     got = tunables(big, GLIBC_TUNABLES="glibc.malloc.hugetlb=0")
     check(got == "glibc.malloc.hugetlb=0", f"the user's hugetlb: {got!r}")
     got = tunables(big, GLIBC_TUNABLES="glibc.malloc.arena_max=2")
     check(got == ("glibc.malloc.arena_max=2:" + on if available else "glibc.malloc.arena_max=2"),
           f"the user's other tunables: {got!r}")
-    chain = ["run", rules, big, "--mode", "chain"]
+    got = tunables(small, "run", GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
+    want = "glibc.malloc.top_pad=4096:glibc.malloc.hugetlb=1"
+    check(got == (want if available else "glibc.malloc.top_pad=4096"), f"the user's top_pad: {got!r}")
+    chain = ["run", rules, big, "--mode", "chain", "--final-facts"]
     restarted, plain = run(chain), run(chain, FASC_HUGE_PAGES="0")
     clean_exit(restarted[0], restarted[2], 0)
-    check(restarted == plain and "r" in restarted[1], f"{restarted} against {plain}")
+    check(restarted == plain and "(B 1)" in restarted[1] and "(B 2)" in restarted[1], f"{restarted} against {plain}")
 
 
 if __name__ == "__main__":

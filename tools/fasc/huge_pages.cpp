@@ -10,14 +10,30 @@
 
 namespace fas::cli {
 
-std::optional<std::string> huge_page_tunables(std::uintmax_t input_bytes, const char* tunables, const char* setting) {
+bool runs_rules(std::string_view command) {
+  return command == "run" || command == "simulate" || command == "replay" || command == "serve";
+}
+
+std::string_view subcommand_of(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string_view a = argv[i];
+    if (a == "--stdlib" || a == "--max-input" || a == "--error-limit") ++i;  // and its value
+    else if (!a.starts_with('-')) return a;
+  }
+  return {};
+}
+
+std::optional<std::string> huge_page_tunables(std::string_view command, std::uintmax_t input_bytes, const char* tunables,
+                                              const char* setting) {
   if (setting && std::string_view(setting) == "0") return std::nullopt;
   std::string_view now = tunables ? tunables : "";
   if (now.find("glibc.malloc.hugetlb") != std::string_view::npos) return std::nullopt;  // set: by us, or by the user
-  if (input_bytes < kHugePageInput) return std::nullopt;
+  if (!runs_rules(command) && input_bytes < kHugePageInput) return std::nullopt;
   std::string out(now);
   if (!out.empty()) out += ':';
-  return out + "glibc.malloc.hugetlb=1";
+  out += kHugePages;
+  if (now.find("glibc.malloc.top_pad") == std::string_view::npos) (out += ':') += kTopPad;
+  return out;
 }
 
 namespace {
@@ -32,7 +48,29 @@ bool kernel_has_huge_pages() {
 
 }  // namespace
 
+namespace {
+
+// Whether malloc here is glibc's, which reads the tunables: not under a sanitizer's allocator
+// (ASan, TSan), and not under valgrind, whose tools replace it (and which would stop tracing
+// at the restart: it follows no exec unless told to).
+bool glibc_malloc() {
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define FASC_SANITIZER_MALLOC 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(FASC_SANITIZER_MALLOC)
+  return false;
+#else
+  const char* preload = std::getenv("LD_PRELOAD");
+  return !preload || std::string_view(preload).find("vgpreload") == std::string_view::npos;
+#endif
+}
+
+}  // namespace
+
 void restart_for_huge_pages(int argc, char** argv) {
+  if (!glibc_malloc()) return;
   // A secure-mode process (setuid, say) has GLIBC_TUNABLES taken from it at its start: it would
   // never see the tunable it was restarted with, and restart for ever.
   if (getauxval(AT_SECURE) != 0) return;
@@ -45,7 +83,7 @@ void restart_for_huge_pages(int argc, char** argv) {
     }
   }
   const char* was = std::getenv("GLIBC_TUNABLES");
-  auto tunables = huge_page_tunables(bytes, was, std::getenv("FASC_HUGE_PAGES"));
+  auto tunables = huge_page_tunables(subcommand_of(argc, argv), bytes, was, std::getenv("FASC_HUGE_PAGES"));
   if (!tunables || !kernel_has_huge_pages()) return;
   std::optional<std::string> before = was ? std::optional<std::string>(was) : std::nullopt;
   if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
