@@ -34,7 +34,6 @@ struct Terminal {
   std::string label;  // for comments
   std::vector<Level> levels;
   std::vector<Eq> eqs;
-  bool keyed = false;  // it has a `not`: its matches are found by their facts when one is blocked
   // Its memo (docs/architecture.md, "Two back ends, one seam"): the positive levels whose matches
   // are kept, joined in one probe by the levels outside it. memo < 0: none.
   int memo = -1;
@@ -124,7 +123,6 @@ class Generator {
       lv.filters = n.filters;
       auto b = static_cast<std::uint16_t>(t.levels.size());
       for (const JoinTest& jt : n.tests) t.eqs.push_back({jt.left.level, jt.left.field, b, jt.right_field});
-      t.keyed = t.keyed || lv.negated;
       t.levels.push_back(std::move(lv));
     }
     return t;
@@ -597,8 +595,8 @@ class Generator {
     }
     std::string levels = fmt::format("{}u", L);
     if (neg_seed)
-      s += fmt::format("{0}if (gain) m.found({1}, F, {2}, true);\n{0}else m.lose({1}, F, {2});\n", indent, rule, levels);
-    else s += fmt::format("{}m.found({}, F, {}, {});\n", indent, rule, levels, t.keyed ? "true" : "false");
+      s += fmt::format("{0}if (gain) m.found({1}, F, {2});\n{0}else m.lose({1}, F, {2});\n", indent, rule, levels);
+    else s += fmt::format("{}m.found({}, F, {});\n", indent, rule, levels);
     s += close;
     // The function: one a shape (the same text once the ids are parameters).
     const char* args = seed == kNoSeed ? "fasc_native::Matcher& m"

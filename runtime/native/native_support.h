@@ -162,6 +162,7 @@ class Matcher {
       rows_.resize(n * stride_);
       member_head_.resize(n, kNone);
       fact_head_.resize(n, kNone);
+      links_.resize(n, 0);
     }
     std::memcpy(static_cast<void*>(rows_.data() + static_cast<std::size_t>(f) * stride_), fields, arity * sizeof(V));
     present_[f] = 1;
@@ -225,23 +226,18 @@ class Matcher {
     }
   }
 
-  // A new match of `rule` (facts per level). `keyed`: its rule has a `not`, so a fact coming
-  // may block it later and it must be found by its facts (lose()).
-  [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels, bool keyed) {
+  // A new match of `rule` (facts per level).
+  [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
     std::uint32_t a = record(facts, levels);
     Act& act = acts_[a];
     act.rule = rule;
-    act.keyed = keyed;
     if (rule == FASC_GOAL_RULE) {
       act.handle = kNone;
       ++goal_;
     } else {
       act.handle = host_.add(host_.ctx, rule, facts);
     }
-    if (keyed) {
-      act.key = match_key(rule, facts, levels);
-      by_match_.add(act.key, a);
-    }
+    if (act.links == 0) factless_.push_back(a);
   }
 
   // A memo's tuples (ids for tuple()), and one's facts per level (FASC_NO_FACT at the levels
@@ -266,18 +262,29 @@ class Matcher {
     }
   }
 
-  // A match of `rule` that a fact coming blocks: its activation goes.
+  // A match of `rule` that a fact coming blocks: its activation goes. Found in the list of the
+  // fact of its that is in the fewest records (a match with no facts, all its conditions `not`,
+  // among the few such), not in an index of every match: the index's upkeep, at each match
+  // made and gone, cost more than these searches (Manners: 746,000 matches, 8,000 lost).
   [[gnu::noinline]] void lose(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
-    std::uint64_t k = match_key(rule, facts, levels);
-    const fas::JoinBucket* b = by_match_.find(k);
-    if (!b) return;
-    for (std::uint32_t a : *b) {
-      if (acts_[a].rule != rule) continue;
-      if (std::memcmp(act_facts_.data() + static_cast<std::size_t>(a) * levels_, facts, levels * sizeof(std::uint32_t)) != 0)
-        continue;
-      kill(a);
+    std::uint32_t fewest = kNone, best = FASC_NO_FACT;
+    for (std::uint32_t l = 0; l < levels; ++l)
+      if (facts[l] != FASC_NO_FACT && links_[facts[l]] < fewest) {
+        fewest = links_[facts[l]];
+        best = facts[l];
+      }
+    auto same = [&](std::uint32_t a) {
+      const Act& act = acts_[a];
+      return act.memo == kNone && act.rule == rule && act.levels == levels &&
+             std::memcmp(act_facts_.data() + static_cast<std::size_t>(a) * levels_, facts, levels * sizeof(std::uint32_t)) == 0;
+    };
+    if (best == FASC_NO_FACT) {
+      for (std::uint32_t a : factless_)
+        if (same(a)) return kill(a);
       return;
     }
+    for (std::uint32_t link = fact_head_[best]; link != kNone; link = next_[link])
+      if (same(link / levels_)) return kill(link / levels_);
   }
 
   // Every match with the fact f in it goes.
@@ -297,22 +304,10 @@ class Matcher {
  private:
   // A match (memo kNone; handle: its activation's) or a memo's tuple (handle: its place in the
   // memo's items; keys: how many indexes it is filed under).
+  // links: how many of its levels have a fact (none: a match of `not`s alone, in factless_).
   struct Act {
-    std::uint32_t rule = 0, handle = 0, levels = 0, memo = kNone, keys = 0;
-    bool keyed = false;
-    std::uint64_t key = 0;  // keyed: its key in by_match_
+    std::uint32_t rule = 0, handle = 0, levels = 0, memo = kNone, keys = 0, links = 0;
   };
-
-  // Mixed once at the end: a level's fact is folded in by one multiply (equal keys are told
-  // apart by their facts in lose()).
-  static std::uint64_t match_key(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
-    std::uint64_t h = rule + 0x9E3779B97F4A7C15ull;
-    for (std::uint32_t l = 0; l < levels; ++l) {
-      h = (h + facts[l] + 1) * 0x632BE59BD9B4E019ull;
-      h ^= h >> 29;
-    }
-    return mix(h);
-  }
 
   // A free record (a match's or a memo tuple's) with these facts, linked from each of them.
   std::uint32_t record(const std::uint32_t* facts, std::uint32_t levels) {
@@ -343,7 +338,8 @@ class Matcher {
   void link(std::uint32_t a) {
     const std::uint32_t width = levels_, levels = acts_[a].levels, first = a * width;
     const std::uint32_t* facts = act_facts_.data() + first;
-    std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data();
+    std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data(), *counts = links_.data();
+    std::uint32_t n = 0;
     for (std::uint32_t l = 0; l < levels; ++l) {
       const std::uint32_t f = facts[l];
       if (f == FASC_NO_FACT) continue;
@@ -352,7 +348,10 @@ class Matcher {
       prev[link] = kNone;
       if (head != kNone) prev[head] = link;
       heads[f] = link;
+      ++counts[f];
+      ++n;
     }
+    acts_[a].links = n;
   }
 
   // A record goes: out of its facts' lists, its memo or the agenda. Logged, it is kept (its
@@ -377,7 +376,7 @@ class Matcher {
       act.handle = static_cast<std::uint32_t>(memo_items_[act.memo].size());
       memo_items_[act.memo].push_back(a);
     } else {
-      if (act.keyed) by_match_.add(act.key, a);
+      if (act.links == 0) factless_.push_back(a);
       if (act.rule == FASC_GOAL_RULE) ++goal_;
       else host_.resume(host_.ctx, act.handle);
     }
@@ -388,7 +387,7 @@ class Matcher {
     {
       const std::uint32_t width = levels_, levels = act.levels, first = a * width;
       const std::uint32_t* facts = act_facts_.data() + first;
-      std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data();
+      std::uint32_t *next = next_.data(), *prev = prev_.data(), *heads = fact_head_.data(), *counts = links_.data();
       for (std::uint32_t l = 0; l < levels; ++l) {
         const std::uint32_t f = facts[l];
         if (f == FASC_NO_FACT) continue;
@@ -396,6 +395,7 @@ class Matcher {
         if (p != kNone) next[p] = n;
         else heads[f] = n;
         if (n != kNone) prev[n] = p;
+        --counts[f];
       }
     }
     if (act.memo != kNone) {
@@ -407,7 +407,11 @@ class Matcher {
       acts_[moved].handle = act.handle;
       items.pop_back();
     } else {
-      if (act.keyed) by_match_.erase(act.key, a);
+      if (act.links == 0) {
+        auto it = std::find(factless_.begin(), factless_.end(), a);
+        *it = factless_.back();
+        factless_.pop_back();
+      }
       if (act.rule == FASC_GOAL_RULE) --goal_;
       else if (keep) host_.suspend(host_.ctx, act.handle);
       else host_.remove(host_.ctx, act.handle);
@@ -431,14 +435,13 @@ class Matcher {
   std::vector<std::uint32_t> act_facts_;  // levels_ per match
   std::vector<std::uint32_t> next_, prev_;  // per (match, level): the links of its fact's list
   std::vector<std::uint32_t> fact_head_;    // per fact: its first link
+  std::vector<std::uint32_t> links_;        // per fact: how many links its list has
+  std::vector<std::uint32_t> factless_;     // the matches with no fact (rules of `not`s alone)
   std::vector<std::uint32_t> free_;
   std::vector<fas::JoinIndex> indexes_;
   std::vector<Extremes> extremes_;  // per (alpha, field) an ordered `not` reads
   std::vector<std::vector<std::uint32_t>> memo_items_;                  // per memo: its tuples
   std::vector<std::pair<std::uint32_t, std::uint64_t>> memo_index_keys_;  // memo_keys_ per record: (index, key)
-  // Matches come and go by the agenda-full (every match of a rule with a `not`, say, goes when a
-  // fact blocks them all and comes back when it goes): the index keeps its size.
-  fas::JoinIndex by_match_{false};
   std::uint64_t goal_ = 0;
   bool logging_ = false;
   std::vector<std::uint32_t> log_;  // record << 1, | 1 when it went (kept for rewind())
