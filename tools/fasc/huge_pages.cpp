@@ -38,6 +38,15 @@ std::optional<std::string> huge_page_tunables(std::string_view command, std::uin
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitizerMalloc = true;
+#elif defined(__has_feature)
+constexpr bool kSanitizerMalloc =
+    __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer);
+#else
+constexpr bool kSanitizerMalloc = false;
+#endif
+
 // Transparent huge pages for a region that asks for them: `always` or `madvise`, not `never`.
 bool kernel_has_huge_pages() {
   std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
@@ -46,25 +55,13 @@ bool kernel_has_huge_pages() {
   return modes.find("[never]") == std::string::npos;
 }
 
-}  // namespace
-
-namespace {
-
 // Whether malloc here is glibc's, which reads the tunables: not under a sanitizer's allocator
 // (ASan, TSan), and not under valgrind, whose tools replace it (and which would stop tracing
 // at the restart: it follows no exec unless told to).
 bool glibc_malloc() {
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define FASC_SANITIZER_MALLOC 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(FASC_SANITIZER_MALLOC)
-  return false;
-#else
+  if (kSanitizerMalloc) return false;
   const char* preload = std::getenv("LD_PRELOAD");
   return !preload || std::string_view(preload).find("vgpreload") == std::string_view::npos;
-#endif
 }
 
 }  // namespace

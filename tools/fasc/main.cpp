@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();
   GlobalOptions global;
+  // The global options that take a value: huge_pages.cpp's subcommand_of skips them too.
   app.add_option("--stdlib", global.stdlib_dirs,
                  "a folder of stdlib modules, searched before the built-in one (repeatable)")
       ->type_name("DIR")
