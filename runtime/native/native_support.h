@@ -237,7 +237,12 @@ class Matcher {
     } else {
       act.handle = host_.add(host_.ctx, rule, facts);
     }
-    if (act.links == 0) factless_.push_back(a);
+    if (act.links == 0) {
+      factless_.push_back(a);
+    } else if (files(rule)) {
+      act.filed = true;
+      by_match_.add(match_key(a), a);
+    }
   }
 
   // A memo's tuples (ids for tuple()), and one's facts per level (FASC_NO_FACT at the levels
@@ -265,7 +270,10 @@ class Matcher {
   // A match of `rule` that a fact coming blocks: its activation goes. Found in the list of the
   // fact of its that is in the fewest records (a match with no facts, all its conditions `not`,
   // among the few such), not in an index of every match: the index's upkeep, at each match
-  // made and gone, cost more than these searches (Manners: 746,000 matches, 8,000 lost).
+  // made and gone, cost more than these searches (Manners: 746,000 matches, 8,000 lost). A rule
+  // whose losses walk long lists (`(phase run) not (item ?_)`: its match's one fact a control
+  // fact in every match of the phase, blocked and unblocked again and again) has its matches
+  // from then on filed in an index as well, by their facts.
   [[gnu::noinline]] void lose(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
     std::uint32_t fewest = kNone, best = FASC_NO_FACT;
     for (std::uint32_t l = 0; l < levels; ++l)
@@ -283,8 +291,16 @@ class Matcher {
         if (same(a)) return kill(a);
       return;
     }
-    for (std::uint32_t link = fact_head_[best]; link != kNone; link = next_[link])
-      if (same(link / levels_)) return kill(link / levels_);
+    if (files(rule))
+      if (const fas::JoinBucket* b = by_match_.find(match_key(rule, facts, levels)))
+        for (std::uint32_t a : *b)
+          if (same(a)) return kill(a);
+    std::uint32_t walked = 0;
+    for (std::uint32_t link = fact_head_[best]; link != kNone; link = next_[link], ++walked)
+      if (same(link / levels_)) {
+        if (walked >= kLongWalk) file(rule);
+        return kill(link / levels_);
+      }
   }
 
   // Every match with the fact f in it goes.
@@ -305,9 +321,36 @@ class Matcher {
   // A match (memo kNone; handle: its activation's) or a memo's tuple (handle: its place in the
   // memo's items; keys: how many indexes it is filed under).
   // links: how many of its levels have a fact (none: a match of `not`s alone, in factless_).
+  // filed: a match in by_match_ (its rule files() when it came).
   struct Act {
     std::uint32_t rule = 0, handle = 0, levels = 0, memo = kNone, keys = 0, links = 0;
+    bool filed = false;
   };
+
+  // A loss that walks this far files its rule's matches from then on.
+  static constexpr std::uint32_t kLongWalk = 64;
+  // Whether rule's matches are filed (the goal's at 0, rule r's at r + 1).
+  [[nodiscard]] bool files(std::uint32_t rule) const {
+    std::size_t i = rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1;
+    return i < filing_.size() && filing_[i];
+  }
+  void file(std::uint32_t rule) {
+    std::size_t i = rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1;
+    if (i >= filing_.size()) filing_.resize(i + 1, 0);
+    filing_[i] = 1;
+  }
+  // A match's key in by_match_ (equal keys are told apart by their facts in lose()).
+  static std::uint64_t match_key(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
+    std::uint64_t h = rule + 0x9E3779B97F4A7C15ull;
+    for (std::uint32_t l = 0; l < levels; ++l) {
+      h = (h + facts[l] + 1) * 0x632BE59BD9B4E019ull;
+      h ^= h >> 29;
+    }
+    return mix(h);
+  }
+  [[nodiscard]] std::uint64_t match_key(std::uint32_t a) const {
+    return match_key(acts_[a].rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, acts_[a].levels);
+  }
 
   // A free record (a match's or a memo tuple's) with these facts, linked from each of them.
   std::uint32_t record(const std::uint32_t* facts, std::uint32_t levels) {
@@ -377,6 +420,7 @@ class Matcher {
       memo_items_[act.memo].push_back(a);
     } else {
       if (act.links == 0) factless_.push_back(a);
+      else if (act.filed) by_match_.add(match_key(a), a);
       if (act.rule == FASC_GOAL_RULE) ++goal_;
       else host_.resume(host_.ctx, act.handle);
     }
@@ -411,6 +455,8 @@ class Matcher {
         auto it = std::find(factless_.begin(), factless_.end(), a);
         *it = factless_.back();
         factless_.pop_back();
+      } else if (act.filed) {
+        by_match_.erase(match_key(a), a);
       }
       if (act.rule == FASC_GOAL_RULE) --goal_;
       else if (keep) host_.suspend(host_.ctx, act.handle);
@@ -441,6 +487,8 @@ class Matcher {
   std::vector<fas::JoinIndex> indexes_;
   std::vector<Extremes> extremes_;  // per (alpha, field) an ordered `not` reads
   std::vector<std::vector<std::uint32_t>> memo_items_;                  // per memo: its tuples
+  fas::JoinIndex by_match_{false};  // the filed matches, by match_key
+  std::vector<std::uint8_t> filing_;  // per rule (+1; the goal at 0): files() its matches
   std::vector<std::pair<std::uint32_t, std::uint64_t>> memo_index_keys_;  // memo_keys_ per record: (index, key)
   std::uint64_t goal_ = 0;
   bool logging_ = false;

@@ -75,6 +75,37 @@ def a_module_runs_as_the_interpreter_does(d):
 
 
 @case
+def a_match_blocked_again_and_again_in_a_crowded_list_is_found(d):
+    """A match of `(phase run) not (item ?_)` has one fact, the control fact, which a hundred
+    other records hold: blocking it walks that list once, then the rule's matches are filed
+    by their facts (native_support.h, Matcher::lose). A hundred blockings in chain mode, and a
+    search over a dozen, give what the interpreter gives."""
+    slots = " ".join(f"(slot {i})" for i in range(1, 101))
+
+    def rules(limit, goal):
+        return (f"states {{ (phase ?p) (item ?i:int) (counter ?n:int) (slot ?s:int) (done) }}\n"
+                f"init {{ (phase run) (counter 0) {slots} }}\n"
+                "rule idle { pre (phase run) not (item ?_) not (done) add (item 1) priority 5 }\n"
+                f"rule consume {{ pre ?i <- (item ?_) ?c <- (counter ?n) ?n < {limit} delete ?i ?c add (counter ?n + 1) priority 5 }}\n"
+                f"rule stop {{ pre (counter {limit}) not (done) add (done) priority 9 }}\n"
+                "rule low { pre (phase run) (slot ?s) action (low ?s) priority 1 }\n" + goal)
+
+    chain = write(d, "chain.fas", rules(100, ""))
+    args = ["--mode", "chain", "--final-facts"]
+    rc, want, err = fasc("run", chain, *args)
+    clean_exit(rc, err, 0)
+    rc, got, err = fasc("run", chain, "--native", *args)
+    clean_exit(rc, err, 0)
+    check(got == want and want.count("idle") == 100 and "(counter 100)" in want, f"chain:\n{got[-600:]}\n---\n{want[-600:]}")
+    plan = write(d, "plan.fas", rules(12, "goal (done)\n"))
+    rc, want, err = fasc("run", plan, "--threads", "1")
+    clean_exit(rc, err, 0)
+    rc, got, err = fasc("run", plan, "--native", "--threads", "1")
+    clean_exit(rc, err, 0)
+    check(steady(got) == steady(want) and "makespan" in want, f"plan:\n{got}\n---\n{want}")
+
+
+@case
 def a_second_build_of_the_same_rules_is_a_cache_hit(d):
     cache = os.path.join(d, "cache")
     env = {"FASC_CACHE_DIR": cache}
