@@ -156,7 +156,7 @@ def chaining(fasc, runs, tmp):
         rows.append(row)
         print(f"chain {row['workload']}: interpreter {srng(secs['interpreter'])} s, native {srng(secs['native'])} s, "
               f"CLIPS {srng(secs['clips'])} s; CLIPS/native {row['clips_over_native']:.2f}x (target {target}x), "
-              f"CLIPS on huge pages {srng(secs['clips_huge'])} s, {row['clips_huge_over_native']:.2f}x, "
+              f"CLIPS under fasc's malloc tunables {srng(secs['clips_huge'])} s, {row['clips_huge_over_native']:.2f}x, "
               f"interpreter/native {row['interpreter_over_native']:.2f}x", flush=True)
     return rows
 

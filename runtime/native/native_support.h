@@ -237,12 +237,8 @@ class Matcher {
     } else {
       act.handle = host_.add(host_.ctx, rule, facts);
     }
-    if (act.links == 0) {
-      factless_.push_back(a);
-    } else if (files(rule)) {
-      act.filed = true;
-      by_match_.add(match_key(a), a);
-    }
+    act.filed = act.links != 0 && files(rule);
+    findable(a, act);
   }
 
   // A memo's tuples (ids for tuple()), and one's facts per level (FASC_NO_FACT at the levels
@@ -329,13 +325,14 @@ class Matcher {
 
   // A loss that walks this far files its rule's matches from then on.
   static constexpr std::uint32_t kLongWalk = 64;
-  // Whether rule's matches are filed (the goal's at 0, rule r's at r + 1).
+  // Whether rule's matches are filed; file() says from now on.
+  static std::size_t filing_slot(std::uint32_t rule) { return rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1; }
   [[nodiscard]] bool files(std::uint32_t rule) const {
-    std::size_t i = rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1;
+    std::size_t i = filing_slot(rule);
     return i < filing_.size() && filing_[i];
   }
   void file(std::uint32_t rule) {
-    std::size_t i = rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1;
+    std::size_t i = filing_slot(rule);
     if (i >= filing_.size()) filing_.resize(i + 1, 0);
     filing_[i] = 1;
   }
@@ -350,6 +347,21 @@ class Matcher {
   }
   [[nodiscard]] std::uint64_t match_key(std::uint32_t a) const {
     return match_key(acts_[a].rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, acts_[a].levels);
+  }
+
+  // A match where lose() looks beside its facts' lists: factless_ (no facts), by_match_ (filed).
+  void findable(std::uint32_t a, const Act& act) {
+    if (act.links == 0) factless_.push_back(a);
+    else if (act.filed) by_match_.add(match_key(a), a);
+  }
+  void unfindable(std::uint32_t a, const Act& act) {
+    if (act.links == 0) {
+      auto it = std::find(factless_.begin(), factless_.end(), a);
+      *it = factless_.back();
+      factless_.pop_back();
+    } else if (act.filed) {
+      by_match_.erase(match_key(a), a);
+    }
   }
 
   // A free record (a match's or a memo tuple's) with these facts, linked from each of them.
@@ -419,8 +431,7 @@ class Matcher {
       act.handle = static_cast<std::uint32_t>(memo_items_[act.memo].size());
       memo_items_[act.memo].push_back(a);
     } else {
-      if (act.links == 0) factless_.push_back(a);
-      else if (act.filed) by_match_.add(match_key(a), a);
+      findable(a, act);
       if (act.rule == FASC_GOAL_RULE) ++goal_;
       else host_.resume(host_.ctx, act.handle);
     }
@@ -451,13 +462,7 @@ class Matcher {
       acts_[moved].handle = act.handle;
       items.pop_back();
     } else {
-      if (act.links == 0) {
-        auto it = std::find(factless_.begin(), factless_.end(), a);
-        *it = factless_.back();
-        factless_.pop_back();
-      } else if (act.filed) {
-        by_match_.erase(match_key(a), a);
-      }
+      unfindable(a, act);
       if (act.rule == FASC_GOAL_RULE) --goal_;
       else if (keep) host_.suspend(host_.ctx, act.handle);
       else host_.remove(host_.ctx, act.handle);
@@ -488,7 +493,7 @@ class Matcher {
   std::vector<Extremes> extremes_;  // per (alpha, field) an ordered `not` reads
   std::vector<std::vector<std::uint32_t>> memo_items_;                  // per memo: its tuples
   fas::JoinIndex by_match_{false};  // the filed matches, by match_key
-  std::vector<std::uint8_t> filing_;  // per rule (+1; the goal at 0): files() its matches
+  std::vector<std::uint8_t> filing_;  // at filing_slot(rule): files() its matches
   std::vector<std::pair<std::uint32_t, std::uint64_t>> memo_index_keys_;  // memo_keys_ per record: (index, key)
   std::uint64_t goal_ = 0;
   bool logging_ = false;

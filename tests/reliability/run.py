@@ -443,10 +443,10 @@ def folding_agrees_with_run_time(d):
     check("(B 0)" in out and "(C 0)" in out, out)
 
 
-# --- large inputs ---
+# --- huge pages ---
 
 @case
-def a_large_input_runs_on_huge_pages(d):
+def runs_and_large_inputs_run_on_huge_pages(d):
     """Started to run rules, or on 16 MiB or more of input, fasc starts itself again with glibc's
     huge-page and top-pad tunables (tools/fasc/huge_pages.h), where the kernel has transparent
     huge pages: seen in the environment of the C++ compiler a --native check or run starts. The

@@ -71,8 +71,9 @@ void restart_for_huge_pages(int argc, char** argv) {
   // A secure-mode process (setuid, say) has GLIBC_TUNABLES taken from it at its start: it would
   // never see the tunable it was restarted with, and restart for ever.
   if (getauxval(AT_SECURE) != 0) return;
-  std::uintmax_t bytes = 0;
-  for (int i = 1; i < argc; ++i) {
+  std::string_view command = subcommand_of(argc, argv);
+  std::uintmax_t bytes = 0;  // of the files named; a command that runs rules restarts whatever they hold
+  for (int i = 1; i < argc && !runs_rules(command); ++i) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(argv[i], ec)) {
       std::uintmax_t n = std::filesystem::file_size(argv[i], ec);
@@ -80,7 +81,7 @@ void restart_for_huge_pages(int argc, char** argv) {
     }
   }
   const char* was = std::getenv("GLIBC_TUNABLES");
-  auto tunables = huge_page_tunables(subcommand_of(argc, argv), bytes, was, std::getenv("FASC_HUGE_PAGES"));
+  auto tunables = huge_page_tunables(command, bytes, was, std::getenv("FASC_HUGE_PAGES"));
   if (!tunables || !kernel_has_huge_pages()) return;
   std::optional<std::string> before = was ? std::optional<std::string>(was) : std::nullopt;
   if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
