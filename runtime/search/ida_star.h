@@ -140,7 +140,7 @@ class IdaStar {
   // (kInf: none), or the goal's f when found.
   Time search_item(const NodePath& item, Time bound) {
     depth_ = 0;
-    if (std::optional<Time> leaf = enter(bound)) return *leaf;
+    if (std::optional<Time> leaf = enter(bound, state())) return *leaf;
     for (std::size_t k = 0; k < item.path.size(); ++k) {
       Frame& fr = frame();
       fr.next = item.path[k];
@@ -159,7 +159,7 @@ class IdaStar {
       }
       push_path(key);
       ++depth_;
-      if (std::optional<Time> leaf = enter(bound)) {
+      if (std::optional<Time> leaf = enter(bound, key)) {
         unwind();
         return *leaf;
       }
@@ -303,9 +303,10 @@ class IdaStar {
       if (const Frame& fr = *frames_[d]; fr.rule.valid()) best_.push_back(PlanStep{fr.time, fr.rule, fr.fired.actions, fr.fired.delay});
   }
 
-  // Enters the node now current at depth_: its value when it is a leaf (beyond the bound, the
-  // goal, a transposition, the budget's end), else nothing, its frame ready to search children.
-  std::optional<Time> enter(Time bound) {
+  // Enters the node now current at depth_, whose state() is `key`: its value when it is a leaf
+  // (beyond the bound, the goal, a transposition, the budget's end), else nothing, its frame
+  // ready to search children.
+  std::optional<Time> enter(Time bound, StateKey key) {
     if (over_budget()) {
       stop_ = true;
       return kInf;
@@ -323,7 +324,7 @@ class IdaStar {
       record_path();
       return f;
     }
-    fr.state = state();
+    fr.state = key;
     if (o_.trans)
       if (std::optional<Time> next = tt_.lookup(fr.state.key, fr.state.check, bound - g, stats_.hash_collisions)) {
         ++stats_.tt_hits;
@@ -399,7 +400,7 @@ class IdaStar {
   // One IDA* iteration: the least f beyond `bound` (kInf: none), or the goal's f when found.
   Time search(Time bound) {
     depth_ = 0;
-    if (std::optional<Time> leaf = enter(bound)) return *leaf;
+    if (std::optional<Time> leaf = enter(bound, state())) return *leaf;
     return dfs(bound, 0);
   }
 
@@ -427,7 +428,7 @@ class IdaStar {
       }
       push_path(key);
       ++depth_;
-      std::optional<Time> leaf = enter(bound);
+      std::optional<Time> leaf = enter(bound, key);
       if (!leaf && depth_ == cut_ && !item_states_.insert({frame().state.key, frame().state.check}).second) {
         // frontier(): the same state (or, under the symmetry reduction, its mirror image) at the
         // same time as an item before: the same subtree value, searched once.
