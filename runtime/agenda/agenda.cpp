@@ -6,45 +6,66 @@
 namespace fas {
 
 namespace {
-// make_activation into `a`, reusing its storage.
-void fill_activation(Activation& a, const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts) {
+// make_activation into `a`, reusing its storage. Sized without value-initialising (then
+// written): a chain run builds an activation for each match (Manners 128: 746,000).
+void fill_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
   const Rule& r = rs.rule(rule);
   a.rule = rule;
   a.priority = r.priority;
   a.written = r.pattern_level;
-  // Sized without value-initialising (then written), and the tags sorted newest first by
-  // insertion: a match has a few facts, and a chain run builds an activation for each (Manners
-  // 128: 746,000), where std::sort's and the containers' set-up cost more than the work.
   a.facts.resize(facts.size(), boost::container::default_init);
-  a.tags.resize(facts.size(), boost::container::default_init);
-  FactId* out = a.facts.data();
-  std::uint64_t* tags = a.tags.data();
-  std::size_t n = 0;
-  for (FactId f : facts) {
-    *out++ = f;
-    if (!f.valid()) continue;
-    std::uint64_t t = wm.tag(f);
-    std::size_t i = n++;
-    for (; i > 0 && tags[i - 1] < t; --i) tags[i] = tags[i - 1];
-    tags[i] = t;
+  std::copy(facts.begin(), facts.end(), a.facts.data());
+}
+
+// f(tags, n): the newest_tags of a, in a buffer on the stack for the usual few levels (a
+// small_vector's set-up was 2% of Manners).
+template <class F>
+auto with_tags(const Activation& a, const WorkingMemory& wm, F&& f) {
+  constexpr std::size_t kInline = 16;
+  if (a.facts.size() <= kInline) {
+    std::array<std::uint64_t, kInline> tags;
+    return f(tags.data(), newest_tags(a, wm, tags.data()));
   }
-  a.tags.resize(n);
+  std::vector<std::uint64_t> tags(a.facts.size());
+  return f(tags.data(), newest_tags(a, wm, tags.data()));
 }
 }  // namespace
 
-Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
-                           std::span<const FactId> facts) {
+Activation make_activation(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
   Activation a;
-  fill_activation(a, rs, wm, rule, facts);
+  fill_activation(a, rs, rule, facts);
   return a;
 }
 
-bool fires_before(const Activation& a, const Activation& b) {
+// Sorted by insertion: a match has a few facts, where std::sort's set-up costs more than the work.
+std::size_t newest_tags(const Activation& a, const WorkingMemory& wm, std::uint64_t* out) {
+  std::size_t n = 0;
+  for (FactId f : a.facts) {
+    if (!f.valid()) continue;
+    std::uint64_t t = wm.tag(f);
+    std::size_t i = n++;
+    for (; i > 0 && out[i - 1] < t; --i) out[i] = out[i - 1];
+    out[i] = t;
+  }
+  return n;
+}
+
+bool fires_before(const Activation& a, const Activation& b, const WorkingMemory& wm) {
   if (a.priority != b.priority) return a.priority > b.priority;
-  std::size_t n = std::min(a.tags.size(), b.tags.size());
-  for (std::size_t i = 0; i < n; ++i)
-    if (a.tags[i] != b.tags[i]) return a.tags[i] > b.tags[i];
-  if (a.tags.size() != b.tags.size()) return a.tags.size() > b.tags.size();
+  // -1, 0, 1: a's tags first, tied, b's.
+  int by_tags = with_tags(a, wm, [&](const std::uint64_t* ta, std::size_t na) {
+    return with_tags(b, wm, [&](const std::uint64_t* tb, std::size_t nb) {
+      for (std::size_t i = 0; i < std::min(na, nb); ++i)
+        if (ta[i] != tb[i]) return ta[i] > tb[i] ? -1 : 1;
+      return na == nb ? 0 : na > nb ? -1 : 1;
+    });
+  });
+  if (by_tags != 0) return by_tags < 0;
+  return fires_before_same_tags(a, b);
+}
+
+// fires_before for a and b of one priority whose tags are the same.
+bool fires_before_same_tags(const Activation& a, const Activation& b) {
   if (a.rule != b.rule) return a.rule < b.rule;
   for (std::uint16_t level : a.written)
     if (level < a.facts.size() && level < b.facts.size() && a.facts[level] != b.facts[level])
@@ -55,9 +76,17 @@ bool fires_before(const Activation& a, const Activation& b) {
 // The key fires_before orders by first: the priority, then the tags newest first (an activation
 // with fewer tags has 0 for the missing one, and tags start at 1, so the longer list wins, as in
 // fires_before).
-Agenda::Entry Agenda::entry(const Activation& a, Handle h) {
+Agenda::Entry Agenda::entry(const Activation& a, Handle h) const {
   Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};  // tags zeroed
-  std::copy_n(a.tags.data(), std::min(a.tags.size(), kKeyTags), e.tags.data());
+  // The newest kKeyTags by insertion, straight into the key (its empty places 0, older than any tag).
+  for (FactId f : a.facts) {
+    if (!f.valid()) continue;
+    std::uint64_t t = wm_.tag(f);
+    if (t <= e.tags[kKeyTags - 1]) continue;
+    std::size_t i = kKeyTags - 1;
+    for (; i > 0 && e.tags[i - 1] < t; --i) e.tags[i] = e.tags[i - 1];
+    e.tags[i] = t;
+  }
   return e;
 }
 
@@ -65,7 +94,11 @@ bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
   if (a.priority != b.priority) return a.priority > b.priority;
   for (std::size_t i = 0; i < kKeyTags; ++i)
     if (a.tags[i] != b.tags[i]) return a.tags[i] > b.tags[i];
-  return fires_before(self->slots_[a.handle].activation, self->slots_[b.handle].activation);
+  const Activation &x = self->slots_[a.handle].activation, &y = self->slots_[b.handle].activation;
+  // Equal keys are equal tags when the key holds all of them: its last place is empty, or
+  // neither has more levels than the key has places.
+  if (a.tags[kKeyTags - 1] == 0 || (x.facts.size() <= kKeyTags && y.facts.size() <= kKeyTags)) return fires_before_same_tags(x, y);
+  return fires_before(x, y, self->wm_);
 }
 
 Agenda::Handle Agenda::add(Activation a, bool periodic) {
@@ -74,10 +107,9 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
   return link(h);
 }
 
-Agenda::Handle Agenda::add(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts,
-                           bool periodic) {
+Agenda::Handle Agenda::add(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts, bool periodic) {
   Handle h = slot_for(periodic);
-  fill_activation(slots_[h].activation, rs, wm, rule, facts);
+  fill_activation(slots_[h].activation, rs, rule, facts);
   return link(h);
 }
 
@@ -92,6 +124,7 @@ Agenda::Handle Agenda::slot_for(bool periodic) {
   }
   slots_[h].periodic = periodic;
   slots_[h].retired = false;
+  slots_[h].keyed = false;
   return h;
 }
 
@@ -99,8 +132,12 @@ Agenda::Handle Agenda::link(Handle h) {
   Slot& slot = slots_[h];
   bool periodic = slot.periodic;
   if (!periodic && kind_ == Kind::Flat) {
+    // A search suspends and resumes an activation many times: its key is made once.
+    if (h >= flat_keys_.size()) flat_keys_.resize(std::max<std::size_t>(h + 1, flat_keys_.size() * 2));
+    if (!slot.keyed) flat_keys_[h] = entry(slot.activation, h);
+    slot.keyed = true;
     slot.pos = static_cast<std::uint32_t>(flat_.size());
-    flat_.push_back(entry(slot.activation, h));
+    flat_.push_back(flat_keys_[h]);
     return h;
   }
   // Two activations of one rule with the same facts would be a matcher bug, not a user error.
@@ -172,7 +209,6 @@ void Agenda::remove(Handle h) {
   if (!slots_[h].retired) unlink(h);
   slots_[h].retired = false;
   slots_[h].activation.facts.clear();
-  slots_[h].activation.tags.clear();
   free_.push_back(h);
 }
 

@@ -24,19 +24,26 @@
 
 namespace fas {
 
+// A rule with the facts of one match. Its facts' time tags, which order it, are read from the
+// working memory when wanted, not kept: a fact's tag is fixed while it lives, and an activation
+// lives no longer than its facts (an agenda of a million activations, a search's children copied
+// at each node: half the size without them).
 struct Activation {
   RuleId rule;
   std::int64_t priority = 1;
-  boost::container::small_vector<std::uint64_t, 8> tags;  // newest first
-  boost::container::small_vector<FactId, 8> facts;        // per level; invalid at a `not`
-  std::span<const std::uint16_t> written;                  // the rule's level of each written pattern
+  boost::container::small_vector<FactId, 8> facts;  // per level; invalid at a `not`
+  std::span<const std::uint16_t> written;            // the rule's level of each written pattern
 };
 
 // Builds the activation of `rule` for the facts of a match.
-Activation make_activation(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule,
-                           std::span<const FactId> facts);
-// True when a fires before b.
-bool fires_before(const Activation& a, const Activation& b);
+Activation make_activation(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts);
+// The time tags of a's facts (there in wm), newest first, into `out` (room for a.facts.size());
+// how many.
+std::size_t newest_tags(const Activation& a, const WorkingMemory& wm, std::uint64_t* out);
+// True when a fires before b (their facts there in wm).
+bool fires_before(const Activation& a, const Activation& b, const WorkingMemory& wm);
+// The same for a and b of one priority with the same tags: by rule, then facts.
+bool fires_before_same_tags(const Activation& a, const Activation& b);
 
 class Agenda {
  public:
@@ -48,7 +55,8 @@ class Agenda {
   // rebalancing). Both give the same order, the one fires_before defines.
   enum class Kind { Ordered, Flat };
 
-  explicit Agenda(Kind kind = Kind::Ordered) : kind_(kind) {}
+  // The activations' facts are in `wm`, which orders them by their time tags.
+  explicit Agenda(const WorkingMemory& wm, Kind kind = Kind::Ordered) : wm_(wm), kind_(kind) {}
   // The orders' comparator points back at this object.
   Agenda(const Agenda&) = delete;
   Agenda& operator=(const Agenda&) = delete;
@@ -56,7 +64,7 @@ class Agenda {
   Handle add(Activation a, bool periodic);
   // The same, the activation of `rule` for the facts of a match built in its slot (as
   // make_activation builds it), reusing the slot's storage.
-  Handle add(const CompiledRules& rs, const WorkingMemory& wm, RuleId rule, std::span<const FactId> facts, bool periodic);
+  Handle add(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts, bool periodic);
   void remove(Handle h);
   // An undo log's removal (a native matcher's under a search): the activation leaves its order
   // but keeps its slot and handle, until resume() puts it back as it was (no activation built
@@ -129,11 +137,13 @@ class Agenda {
     bool periodic = false;
     bool retired = false;
     bool in_stack = false;
+    bool keyed = false;  // Flat: its entry is in flat_keys_
   };
-  static Entry entry(const Activation& a, Handle h);
+  [[nodiscard]] Entry entry(const Activation& a, Handle h) const;
   Handle slot_for(bool periodic);  // a free slot, marked for its order
   Handle link(Handle h);           // the slot's activation into its order
   void unlink(Handle h);           // and out of it
+  const WorkingMemory& wm_;
   std::vector<Slot> slots_;
   std::vector<Handle> free_;
   NodePool pool_;
@@ -150,6 +160,7 @@ class Agenda {
   std::size_t stack_gone_ = 0;
   void drop_gone();  // gone entries at the stack's back popped; all of them, when they are many
   std::vector<Entry> flat_;                                   // Flat: unordered
+  std::vector<Entry> flat_keys_;                              // Flat: per slot, its entry once made
   mutable std::vector<Entry> sorted_;                         // Flat: scratch for reading in order
   Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};  // both kinds (few; read by rule)
 };

@@ -39,7 +39,7 @@ std::uint64_t Environment::HashSums::check(Time now) const {
 }
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
-    : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
+    : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(wm_, trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
       ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
   else if (kind == MatchKind::Incremental) delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
@@ -255,6 +255,11 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
   // instant included, as in a chain run), in agenda order.
   periodic_activations(periodic_);
+  // Each one's facts' tags now, level by level (0 at a `not`): a match still holds at its firing
+  // when its facts are these, not others that came under reused ids since.
+  periodic_tags_.clear();
+  for (const Activation& a : periodic_)
+    for (FactId f : a.facts) periodic_tags_.push_back(f.valid() ? wm_.tag(f) : 0);
   EvaluatedFiring e;
   for (std::size_t r = 0; r < rs_.rules.size(); ++r) {
     if (!rs_.rules[r].unconditional || ticks_[r] > now_) continue;
@@ -263,12 +268,15 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
     record(TickWas{r, ticks_[r]});
     ticks_[r] = first_tick_from(ticks_[r], period, now_);
     if (ticks_[r] == now_) {
-      for (const Activation& a : periodic_)
+      for (std::size_t i = 0, tag = 0; i < periodic_.size(); tag += periodic_[i++].facts.size()) {
+        const Activation& a = periodic_[i];
         if (a.rule.index() == r) {
           // The same match still holds: its facts are there, not others under reused ids.
           bool alive = true;
-          for (FactId f : a.facts)
-            alive = alive && (!f.valid() || (wm_.alive(f) && std::find(a.tags.begin(), a.tags.end(), wm_.tag(f)) != a.tags.end()));
+          for (std::size_t l = 0; l < a.facts.size(); ++l) {
+            FactId f = a.facts[l];
+            alive = alive && (!f.valid() || (wm_.alive(f) && wm_.tag(f) == periodic_tags_[tag + l]));
+          }
           if (!alive) continue;
           if (!periodic) {
             fire(a, e);
@@ -282,6 +290,7 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
           p.actions = e.actions;
           p.delay = e.delay;
         }
+      }
       ticks_[r] += period;
     }
   }

@@ -198,6 +198,7 @@ class Environment {
   std::vector<Entry> trail_;
   std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused
+  std::vector<std::uint64_t> periodic_tags_;  // the same's facts' tags, per activation per level
   FactCounter* tracker_ = nullptr;
 };
 

@@ -62,10 +62,10 @@ std::vector<Activation> NaiveMatcher::activations(const WorkingMemory& wm, bool 
     const Rule& rule = rs_.rules[r];
     if (!rule.terminal.valid() || rule.unconditional != periodic) continue;
     matches(wm, rule.terminal, [&](std::span<const FactId> facts) {
-      out.push_back(make_activation(rs_, wm, RuleId::from_index(r), facts));
+      out.push_back(make_activation(rs_, RuleId::from_index(r), facts));
     });
   }
-  std::sort(out.begin(), out.end(), fires_before);
+  std::sort(out.begin(), out.end(), [&](const Activation& a, const Activation& b) { return fires_before(a, b, wm); });
   return out;
 }
 

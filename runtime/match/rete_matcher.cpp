@@ -243,7 +243,7 @@ void ReteMatcher::left_activate(NodeId node, TokenId parent, std::uint64_t key) 
       }
       const Rule& r = rs_.rule(n.rule);
       std::span<const FactId> facts = token_facts_.get(tokens_[t].facts, r.levels);
-      tokens_[t].activation = agenda_.add(rs_, wm_, n.rule, facts, r.unconditional);
+      tokens_[t].activation = agenda_.add(rs_, n.rule, facts, r.unconditional);
       break;
     }
     case NodeKind::Root: break;

@@ -22,7 +22,7 @@ std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint
                 std::is_trivially_copyable_v<FactId>);
   boost::container::small_vector<FactId, 8> ids(r.levels, boost::container::default_init);
   std::memcpy(static_cast<void*>(ids.data()), facts, r.levels * sizeof(FactId));  // trivially copyable, asserted
-  return m.agenda_.add(m.rs_, m.wm_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
+  return m.agenda_.add(m.rs_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
 }
 
 void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.remove(handle); }

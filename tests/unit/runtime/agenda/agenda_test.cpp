@@ -47,7 +47,7 @@ TEST_CASE("the agenda's orders agree with fires_before under random changes") {
   for (unsigned seed : {1u, 2u, 3u}) {
     CAPTURE(seed);
     std::mt19937 rng(seed);
-    Agenda ordered(Agenda::Kind::Ordered), flat(Agenda::Kind::Flat);
+    Agenda ordered(wm, Agenda::Kind::Ordered), flat(wm, Agenda::Kind::Flat);
     std::vector<Live> live, retired;
     std::set<std::pair<std::uint32_t, std::vector<FactId>>> keys;
     std::size_t newest = 0;  // mostly the newest facts so far: the stack's case
@@ -63,7 +63,7 @@ TEST_CASE("the agenda's orders agree with fires_before under random changes") {
         if (rng() % 5 == 0) fs[1] = FactId();  // a `not` level
         auto key = std::pair(rule.value, fs);
         if (!keys.insert(key).second) continue;
-        Activation a = make_activation(rs, wm, rule, fs);
+        Activation a = make_activation(rs, rule, fs);
         live.push_back({ordered.add(a, false), flat.add(a, false), key});
       } else {
         std::size_t i = rng() % live.size();
@@ -85,7 +85,7 @@ TEST_CASE("the agenda's orders agree with fires_before under random changes") {
       std::vector<Agenda::Handle> want;
       for (const Live& x : live) want.push_back(x.ordered);
       std::sort(want.begin(), want.end(),
-                [&](Agenda::Handle a, Agenda::Handle b) { return fires_before(ordered.get(a), ordered.get(b)); });
+                [&](Agenda::Handle a, Agenda::Handle b) { return fires_before(ordered.get(a), ordered.get(b), wm); });
       std::vector<std::string> want_text;
       for (Agenda::Handle h : want) {
         const Activation& x = ordered.get(h);

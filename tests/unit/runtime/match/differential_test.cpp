@@ -28,7 +28,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     CompiledRules& rs = *compiled;
     for (const BetaNode& n : rs.nodes) shared += n.kind != NodeKind::Terminal && n.children.size() > 1;
     WorkingMemory wm;
-    Agenda agenda, flat(Agenda::Kind::Flat);
+    Agenda agenda(wm), flat(wm, Agenda::Kind::Flat);
     ReteMatcher rete(rs, wm, agenda), rete_flat(rs, wm, flat);
     split += static_cast<int>(rete.split_groups());
     NaiveMatcher naive(rs);
@@ -103,7 +103,7 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
     for (std::size_t r = 0; r < opt->rules.size(); ++r)
       reordered += opt->rules[r].pattern_level != as_written->rules[r].pattern_level;
     WorkingMemory wm_a, wm_b;
-    Agenda agenda_a, agenda_b;
+    Agenda agenda_a(wm_a), agenda_b(wm_b);
     ReteMatcher a(*opt, wm_a, agenda_a), b(*as_written, wm_b, agenda_b);
     auto insert_both = [&](std::span<const Value> f) {
       auto ra = wm_a.insert(f), rb = wm_b.insert(f);

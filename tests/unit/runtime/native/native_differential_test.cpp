@@ -104,7 +104,7 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
     test::Generator gen = generator(seed);
     (void)gen.rule_set();  // the same stream as when it was generated
     WorkingMemory wm;
-    Agenda rete_agenda, native_agenda;
+    Agenda rete_agenda(wm), native_agenda(wm);
     ReteMatcher rete(rs, wm, rete_agenda);
     NativeMatcher native(rs, wm, native_agenda);
     auto compare = [&](int step) {
