@@ -15,7 +15,8 @@ struct ChainSession::Impl {
   std::deque<ChainFiring> due;  // the unconditional firings of the last time update, not yet returned
   EvaluatedFiring scratch;
 
-  explicit Impl(std::shared_ptr<const CompiledRules> r) : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off) {}
+  Impl(std::shared_ptr<const CompiledRules> r, const FactList* init)
+      : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off, nullptr, init) {}
 
   Activation fired;  // the best activation, copied: the agenda's entry goes with its match
 
@@ -41,7 +42,10 @@ struct ChainSession::Impl {
   }
 };
 
-ChainSession::ChainSession(std::shared_ptr<const CompiledRules> rules) : impl_(std::make_unique<Impl>(std::move(rules))) {}
+ChainSession::ChainSession(std::shared_ptr<const CompiledRules> rules) : impl_(std::make_unique<Impl>(std::move(rules), nullptr)) {}
+
+ChainSession::ChainSession(std::shared_ptr<const CompiledRules> rules, FactList init)
+    : impl_(std::make_unique<Impl>(std::move(rules), &init)) {}
 
 ChainSession::~ChainSession() = default;
 

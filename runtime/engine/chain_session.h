@@ -32,6 +32,9 @@ struct ChainFiring {
 class ChainSession {
  public:
   explicit ChainSession(std::shared_ptr<const CompiledRules> rules);
+  // The same with `init` as the initial facts in place of rules->init (taken out of the rule set
+  // by a caller that made it for this run, and let go once in the working memory).
+  ChainSession(std::shared_ptr<const CompiledRules> rules, FactList init);
   ~ChainSession();
   ChainSession(const ChainSession&) = delete;
   ChainSession& operator=(const ChainSession&) = delete;

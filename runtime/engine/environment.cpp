@@ -38,7 +38,7 @@ std::uint64_t Environment::HashSums::check(Time now) const {
                    avalanche(time_bits(now) + 0x13198A2E03707344ull));
 }
 
-Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start)
+Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, const FactList* init)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(wm_, trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
       ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
@@ -48,7 +48,7 @@ Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, c
     if (rs.rules[r].unconditional)
       ticks_[r] = plan_period(rs.rules[r]);
   if (!start) {
-    insert_initial(rs.init);
+    insert_initial(init ? *init : rs.init);
   } else {
     now_ = start->time;
     insert_initial(start->facts);

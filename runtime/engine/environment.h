@@ -50,8 +50,11 @@ struct PeriodicFiring {
 
 class Environment {
  public:
-  // The rule set's initial environment, or `start` when given.
-  Environment(const CompiledRules& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr);
+  // The rule set's initial environment, or `start` when given. `init`, when given, holds the
+  // initial facts in place of rs.init (a caller that took them out of the rule set, to let them
+  // go once they are in the working memory: a data file's million facts held twice otherwise).
+  Environment(const CompiledRules& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr,
+              const FactList* init = nullptr);
   // The matcher and the agenda point into this object.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;

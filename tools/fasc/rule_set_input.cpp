@@ -80,7 +80,14 @@ std::optional<std::string> read_input_file(const std::string& path, const Global
 
 namespace {
 
-std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
+// A rule set made here, its initial facts moved into *init when wanted.
+std::shared_ptr<const CompiledRules> made(CompiledRules rs, std::optional<FactList>* init) {
+  if (init) *init = std::exchange(rs.init, FactList());
+  return std::make_shared<const CompiledRules>(std::move(rs));
+}
+
+std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const GlobalOptions& global, int& status,
+                                                std::optional<FactList>* init) {
   const auto& files = in.files;
   bool module = files.size() == 1 && files[0].ends_with(".so");
   if (module || (files.size() == 1 && files[0].ends_with(".fasb"))) {
@@ -110,7 +117,7 @@ std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const G
     auto with = with_instance_facts(*rules, in.facts, global.load_options(), sources, diags);
     status = report(diags, sources, global);
     if (!with) return nullptr;
-    return std::make_shared<const CompiledRules>(std::move(*with));
+    return made(std::move(*with), init);
   }
   for (const std::string& f : files)
     if (f.ends_with(".fasb") || f.ends_with(".so")) {
@@ -124,13 +131,16 @@ std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const G
   if (!c.fe.checked) return nullptr;
   // The syntax tree is done with once checked; a data file's tree is the largest thing held.
   c.fe.ast = {};
-  return std::make_shared<const CompiledRules>(compile_rule_set(*c.fe.checked, in.join()));
+  return made(compile_rule_set(*c.fe.checked, in.join()), init);
 }
 
 }  // namespace
 
-std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status) {
-  auto rules = load_rules(in, global, status);
+std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status,
+                                                         std::optional<FactList>* init) {
+  // A module is built from the whole rule set, its initial facts included (its hash covers them).
+  bool build = in.native && !(in.files.size() == 1 && in.files[0].ends_with(".so"));
+  auto rules = load_rules(in, global, status, build ? nullptr : init);
   if (!rules || !in.native || rules->native) return rules;
   int build_status = kExitOk;
   auto native = attach_native(*rules, build_status);

@@ -36,8 +36,13 @@ struct RuleSetInputs {
   void add_options(CLI::App& sub, const char* files_help);
 };
 
-// The rule set, or nothing with the errors printed and `status` set.
-std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status);
+// The rule set, or nothing with the errors printed and `status` set. With `init`, a rule set
+// made for this load (of sources, or with --facts) has its initial facts moved out into *init,
+// so that a caller can let them go once they are in a working memory (a chain run of a data file:
+// its facts held twice otherwise); a rule set loaded as it is (a module or .fasb alone, shared
+// with the module that holds it) keeps them, and *init stays empty.
+std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status,
+                                                         std::optional<FactList>* init = nullptr);
 
 // Compiles the sources of `in` (not a .fasb): the front end's result, diagnostics printed.
 struct CompiledInputs {

@@ -343,7 +343,9 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
               }
             }
             int status = kExitOk;
-            auto rs = load_rule_set_input(args->in, global, status);
+            // A chain run's initial facts leave the rule set, and go once in the working memory.
+            std::optional<FactList> init;
+            auto rs = load_rule_set_input(args->in, global, status, plan ? nullptr : &init);
             if (!rs) return status;
             if (plan) {
               try {
@@ -356,7 +358,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             Printer out(*rs, *args);
             InterruptScope interrupt;
             try {
-              ChainSession session(rs);
+              ChainSession session = init ? ChainSession(rs, *std::exchange(init, std::nullopt)) : ChainSession(rs);
               long long firings = 0;
               bool goal = session.goal_holds();
               // A loop: the state (facts, what is pending and when, what is enabled; not the clock)

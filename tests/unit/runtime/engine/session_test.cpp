@@ -98,3 +98,26 @@ TEST_CASE("the goal is watched by the network") {
   CHECK(s.goal_holds());
   CHECK(s.time().units() == 3);
 }
+
+TEST_CASE("initial facts given apart from the rule set run as the rule set's own would") {
+  const char* text = R"(states { (A ?x) (B ?x) (Log ?x) }
+    init { (A 1) (A 2) (B 1) }
+    rule low { pre (A ?x) delete (A ?x) add (Log ?x) priority 1 }
+    rule high { pre (B ?x) delete (B ?x) priority 2 })";
+  auto whole = compile(text);
+  CompiledRules stripped = *whole;
+  FactList init = std::exchange(stripped.init, FactList());
+  REQUIRE(init.size() == 3);
+  ChainSession a(whole), b(std::make_shared<const CompiledRules>(std::move(stripped)), std::move(init));
+  CHECK(b.rules().init.empty());
+  CHECK(b.facts().size() == 3);
+  for (int i = 0; i < 10; ++i) {
+    auto fa = a.step(), fb = b.step();
+    REQUIRE(fa.has_value() == fb.has_value());
+    if (!fa) break;
+    CHECK(fa->rule == fb->rule);
+    CHECK(fa->facts == fb->facts);
+    CHECK(fa->matched == fb->matched);
+  }
+  CHECK(b.facts().size() == 2);  // (Log 1) (Log 2)
+}
