@@ -449,9 +449,10 @@ def folding_agrees_with_run_time(d):
 def runs_and_large_inputs_run_on_huge_pages(d):
     """Started to run rules, or on 16 MiB or more of input, fasc starts itself again with glibc's
     huge-page and top-pad tunables (tools/fasc/huge_pages.h), where the kernel has transparent
-    huge pages: seen in the environment of the C++ compiler a --native check or run starts. The
-    user's own tunables are kept, FASC_HUGE_PAGES=0 says no, and the run's output is the same
-    either way."""
+    huge pages: seen in the environment fasc was started with, which the C++ compiler a --native
+    check or run starts reads from /proc. The compiler itself inherits the user's environment, not
+    the tunables. The user's own tunables are kept, FASC_HUGE_PAGES=0 says no, and the run's output
+    is the same either way."""
     try:
         with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
             available = "[never]" not in f.read()
@@ -462,8 +463,13 @@ def runs_and_large_inputs_run_on_huge_pages(d):
                                   "rule r { pre (A ?x) delete (A ?x) add (B ?x) }\n")
     big = write(d, "big.fas", "// " + "x" * (16 << 20) + "\n")
     small = write(d, "small.fas", "// x\n")
-    seen = os.path.join(d, "tunables.txt")
-    cxx = write(d, "cxx.sh", f"#!/bin/sh\nprintf '%s' \"$GLIBC_TUNABLES\" > '{seen}'\nexit 1\n")
+    seen, own = os.path.join(d, "tunables.txt"), os.path.join(d, "own.txt")
+    # glibc (2.36) cuts the GLIBC_TUNABLES a process starts with at each ':' in place, so its
+    # parent's /proc environ has the tunables as entries of their own after the first.
+    cxx = write(d, "cxx.sh", "#!/bin/sh\n"
+                "tr '\\000' '\\n' < /proc/$PPID/environ | awk 'f && /^glibc\\./ { printf \":%s\", $0; next } { f = 0 } "
+                f"/^GLIBC_TUNABLES=/ {{ f = 1; printf \"%s\", substr($0, 16) }}' > '{seen}'\n"
+                f"printf '%s' \"${{GLIBC_TUNABLES-(unset)}}\" > '{own}'\nexit 1\n")
     os.chmod(cxx, 0o755)
 
     def run(args, **env):
@@ -473,10 +479,16 @@ def runs_and_large_inputs_run_on_huge_pages(d):
         return p.returncode, p.stdout.decode(errors="backslashreplace"), p.stderr.decode(errors="backslashreplace")
 
     def tunables(data, command="check", before=(), **env):
-        if os.path.exists(seen):
-            os.remove(seen)
+        """fasc's GLIBC_TUNABLES as it was started (restarted or not), after checking that the
+        compiler it started saw the user's own (or none)."""
+        for path in (seen, own):
+            if os.path.exists(path):
+                os.remove(path)
         rc, _, err = run([*before, command, rules, data, "--native"], CXX=cxx, FASC_CACHE_DIR=os.path.join(d, "cache"), **env)
         clean_exit(rc, err, 9)  # the stand-in compiler fails, after it wrote what it saw
+        with open(own) as f:
+            inherited = f.read()
+        check(inherited == env.get("GLIBC_TUNABLES", "(unset)"), f"the compiler's GLIBC_TUNABLES: {inherited!r}, given {env}")
         with open(seen) as f:
             return f.read()
 

@@ -64,9 +64,25 @@ bool glibc_malloc() {
   return !preload || std::string_view(preload).find("vgpreload") == std::string_view::npos;
 }
 
+// Set across the restart: GLIBC_TUNABLES as the user had it ("set:VALUE"), or "unset".
+constexpr const char* kRestarted = "FASC_HUGE_PAGES_RESTART";
+
+void put_back(const std::optional<std::string>& tunables) {
+  if (tunables) setenv("GLIBC_TUNABLES", tunables->c_str(), 1);
+  else unsetenv("GLIBC_TUNABLES");
+}
+
 }  // namespace
 
 void restart_for_huge_pages(int argc, char** argv) {
+  // The restarted process: its malloc has read the tunables, so what it starts (the C++
+  // compiler a --native build runs) gets the environment the user gave, not fasc's tunables.
+  if (const char* restarted = std::getenv(kRestarted)) {
+    std::string_view r = restarted;
+    put_back(r.starts_with("set:") ? std::optional<std::string>(r.substr(4)) : std::nullopt);
+    unsetenv(kRestarted);
+    return;
+  }
   if (!glibc_malloc()) return;
   // A secure-mode process (setuid, say) has GLIBC_TUNABLES taken from it at its start: it would
   // never see the tunable it was restarted with, and restart for ever.
@@ -84,12 +100,16 @@ void restart_for_huge_pages(int argc, char** argv) {
   auto tunables = huge_page_tunables(command, bytes, was, std::getenv("FASC_HUGE_PAGES"));
   if (!tunables || !kernel_has_huge_pages()) return;
   std::optional<std::string> before = was ? std::optional<std::string>(was) : std::nullopt;
-  if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
+  if (setenv(kRestarted, before ? ("set:" + *before).c_str() : "unset", 1) != 0) return;
+  if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
+    unsetenv(kRestarted);
+    return;
+  }
   execv("/proc/self/exe", argv);
   // Not restarted (no /proc, say): the run goes on as it is, on small pages, and what it
   // starts sees the environment it was given.
-  if (before) setenv("GLIBC_TUNABLES", before->c_str(), 1);
-  else unsetenv("GLIBC_TUNABLES");
+  put_back(before);
+  unsetenv(kRestarted);
 }
 
 }  // namespace fas::cli

@@ -37,7 +37,9 @@ std::optional<std::string> huge_page_tunables(std::string_view command, std::uin
                                               const char* setting);
 
 // Starts fasc again with its arguments and the tunables when huge_page_tunables says so and the
-// kernel has transparent huge pages; returns only when it does not (or the restart fails).
+// kernel has transparent huge pages; returns only when it does not (or the restart fails). In
+// the process restarted, it puts GLIBC_TUNABLES back as the user had it (set or not), so that
+// the processes fasc starts inherit the user's environment, not its tunables.
 void restart_for_huge_pages(int argc, char** argv);
 
 }  // namespace fas::cli
