@@ -39,6 +39,12 @@ class ArrayPool {
     if (length >= free_.size()) free_.resize(length + 1);
     free_[length].push_back(offset);
   }
+  // An empty pool takes `items` as its own: arrays already laid out in it, each at the offset
+  // where it starts (a data file's facts, without a copy).
+  void adopt(std::vector<T> items) {
+    if (items_.empty()) items_ = std::move(items);
+  }
+  [[nodiscard]] bool empty() const { return items_.empty(); }
   // Room for `more` items beyond those taken, without growing.
   void reserve(std::size_t more) { items_.reserve(items_.size() + more); }
   [[nodiscard]] std::span<const T> get(std::uint32_t offset, std::size_t length) const { return {items_.data() + offset, length}; }

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "detail/value.h"
@@ -69,6 +70,12 @@ class FactList {
     ends_.push_back(values_.size());
   }
   void push_back(std::initializer_list<Value> fact) { push_back(std::span<const Value>(fact.begin(), fact.size())); }
+  // Where fact i's values begin in values_.
+  [[nodiscard]] std::size_t begin_of(std::size_t i) const { return i == 0 ? 0 : ends_[i - 1]; }
+  [[nodiscard]] std::size_t end_of(std::size_t i) const { return ends_[i]; }
+  // Every fact's values, in order, leaving the list empty of them (a working memory adopts them
+  // as its fields' pool: working_memory.h, adopt_fields).
+  [[nodiscard]] std::vector<Value> take_values() { return std::exchange(values_, {}); }
 
   friend bool operator==(const FactList&, const FactList&) = default;
 

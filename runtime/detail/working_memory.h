@@ -30,6 +30,16 @@ class WorkingMemory {
   // fact's former id too: an id erase() freed and no insert has taken since (what undoing the
   // changes since then, newest first, leaves), which a matcher's undo log refers to it by.
   Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr, FactId id = {});
+  // An empty working memory takes `values` as its fields' pool, facts laid out in it (a data
+  // file's, FactList::take_values), to be inserted by insert_adopted without a copy.
+  void adopt_fields(std::vector<Value> values) { values_.adopt(std::move(values)); }
+  // insert() of the `arity` fields at `offset` in the adopted pool (their hashes `known`): a fact
+  // already there leaves its place unused.
+  Insert insert_adopted(std::uint32_t offset, std::uint16_t arity, const FactHash& known);
+  // The `arity` fields at `offset` in the adopted pool (a fact to come, or one there).
+  [[nodiscard]] std::span<const Value> adopted(std::uint32_t offset, std::uint16_t arity) const { return values_.get(offset, arity); }
+  // Whether adopt_fields would take a pool (nothing stored yet).
+  [[nodiscard]] bool can_adopt() const { return values_.empty(); }
   // Removes a fact that is there; returns false (and changes nothing) for one that is not.
   bool erase(FactId id);
 
@@ -69,6 +79,11 @@ class WorkingMemory {
   };
 
   static std::uint64_t hash_of(std::span<const Value> fields);
+  // insert()'s work for fields hashed `h` (and `alt`, when alt_known): stored at `offset` in the
+  // pool, or copied there (kPut).
+  static constexpr std::uint32_t kPut = 0xFFFFFFFFu;
+  Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, std::uint64_t alt, bool alt_known, FactId want,
+             std::uint32_t offset);
   std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
   void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full
 

@@ -15,7 +15,7 @@ struct ChainSession::Impl {
   std::deque<ChainFiring> due;  // the unconditional firings of the last time update, not yet returned
   EvaluatedFiring scratch;
 
-  Impl(std::shared_ptr<const CompiledRules> r, const FactList* init)
+  Impl(std::shared_ptr<const CompiledRules> r, FactList* init)
       : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off, nullptr, init) {}
 
   Activation fired;  // the best activation, copied: the agenda's entry goes with its match

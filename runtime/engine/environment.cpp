@@ -38,7 +38,7 @@ std::uint64_t Environment::HashSums::check(Time now) const {
                    avalanche(time_bits(now) + 0x13198A2E03707344ull));
 }
 
-Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, const FactList* init)
+Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, FactList* init)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(wm_, trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
       ticks_(rs.rules.size(), Time::infinity()) {
   if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
@@ -48,7 +48,8 @@ Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, c
     if (rs.rules[r].unconditional)
       ticks_[r] = plan_period(rs.rules[r]);
   if (!start) {
-    insert_initial(init ? *init : rs.init);
+    if (init) adopt_initial(*init);
+    else insert_initial(rs.init);
   } else {
     now_ = start->time;
     insert_initial(start->facts);
@@ -151,15 +152,47 @@ void Environment::insert_initial(const Facts& facts) {
   }
 }
 
+void Environment::adopt_initial(FactList& facts) {
+  if (!wm_.can_adopt() || facts.values() >= 0xFFFFFFFFu) {  // offsets are 32 bits
+    insert_initial(facts);
+    return;
+  }
+  const std::size_t n = facts.size();
+  wm_.reserve(n, 0);
+  wm_.adopt_fields(facts.take_values());
+  auto place = [&](std::size_t i) {
+    return std::pair(static_cast<std::uint32_t>(facts.begin_of(i)), static_cast<std::uint16_t>(facts.end_of(i) - facts.begin_of(i)));
+  };
+  // As insert_initial: each probe's miss started kAhead facts before the insert that needs it.
+  constexpr std::size_t kAhead = 8;
+  std::array<FactHash, kAhead> ahead;
+  auto fetch = [&](std::size_t i) {
+    auto [offset, arity] = place(i);
+    ahead[i % kAhead] = fact_hash(wm_.adopted(offset, arity));
+    wm_.prefetch(ahead[i % kAhead].main);
+  };
+  for (std::size_t i = 0; i < std::min(kAhead, n); ++i) fetch(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    FactHash h = ahead[i % kAhead];
+    if (i + kAhead < n) fetch(i + kAhead);
+    auto [offset, arity] = place(i);
+    auto r = wm_.insert_adopted(offset, arity, h);
+    if (r.inserted) admitted(r, wm_.fields(r.id), false);
+  }
+}
+
 WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known) {
   auto r = wm_.insert(fields, tag, known);
-  if (!r.inserted) return r;
+  if (r.inserted) admitted(r, fields, record);
+  return r;
+}
+
+void Environment::admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record) {
   sums_.fact(wm_.hashes(r.id), 1);
   if (tracker_) tracker_->count(fields, 1);
   std::size_t log = delta_ ? delta_->log_mark() : 0;
   if (delta_) delta_->on_insert(r.id);
   if (record) this->record(Inserted{r.id, log});
-  return r;
 }
 
 void Environment::erase(FactId f, bool record) {

@@ -51,10 +51,11 @@ struct PeriodicFiring {
 class Environment {
  public:
   // The rule set's initial environment, or `start` when given. `init`, when given, holds the
-  // initial facts in place of rs.init (a caller that took them out of the rule set, to let them
-  // go once they are in the working memory: a data file's million facts held twice otherwise).
+  // initial facts in place of rs.init, and is taken: its values become the working memory's
+  // fields where they lie (a caller that took them out of the rule set: a data file's million
+  // facts held twice otherwise, or copied once).
   Environment(const CompiledRules& rs, MatchKind kind, Trail trail = Trail::On, const EnvironmentState* start = nullptr,
-              const FactList* init = nullptr);
+              FactList* init = nullptr);
   // The matcher and the agenda point into this object.
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
@@ -177,6 +178,10 @@ class Environment {
   // once, and each fact's index entry fetched a few facts ahead.
   template <class Facts>
   void insert_initial(const Facts& facts);
+  // The same for a list whose values the working memory takes as its own (Environment's `init`).
+  void adopt_initial(FactList& facts);
+  // insert()'s part after the working memory's.
+  void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record);
   void delayed_in(Key key, std::span<const Value> fields, const FactHash* known = nullptr);
   void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
   std::uint32_t save(std::span<const Value> fields);

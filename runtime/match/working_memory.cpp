@@ -72,8 +72,17 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
 
 WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
   assert(!fields.empty());
-  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_);
   std::uint64_t h = known ? known->main : hash_of(fields);
+  return add(fields, tag, h, known ? known->alt : 0, known != nullptr, want, kPut);
+}
+
+WorkingMemory::Insert WorkingMemory::insert_adopted(std::uint32_t offset, std::uint16_t arity, const FactHash& known) {
+  return add(values_.get(offset, arity), 0, known.main, known.alt, true, FactId(), offset);
+}
+
+WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, std::uint64_t alt,
+                                         bool alt_known, FactId want, std::uint32_t offset) {
+  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
 
@@ -92,11 +101,12 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
     facts_.emplace_back();
   }
   auto arity = static_cast<std::uint16_t>(fields.size());
-  std::uint32_t offset = values_.put(fields);
+  if (!alt_known) alt = hash_fields_alt(fields);
+  if (offset == kPut) offset = values_.put(fields);
 
   if (tag == 0) tag = next_tag_++;
   else next_tag_ = std::max(next_tag_, tag + 1);
-  facts_[id.index()] = Record{offset, static_cast<std::uint32_t>(slot), tag, h, known ? known->alt : hash_fields_alt(fields), arity, true};
+  facts_[id.index()] = Record{offset, static_cast<std::uint32_t>(slot), tag, h, alt, arity, true};
   if (index_[slot] == 0) ++index_used_;
   index_[slot] = entry(id.value + 1, h);
   ++live_;

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "detail/fact_list.h"
 #include "detail/working_memory.h"
 
 using namespace fas;
@@ -51,4 +52,37 @@ TEST_CASE("churn reuses ids and storage") {
   }
   CHECK(wm.id_bound() == bound);
   CHECK(wm.size() == 100);
+}
+
+TEST_CASE("facts adopted where they lie are the facts inserted by copy, a duplicate's place left unused") {
+  FactList list;
+  list.push_back({Value::integer(1), Value::integer(2)});
+  list.push_back({Value::integer(3)});
+  list.push_back({Value::integer(1), Value::integer(2)});  // a duplicate
+  list.push_back({Value::integer(4), Value::integer(5), Value::integer(6)});
+  std::vector<std::pair<std::uint32_t, std::uint16_t>> places;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    places.emplace_back(static_cast<std::uint32_t>(list.begin_of(i)), static_cast<std::uint16_t>(list.end_of(i) - list.begin_of(i)));
+  WorkingMemory copied, adopted;
+  for (auto f : list) copied.insert(f);
+  REQUIRE(adopted.can_adopt());
+  adopted.adopt_fields(list.take_values());
+  CHECK_FALSE(adopted.can_adopt());
+  std::vector<bool> inserted;
+  for (auto [offset, arity] : places) inserted.push_back(adopted.insert_adopted(offset, arity, fact_hash(adopted.adopted(offset, arity))).inserted);
+  CHECK(inserted == std::vector<bool>{true, true, false, true});
+  REQUIRE(adopted.size() == copied.size());
+  for (FactId id : copied.by_tag()) {
+    FactId same = adopted.find(copied.fields(id));
+    REQUIRE(same.valid());
+    CHECK(adopted.hashes(same).main == copied.hashes(id).main);
+    CHECK(adopted.hashes(same).alt == copied.hashes(id).alt);
+    CHECK(adopted.tag(same) == copied.tag(id));
+  }
+  // A place freed is taken again by a fact of its length.
+  FactId three = adopted.find(std::vector<Value>{Value::integer(3)});
+  CHECK(adopted.erase(three));
+  auto seven = adopted.insert(std::vector<Value>{Value::integer(7)});
+  CHECK(adopted.fields(seven.id)[0] == Value::integer(7));
+  CHECK(adopted.find(std::vector<Value>{Value::integer(4), Value::integer(5), Value::integer(6)}).valid());
 }
