@@ -14,6 +14,7 @@ struct ChainSession::Impl {
   std::vector<PeriodicFiring> ticked;
   std::deque<ChainFiring> due;  // the unconditional firings of the last time update, not yet returned
   EvaluatedFiring scratch;
+  bool report_matched = true;  // ChainFiring::matched filled (set_report_matched)
 
   Impl(std::shared_ptr<const CompiledRules> r, FactList* init)
       : rs(std::move(r)), env(*rs, MatchKind::Incremental, Trail::Off, nullptr, init) {}
@@ -25,8 +26,8 @@ struct ChainSession::Impl {
     f.time = env.time();
     f.rule = fired.rule;
     f.facts.assign(fired.facts.begin(), fired.facts.end());
-    f.matched.resize(f.facts.size());
-    for (std::size_t l = 0; l < f.facts.size(); ++l) {
+    f.matched.resize(report_matched ? f.facts.size() : 0);
+    for (std::size_t l = 0; l < f.matched.size(); ++l) {
       f.matched[l].clear();
       if (f.facts[l].valid()) {
         auto fields = env.facts().fields(f.facts[l]);
@@ -67,6 +68,8 @@ std::vector<std::pair<Time, std::vector<Value>>> ChainSession::pending_facts() c
 }
 
 Time ChainSession::next_event() const { return impl_->env.next_event(); }
+
+void ChainSession::set_report_matched(bool on) { impl_->report_matched = on; }
 
 std::uint64_t ChainSession::state_key() const { return impl_->env.relative_hash(); }
 

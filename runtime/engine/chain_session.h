@@ -24,7 +24,7 @@ struct ChainFiring {
   Time time;
   RuleId rule;
   std::vector<FactId> facts;                 // the match, per level (invalid at a `not`)
-  std::vector<std::vector<Value>> matched;   // the matched facts' fields, per level
+  std::vector<std::vector<Value>> matched;   // the matched facts' fields, per level (none: not reported)
   std::vector<std::vector<Value>> actions;   // the actions it emits, evaluated
   Time delay;                                // when its adds arrive: time + delay
 };
@@ -52,6 +52,11 @@ class ChainSession {
   // The environment's state apart from the clock (Environment::relative_hash): a run whose key
   // comes back has looped.
   [[nodiscard]] std::uint64_t state_key() const;
+
+  // Whether a firing reports its matched facts' fields (ChainFiring::matched; on at the start): a
+  // caller that shows no matches turns it off, and a firing copies no fields (its facts are
+  // gone once it has fired, so they are copied before, or never).
+  void set_report_matched(bool on);
 
   // Adds the rule set's initial facts (done by the constructor) or a host's facts.
   WorkingMemory::Insert assert_fact(std::span<const Value> fields);

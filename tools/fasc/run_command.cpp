@@ -359,6 +359,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             InterruptScope interrupt;
             try {
               ChainSession session = init ? ChainSession(rs, *std::exchange(init, std::nullopt)) : ChainSession(rs);
+              session.set_report_matched(args->trace == "matches");  // the one trace that prints them
               long long firings = 0;
               bool goal = session.goal_holds();
               // A loop: the state (facts, what is pending and when, what is enabled; not the clock)

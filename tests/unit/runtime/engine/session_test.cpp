@@ -121,3 +121,24 @@ TEST_CASE("initial facts given apart from the rule set run as the rule set's own
   }
   CHECK(b.facts().size() == 2);  // (Log 1) (Log 2)
 }
+
+TEST_CASE("a session reports the matched facts' fields unless told not to") {
+  const char* text = R"(states { (A ?x) (Log ?x) } init { (A 1) }
+    rule r { pre (A ?x) delete (A ?x) add (Log ?x) action (saw ?x) })";
+  for (bool report : {true, false}) {
+    CAPTURE(report);
+    ChainSession s(compile(text));
+    if (!report) s.set_report_matched(false);
+    auto f = s.step();
+    REQUIRE(f);
+    CHECK(f->facts.size() == 1);
+    CHECK(f->actions.size() == 1);
+    if (report) {
+      REQUIRE(f->matched.size() == 1);
+      CHECK(f->matched[0].size() == 2);
+      CHECK(f->matched[0][1] == Value::integer(1));
+    } else {
+      CHECK(f->matched.empty());
+    }
+  }
+}
