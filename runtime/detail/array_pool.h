@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "detail/value.h"
@@ -42,7 +43,8 @@ class ArrayPool {
   // An empty pool takes `items` as its own: arrays already laid out in it, each at the offset
   // where it starts (a data file's facts, without a copy).
   void adopt(std::vector<T> items) {
-    if (items_.empty()) items_ = std::move(items);
+    if (!items_.empty()) throw std::logic_error("array pool: adopting arrays into a pool that holds some");
+    items_ = std::move(items);
   }
   [[nodiscard]] bool empty() const { return items_.empty(); }
   // Room for `more` items beyond those taken, without growing.

@@ -79,10 +79,10 @@ class WorkingMemory {
   };
 
   static std::uint64_t hash_of(std::span<const Value> fields);
-  // insert()'s work for fields hashed `h` (and `alt`, when alt_known): stored at `offset` in the
-  // pool, or copied there (kPut).
+  // insert()'s work for fields whose main hash is `h` (both hashes `known`, when given): stored
+  // at `offset` in the pool, or copied there (kPut).
   static constexpr std::uint32_t kPut = 0xFFFFFFFFu;
-  Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, std::uint64_t alt, bool alt_known, FactId want,
+  Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known, FactId want,
              std::uint32_t offset);
   std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
   void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full

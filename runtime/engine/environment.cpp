@@ -131,25 +131,31 @@ std::uint64_t Environment::relative_hash() const {
 
 std::uint64_t Environment::check() const { return sums_.check(now_); }
 
-template <class Facts>
-void Environment::insert_initial(const Facts& facts) {
-  std::size_t values = 0;
-  for (const auto& f : facts) values += f.size();
-  wm_.reserve(facts.size(), values);
+template <class Fields, class Insert>
+void Environment::insert_ahead(std::size_t n, Fields fields_of, Insert insert_one) {
   // A million facts probe a 32 MiB index at random: each probe's miss is started kAhead facts
   // before the insert that needs it.
   constexpr std::size_t kAhead = 8;
   std::array<FactHash, kAhead> ahead;
   auto fetch = [&](std::size_t i) {
-    ahead[i % kAhead] = fact_hash(facts[i]);
+    ahead[i % kAhead] = fact_hash(fields_of(i));
     wm_.prefetch(ahead[i % kAhead].main);
   };
-  for (std::size_t i = 0; i < std::min(kAhead, facts.size()); ++i) fetch(i);
-  for (std::size_t i = 0; i < facts.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(kAhead, n); ++i) fetch(i);
+  for (std::size_t i = 0; i < n; ++i) {
     FactHash h = ahead[i % kAhead];
-    if (i + kAhead < facts.size()) fetch(i + kAhead);
-    insert(facts[i], 0, false, &h);
+    if (i + kAhead < n) fetch(i + kAhead);
+    insert_one(i, h);
   }
+}
+
+template <class Facts>
+void Environment::insert_initial(const Facts& facts) {
+  std::size_t values = 0;
+  for (const auto& f : facts) values += f.size();
+  wm_.reserve(facts.size(), values);
+  insert_ahead(facts.size(), [&](std::size_t i) { return std::span<const Value>(facts[i]); },
+               [&](std::size_t i, const FactHash& h) { insert(facts[i], 0, false, &h); });
 }
 
 void Environment::adopt_initial(FactList& facts) {
@@ -157,28 +163,15 @@ void Environment::adopt_initial(FactList& facts) {
     insert_initial(facts);
     return;
   }
-  const std::size_t n = facts.size();
-  wm_.reserve(n, 0);
+  wm_.reserve(facts.size(), 0);
   wm_.adopt_fields(facts.take_values());
-  auto place = [&](std::size_t i) {
-    return std::pair(static_cast<std::uint32_t>(facts.begin_of(i)), static_cast<std::uint16_t>(facts.end_of(i) - facts.begin_of(i)));
-  };
-  // As insert_initial: each probe's miss started kAhead facts before the insert that needs it.
-  constexpr std::size_t kAhead = 8;
-  std::array<FactHash, kAhead> ahead;
-  auto fetch = [&](std::size_t i) {
-    auto [offset, arity] = place(i);
-    ahead[i % kAhead] = fact_hash(wm_.adopted(offset, arity));
-    wm_.prefetch(ahead[i % kAhead].main);
-  };
-  for (std::size_t i = 0; i < std::min(kAhead, n); ++i) fetch(i);
-  for (std::size_t i = 0; i < n; ++i) {
-    FactHash h = ahead[i % kAhead];
-    if (i + kAhead < n) fetch(i + kAhead);
-    auto [offset, arity] = place(i);
-    auto r = wm_.insert_adopted(offset, arity, h);
-    if (r.inserted) admitted(r, wm_.fields(r.id), false);
-  }
+  auto offset = [&](std::size_t i) { return static_cast<std::uint32_t>(facts.begin_of(i)); };
+  auto arity = [&](std::size_t i) { return static_cast<std::uint16_t>(facts.end_of(i) - facts.begin_of(i)); };
+  insert_ahead(facts.size(), [&](std::size_t i) { return wm_.adopted(offset(i), arity(i)); },
+               [&](std::size_t i, const FactHash& h) {
+                 auto r = wm_.insert_adopted(offset(i), arity(i), h);
+                 if (r.inserted) admitted(r, wm_.fields(r.id), false);
+               });
 }
 
 WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known) {

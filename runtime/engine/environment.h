@@ -175,9 +175,12 @@ class Environment {
   // `known`: the fact's hashes when the caller has them.
   WorkingMemory::Insert insert(std::span<const Value> fields, std::uint64_t tag, bool record, const FactHash* known = nullptr);
   // The facts a run starts from, in order (each a range of values), unrecorded: room made
-  // once, and each fact's index entry fetched a few facts ahead.
+  // once, and each fact's index entry fetched a few facts ahead (insert_ahead: n facts, the
+  // fields of the i-th, and its insert given its hashes).
   template <class Facts>
   void insert_initial(const Facts& facts);
+  template <class Fields, class Insert>
+  void insert_ahead(std::size_t n, Fields fields_of, Insert insert_one);
   // The same for a list whose values the working memory takes as its own (Environment's `init`).
   void adopt_initial(FactList& facts);
   // insert()'s part after the working memory's.

@@ -72,16 +72,15 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
 
 WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
   assert(!fields.empty());
-  std::uint64_t h = known ? known->main : hash_of(fields);
-  return add(fields, tag, h, known ? known->alt : 0, known != nullptr, want, kPut);
+  return add(fields, tag, known ? known->main : hash_of(fields), known, want, kPut);
 }
 
 WorkingMemory::Insert WorkingMemory::insert_adopted(std::uint32_t offset, std::uint16_t arity, const FactHash& known) {
-  return add(values_.get(offset, arity), 0, known.main, known.alt, true, FactId(), offset);
+  return add(values_.get(offset, arity), 0, known.main, &known, FactId(), offset);
 }
 
-WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, std::uint64_t alt,
-                                         bool alt_known, FactId want, std::uint32_t offset) {
+WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known,
+                                         FactId want, std::uint32_t offset) {
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
@@ -101,7 +100,7 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
     facts_.emplace_back();
   }
   auto arity = static_cast<std::uint16_t>(fields.size());
-  if (!alt_known) alt = hash_fields_alt(fields);
+  std::uint64_t alt = known ? known->alt : hash_fields_alt(fields);  // computed only for a fact that is new
   if (offset == kPut) offset = values_.put(fields);
 
   if (tag == 0) tag = next_tag_++;
