@@ -16,19 +16,6 @@ void fill_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::s
   a.facts.resize(facts.size(), boost::container::default_init);
   std::copy(facts.begin(), facts.end(), a.facts.data());
 }
-
-// f(tags, n): the newest_tags of a, in a buffer on the stack for the usual few levels (a
-// small_vector's set-up was 2% of Manners).
-template <class F>
-auto with_tags(const Activation& a, const WorkingMemory& wm, F&& f) {
-  constexpr std::size_t kInline = 16;
-  if (a.facts.size() <= kInline) {
-    std::array<std::uint64_t, kInline> tags;
-    return f(tags.data(), newest_tags(a, wm, tags.data()));
-  }
-  std::vector<std::uint64_t> tags(a.facts.size());
-  return f(tags.data(), newest_tags(a, wm, tags.data()));
-}
 }  // namespace
 
 Activation make_activation(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
@@ -52,15 +39,12 @@ std::size_t newest_tags(const Activation& a, const WorkingMemory& wm, std::uint6
 
 bool fires_before(const Activation& a, const Activation& b, const WorkingMemory& wm) {
   if (a.priority != b.priority) return a.priority > b.priority;
-  // -1, 0, 1: a's tags first, tied, b's.
-  int by_tags = with_tags(a, wm, [&](const std::uint64_t* ta, std::size_t na) {
-    return with_tags(b, wm, [&](const std::uint64_t* tb, std::size_t nb) {
-      for (std::size_t i = 0; i < std::min(na, nb); ++i)
-        if (ta[i] != tb[i]) return ta[i] > tb[i] ? -1 : 1;
-      return na == nb ? 0 : na > nb ? -1 : 1;
-    });
-  });
-  if (by_tags != 0) return by_tags < 0;
+  // (The agenda's keys settle most comparisons before this: it is called on ties beyond them.)
+  boost::container::small_vector<std::uint64_t, 16> ta(a.facts.size()), tb(b.facts.size());
+  std::size_t na = newest_tags(a, wm, ta.data()), nb = newest_tags(b, wm, tb.data());
+  for (std::size_t i = 0; i < std::min(na, nb); ++i)
+    if (ta[i] != tb[i]) return ta[i] > tb[i];
+  if (na != nb) return na > nb;
   return fires_before_same_tags(a, b);
 }
 
@@ -104,13 +88,13 @@ bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
 Agenda::Handle Agenda::add(Activation a, bool periodic) {
   Handle h = slot_for(periodic);
   slots_[h].activation = std::move(a);
-  return link(h);
+  return link(h, true);
 }
 
 Agenda::Handle Agenda::add(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts, bool periodic) {
   Handle h = slot_for(periodic);
   fill_activation(slots_[h].activation, rs, rule, facts);
-  return link(h);
+  return link(h, true);
 }
 
 Agenda::Handle Agenda::slot_for(bool periodic) {
@@ -124,18 +108,19 @@ Agenda::Handle Agenda::slot_for(bool periodic) {
   }
   slots_[h].periodic = periodic;
   slots_[h].retired = false;
-  slots_[h].keyed = false;
   return h;
 }
 
-Agenda::Handle Agenda::link(Handle h) {
+Agenda::Handle Agenda::link(Handle h, bool fresh) {
   Slot& slot = slots_[h];
   bool periodic = slot.periodic;
   if (!periodic && kind_ == Kind::Flat) {
-    // A search suspends and resumes an activation many times: its key is made once.
-    if (h >= flat_keys_.size()) flat_keys_.resize(std::max<std::size_t>(h + 1, flat_keys_.size() * 2));
-    if (!slot.keyed) flat_keys_[h] = entry(slot.activation, h);
-    slot.keyed = true;
+    // A search suspends and resumes an activation at every backtrack: its key is made when it
+    // comes, and read again when it is resumed.
+    if (fresh) {
+      if (h >= flat_keys_.size()) flat_keys_.resize(h + 1);
+      flat_keys_[h] = entry(slot.activation, h);
+    }
     slot.pos = static_cast<std::uint32_t>(flat_.size());
     flat_.push_back(flat_keys_[h]);
     return h;
@@ -217,7 +202,7 @@ void Agenda::suspend(Handle h) {
 }
 
 void Agenda::resume(Handle h) {
-  if (!slots_[h].retired) link(h);
+  if (!slots_[h].retired) link(h, false);
 }
 
 std::optional<Agenda::Handle> Agenda::best() const {

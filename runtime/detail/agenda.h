@@ -137,11 +137,10 @@ class Agenda {
     bool periodic = false;
     bool retired = false;
     bool in_stack = false;
-    bool keyed = false;  // Flat: its entry is in flat_keys_
   };
   [[nodiscard]] Entry entry(const Activation& a, Handle h) const;
   Handle slot_for(bool periodic);  // a free slot, marked for its order
-  Handle link(Handle h);           // the slot's activation into its order
+  Handle link(Handle h, bool fresh);  // the slot's activation into its order (fresh: new in its slot)
   void unlink(Handle h);           // and out of it
   const WorkingMemory& wm_;
   std::vector<Slot> slots_;
@@ -160,7 +159,7 @@ class Agenda {
   std::size_t stack_gone_ = 0;
   void drop_gone();  // gone entries at the stack's back popped; all of them, when they are many
   std::vector<Entry> flat_;                                   // Flat: unordered
-  std::vector<Entry> flat_keys_;                              // Flat: per slot, its entry once made
+  std::vector<Entry> flat_keys_;                              // Flat: per slot, its entry (made by link() when it comes)
   mutable std::vector<Entry> sorted_;                         // Flat: scratch for reading in order
   Order periodic_{Before{this}, NodeAllocator<Entry>(&pool_)};  // both kinds (few; read by rule)
 };

@@ -294,14 +294,16 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
     record(TickWas{r, ticks_[r]});
     ticks_[r] = first_tick_from(ticks_[r], period, now_);
     if (ticks_[r] == now_) {
-      for (std::size_t i = 0, tag = 0; i < periodic_.size(); tag += periodic_[i++].facts.size()) {
-        const Activation& a = periodic_[i];
+      const std::uint64_t* tags = periodic_tags_.data();
+      for (const Activation& a : periodic_) {
+        const std::uint64_t* was = tags;  // its facts' tags when listed
+        tags += a.facts.size();
         if (a.rule.index() == r) {
           // The same match still holds: its facts are there, not others under reused ids.
           bool alive = true;
           for (std::size_t l = 0; l < a.facts.size(); ++l) {
             FactId f = a.facts[l];
-            alive = alive && (!f.valid() || (wm_.alive(f) && wm_.tag(f) == periodic_tags_[tag + l]));
+            alive = alive && (!f.valid() || (wm_.alive(f) && wm_.tag(f) == was[l]));
           }
           if (!alive) continue;
           if (!periodic) {

@@ -80,6 +80,9 @@ std::optional<std::string> read_input_file(const std::string& path, const Global
 
 namespace {
 
+// The inputs name one native module, which is the rule set compiled already.
+bool one_module(const RuleSetInputs& in) { return in.files.size() == 1 && in.files[0].ends_with(".so"); }
+
 // A rule set made here, its initial facts moved into *init when wanted.
 std::shared_ptr<const CompiledRules> made(CompiledRules rs, std::optional<FactList>* init) {
   if (init) *init = std::exchange(rs.init, FactList());
@@ -89,7 +92,7 @@ std::shared_ptr<const CompiledRules> made(CompiledRules rs, std::optional<FactLi
 std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const GlobalOptions& global, int& status,
                                                 std::optional<FactList>* init) {
   const auto& files = in.files;
-  bool module = files.size() == 1 && files[0].ends_with(".so");
+  bool module = one_module(in);
   if (module || (files.size() == 1 && files[0].ends_with(".fasb"))) {
     if (!in.graph.empty() || !in.only.empty() || !in.sequence.empty() || in.join_order != "optimised") {
       std::cerr << fmt::format("fasc: error: --graph, --only, --sequence and --join-order apply to sources; a {} is compiled already\n",
@@ -139,7 +142,7 @@ std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const G
 std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status,
                                                          std::optional<FactList>* init) {
   // A module is built from the whole rule set, its initial facts included (its hash covers them).
-  bool build = in.native && !(in.files.size() == 1 && in.files[0].ends_with(".so"));
+  bool build = in.native && !one_module(in);
   auto rules = load_rules(in, global, status, build ? nullptr : init);
   if (!rules || !in.native || rules->native) return rules;
   int build_status = kExitOk;

@@ -358,7 +358,7 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
             Printer out(*rs, *args);
             InterruptScope interrupt;
             try {
-              ChainSession session = init ? ChainSession(rs, *std::exchange(init, std::nullopt)) : ChainSession(rs);
+              ChainSession session = init ? ChainSession(rs, std::move(*init)) : ChainSession(rs);
               session.set_report_matched(args->trace == "matches");  // the one trace that prints them
               long long firings = 0;
               bool goal = session.goal_holds();
