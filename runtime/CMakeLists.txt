@@ -58,6 +58,7 @@ add_library(fas_runtime STATIC
   search/budget.cpp
   search/commute.cpp
   search/symmetry.cpp
+  search/table_memory.cpp
   search/dive.cpp
   search/estimator.cpp
   search/ida_star.cpp

@@ -8,22 +8,22 @@
 // holding the key xor the other three. An entry torn by two threads writing at once (words of
 // both) fails that check on reading and is a miss, so a reader sees only what one store wrote.
 //
-// The table comes from calloc: the system's pages are zero already and mapped only as they are
-// first touched, so a search (one a simulator's decision makes) pays for the entries it uses, not
-// for clearing 64 MiB up front (a memset that was 6.5% of a 30,000-node search). Entries are plain
-// words, read and written through std::atomic_ref.
+// The table is anonymous memory of its own (table_memory.h): the system's pages are zero already
+// and mapped only as they are first touched, so a search (one a simulator's decision makes) pays
+// for the entries it uses, not for clearing 64 MiB up front (a memset that was 6.5% of a
+// 30,000-node search); and they are transparent huge pages where the kernel has them, so that a
+// lookup, a random access over the whole table, does not miss the TLB as well as the cache.
+// Entries are plain words, read and written through std::atomic_ref.
 #pragma once
 
 #include <atomic>
 #include <bit>
 #include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <new>
 #include <optional>
 
 #include "detail/search.h"
 #include "fas/time.h"
+#include "search/table_memory.h"
 
 namespace fas::search {
 
@@ -35,8 +35,8 @@ class TranspositionTable {
     if (mb == 0) return;
     std::size_t bytes = std::min(mb, kMaxTranspositionMb) << 20;
     size_ = std::bit_floor(bytes / sizeof(Entry));
-    entries_.reset(static_cast<Entry*>(std::calloc(size_, sizeof(Entry))));  // every word 0: no entry
-    if (!entries_) throw std::bad_alloc();
+    memory_ = TableMemory(size_ * sizeof(Entry));  // every word 0: no entry
+    entries_ = static_cast<Entry*>(memory_.data());
   }
   // The entry of the state with hash `key` and second hash `check`: its least f beyond, when it
   // was searched with at least `slack`. A key that matches with another check is a hash
@@ -69,11 +69,9 @@ class TranspositionTable {
   struct Entry {
     std::uint64_t w[4];  // key ^ check ^ slack ^ next_f, check, slack, next_f
   };
-  struct Free {
-    void operator()(Entry* p) const { std::free(p); }
-  };
   static std::atomic_ref<std::uint64_t> word(Entry& e, int i) { return std::atomic_ref<std::uint64_t>(e.w[i]); }
-  std::unique_ptr<Entry[], Free> entries_;
+  TableMemory memory_;
+  Entry* entries_ = nullptr;
   std::size_t size_ = 0;
 };
 
