@@ -447,11 +447,13 @@ def folding_agrees_with_run_time(d):
 
 @case
 def runs_and_large_inputs_run_on_huge_pages(d):
-    """Started to run rules, or on 16 MiB or more of input, fasc starts itself again with glibc's
-    huge-page and top-pad tunables (tools/fasc/huge_pages.h), where the kernel has transparent
-    huge pages: seen in the environment fasc was started with, which the C++ compiler a --native
-    check or run starts reads from /proc. The compiler itself inherits the user's environment, not
-    the tunables. The user's own tunables are kept, FASC_HUGE_PAGES=0 says no, and the run's output
+    """fasc started on 16 MiB or more of input starts itself again with glibc's huge-page and
+    top-pad tunables; started to run rules on a smaller input, it asks for huge pages for its heap
+    in the process, without a restart (tools/fasc/huge_pages.h); either where the kernel has
+    transparent huge pages. Seen from the C++ compiler a --native check or run starts: the
+    environment fasc was started with, and fasc's mappings advised as huge pages (the VmFlags
+    `hg` of its /proc smaps). The compiler itself inherits the user's environment, not the
+    tunables. The user's own tunables are kept, FASC_HUGE_PAGES=0 says no, and the run's output
     is the same either way."""
     try:
         with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
@@ -463,12 +465,13 @@ def runs_and_large_inputs_run_on_huge_pages(d):
                                   "rule r { pre (A ?x) delete (A ?x) add (B ?x) }\n")
     big = write(d, "big.fas", "// " + "x" * (16 << 20) + "\n")
     small = write(d, "small.fas", "// x\n")
-    seen, own = os.path.join(d, "tunables.txt"), os.path.join(d, "own.txt")
+    seen, own, advised = os.path.join(d, "tunables.txt"), os.path.join(d, "own.txt"), os.path.join(d, "advised.txt")
     # glibc (2.36) cuts the GLIBC_TUNABLES a process starts with at each ':' in place, so its
     # parent's /proc environ has the tunables as entries of their own after the first.
     cxx = write(d, "cxx.sh", "#!/bin/sh\n"
                 "tr '\\000' '\\n' < /proc/$PPID/environ | awk 'f && /^glibc\\./ { printf \":%s\", $0; next } { f = 0 } "
                 f"/^GLIBC_TUNABLES=/ {{ f = 1; printf \"%s\", substr($0, 16) }}' > '{seen}'\n"
+                f"grep -c '^VmFlags:.* hg' /proc/$PPID/smaps > '{advised}'\n"
                 f"printf '%s' \"${{GLIBC_TUNABLES-(unset)}}\" > '{own}'\nexit 1\n")
     os.chmod(cxx, 0o755)
 
@@ -479,9 +482,10 @@ def runs_and_large_inputs_run_on_huge_pages(d):
         return p.returncode, p.stdout.decode(errors="backslashreplace"), p.stderr.decode(errors="backslashreplace")
 
     def tunables(data, command="check", before=(), **env):
-        """fasc's GLIBC_TUNABLES as it was started (restarted or not), after checking that the
-        compiler it started saw the user's own (or none)."""
-        for path in (seen, own):
+        """fasc's GLIBC_TUNABLES as it was started (restarted or not), and whether it had memory
+        advised as huge pages, after checking that the compiler it started saw the user's own
+        tunables (or none)."""
+        for path in (seen, own, advised):
             if os.path.exists(path):
                 os.remove(path)
         rc, _, err = run([*before, command, rules, data, "--native"], CXX=cxx, FASC_CACHE_DIR=os.path.join(d, "cache"), **env)
@@ -489,34 +493,42 @@ def runs_and_large_inputs_run_on_huge_pages(d):
         with open(own) as f:
             inherited = f.read()
         check(inherited == env.get("GLIBC_TUNABLES", "(unset)"), f"the compiler's GLIBC_TUNABLES: {inherited!r}, given {env}")
-        with open(seen) as f:
-            return f.read()
+        with open(seen) as f, open(advised) as g:
+            return f.read(), int(g.read().strip() or 0) > 0
 
     on = "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864"
+    restarted, in_process, neither = (on, available), ("", available), ("", False)
     got = tunables(big)
-    check(got == (on if available else ""), f"a large input: {got!r}")
+    check(got == (restarted if available else neither), f"a large input: {got!r}")
     got = tunables(small)
-    check(got == "", f"a small input: {got!r}")
+    check(got == neither, f"a small input: {got!r}")
     got = tunables(small, "run")
-    check(got == (on if available else ""), f"a run of a small input: {got!r}")
+    check(got == in_process, f"a run of a small input: {got!r}")
     got = tunables(small, "run", before=("--error-limit", "5"))
-    check(got == (on if available else ""), f"a run after a global option: {got!r}")
+    check(got == in_process, f"a run after a global option: {got!r}")
+    got = tunables(big, "run")
+    check(got == (restarted if available else neither), f"a run of a large input: {got!r}")
     got = tunables(big, FASC_HUGE_PAGES="0")
-    check(got == "", f"FASC_HUGE_PAGES=0: {got!r}")
+    check(got == neither, f"FASC_HUGE_PAGES=0: {got!r}")
     got = tunables(small, "run", FASC_HUGE_PAGES="0")
-    check(got == "", f"FASC_HUGE_PAGES=0 on a run: {got!r}")
+    check(got == neither, f"FASC_HUGE_PAGES=0 on a run: {got!r}")
     got = tunables(big, GLIBC_TUNABLES="glibc.malloc.hugetlb=0")
-    check(got == "glibc.malloc.hugetlb=0", f"the user's hugetlb: {got!r}")
+    check(got == ("glibc.malloc.hugetlb=0", False), f"the user's hugetlb: {got!r}")
+    got = tunables(small, "run", GLIBC_TUNABLES="glibc.malloc.hugetlb=0")
+    check(got == ("glibc.malloc.hugetlb=0", False), f"the user's hugetlb on a run: {got!r}")
     got = tunables(big, GLIBC_TUNABLES="glibc.malloc.arena_max=2")
-    check(got == ("glibc.malloc.arena_max=2:" + on if available else "glibc.malloc.arena_max=2"),
+    check(got == (("glibc.malloc.arena_max=2:" + on, True) if available else ("glibc.malloc.arena_max=2", False)),
           f"the user's other tunables: {got!r}")
-    got = tunables(small, "run", GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
+    got = tunables(big, GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
     want = "glibc.malloc.top_pad=4096:glibc.malloc.hugetlb=1"
-    check(got == (want if available else "glibc.malloc.top_pad=4096"), f"the user's top_pad: {got!r}")
-    chain = ["run", rules, big, "--mode", "chain", "--final-facts"]
-    restarted, plain = run(chain), run(chain, FASC_HUGE_PAGES="0")
-    clean_exit(restarted[0], restarted[2], 0)
-    check(restarted == plain and "(B 1)" in restarted[1] and "(B 2)" in restarted[1], f"{restarted} against {plain}")
+    check(got == ((want, True) if available else ("glibc.malloc.top_pad=4096", False)), f"the user's top_pad: {got!r}")
+    got = tunables(small, "run", GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
+    check(got == ("glibc.malloc.top_pad=4096", available), f"the user's top_pad on a run: {got!r}")
+    for data in (big, small):
+        chain = ["run", rules, data, "--mode", "chain", "--final-facts"]
+        on_pages, plain = run(chain), run(chain, FASC_HUGE_PAGES="0")
+        clean_exit(on_pages[0], on_pages[2], 0)
+        check(on_pages == plain and "(B 1)" in on_pages[1] and "(B 2)" in on_pages[1], f"{on_pages} against {plain}")
 
 
 if __name__ == "__main__":

@@ -1,11 +1,16 @@
 #include "huge_pages.h"
 
+#include <malloc.h>
 #include <sys/auxv.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace fas::cli {
@@ -23,17 +28,23 @@ std::string_view subcommand_of(int argc, char** argv) {
   return {};
 }
 
-std::optional<std::string> huge_page_tunables(std::string_view command, std::uintmax_t input_bytes, const char* tunables,
-                                              const char* setting) {
-  if (setting && std::string_view(setting) == "0") return std::nullopt;
+HugePagePlan huge_page_plan(std::string_view command, std::uintmax_t input_bytes, const char* tunables, const char* setting) {
+  HugePagePlan plan;
+  if (setting && std::string_view(setting) == "0") return plan;
   std::string_view now = tunables ? tunables : "";
-  if (now.find("glibc.malloc.hugetlb") != std::string_view::npos) return std::nullopt;  // set: by us, or by the user
-  if (!runs_rules(command) && input_bytes < kHugePageInput) return std::nullopt;
-  std::string out(now);
-  if (!out.empty()) out += ':';
-  out += kHugePages;
-  if (now.find("glibc.malloc.top_pad") == std::string_view::npos) (out += ':') += kTopPad;
-  return out;
+  if (now.find("glibc.malloc.hugetlb") != std::string_view::npos) return plan;  // set: by us, or by the user
+  const bool user_pad = now.find("glibc.malloc.top_pad") != std::string_view::npos;
+  if (input_bytes >= kHugePageInput) {
+    plan.way = HugePagePlan::Way::Restart;
+    plan.tunables = now;
+    if (!plan.tunables.empty()) plan.tunables += ':';
+    plan.tunables += kHugePages;
+    if (!user_pad) (plan.tunables += ':') += kTopPad;
+  } else if (runs_rules(command)) {
+    plan.way = HugePagePlan::Way::InProcess;
+    plan.pad = !user_pad;
+  }
+  return plan;
 }
 
 namespace {
@@ -72,9 +83,39 @@ void put_back(const std::optional<std::string>& tunables) {
   else unsetenv("GLIBC_TUNABLES");
 }
 
+// Allocations below this come from the heap, and so from its huge pages: a run's tables as they
+// grow by doubling (malloc's own threshold, 128 KiB, stays where it is once the pad is set, and
+// would map each table larger than that afresh, on 4 KiB pages). glibc's largest threshold.
+constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;
+
+// The heap grown now by its pad (blocks below malloc's mmap threshold, taken until the heap
+// grows), and what it grew by asked for as huge pages: from the block that made it grow to the
+// heap's end, which is just past it by what it grew. Where that is not so (malloc's main arena
+// gone to mmap when brk was refused), the range is not the heap's, and is left alone.
+void heap_on_huge_pages(bool pad) {
+  if (pad) mallopt(M_TOP_PAD, static_cast<int>(kTopPadBytes));
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold));
+  constexpr std::size_t kBlock = std::size_t{64} << 10, kPage = 4096;
+  std::array<void*, 64> blocks{};
+  std::size_t n = 0, grew = 0;
+  const std::size_t arena = mallinfo2().arena;
+  while (n < blocks.size() && grew == 0) {
+    void* b = std::malloc(kBlock);
+    if (!b) break;
+    blocks[n++] = b;
+    grew = mallinfo2().arena - arena;
+  }
+  if (grew > 0) {
+    auto from = reinterpret_cast<std::uintptr_t>(blocks[n - 1]) & ~std::uintptr_t{kPage - 1};
+    auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    if (end > from && end - from <= grew + kBlock + kPage) madvise(reinterpret_cast<void*>(from), end - from, MADV_HUGEPAGE);
+  }
+  for (std::size_t i = 0; i < n; ++i) std::free(blocks[i]);
+}
+
 }  // namespace
 
-void restart_for_huge_pages(int argc, char** argv) {
+void use_huge_pages(int argc, char** argv) {
   // The restarted process: its malloc has read the tunables, so what it starts (the C++
   // compiler a --native build runs) gets the environment the user gave, not fasc's tunables.
   if (const char* restarted = std::getenv(kRestarted)) {
@@ -87,9 +128,8 @@ void restart_for_huge_pages(int argc, char** argv) {
   // A secure-mode process (setuid, say) has GLIBC_TUNABLES taken from it at its start: it would
   // never see the tunable it was restarted with, and restart for ever.
   if (getauxval(AT_SECURE) != 0) return;
-  std::string_view command = subcommand_of(argc, argv);
-  std::uintmax_t bytes = 0;  // of the files named; a command that runs rules restarts whatever they hold
-  for (int i = 1; i < argc && !runs_rules(command); ++i) {
+  std::uintmax_t bytes = 0;  // of the files named
+  for (int i = 1; i < argc; ++i) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(argv[i], ec)) {
       std::uintmax_t n = std::filesystem::file_size(argv[i], ec);
@@ -97,11 +137,12 @@ void restart_for_huge_pages(int argc, char** argv) {
     }
   }
   const char* was = std::getenv("GLIBC_TUNABLES");
-  auto tunables = huge_page_tunables(command, bytes, was, std::getenv("FASC_HUGE_PAGES"));
-  if (!tunables || !kernel_has_huge_pages()) return;
+  HugePagePlan plan = huge_page_plan(subcommand_of(argc, argv), bytes, was, std::getenv("FASC_HUGE_PAGES"));
+  if (plan.way == HugePagePlan::Way::None || !kernel_has_huge_pages()) return;
+  if (plan.way == HugePagePlan::Way::InProcess) return heap_on_huge_pages(plan.pad);
   std::optional<std::string> before = was ? std::optional<std::string>(was) : std::nullopt;
   if (setenv(kRestarted, before ? ("set:" + *before).c_str() : "unset", 1) != 0) return;
-  if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) {
+  if (setenv("GLIBC_TUNABLES", plan.tunables.c_str(), 1) != 0) {
     unsetenv(kRestarted);
     return;
   }

@@ -2,16 +2,22 @@
 // matches and activations by the thousand. On 4 KiB pages each page of them is a fault of its
 // own, and in a virtual machine a fault costs microseconds (Waltz 50: 2,000 faults, a third of
 // its 40 ms); over a data file of millions of facts, random accesses to tables of hundreds of
-// MiB miss the TLB as well (cell.clp's million facts: 189,000 faults). glibc's malloc maps its
-// memory as transparent huge pages under the tunable glibc.malloc.hugetlb=1, and grows its heap
-// by glibc.malloc.top_pad more than it is asked (so that the pages come whole, and a table that
-// grows takes memory the heap has, not new pages); it reads tunables only when a process starts.
-// So fasc, started to run rules (run, simulate, replay, serve) or on an input of 16 MiB or more,
-// starts itself again once with the two tunables added (docs/performance.md, "huge pages").
+// MiB miss the TLB as well (cell.clp's million facts: 189,000 faults). Two ways:
+// - In the process (a command that runs rules on less than 16 MiB of input): malloc's heap
+//   grown at once by a pad of 64 MiB (mallopt's M_TOP_PAD, as the tunable
+//   glibc.malloc.top_pad), its mmap threshold raised so that tables up to 32 MiB come from the
+//   heap, and that memory asked for as transparent huge pages (madvise). A run whose memory
+//   outgrows the pad takes the rest on 4 KiB pages.
+// - By a restart (16 MiB of input or more: a run that will outgrow any pad): fasc starts itself
+//   again, once, with glibc.malloc.hugetlb=1 (malloc maps all its memory as transparent huge
+//   pages) and glibc.malloc.top_pad added to GLIBC_TUNABLES, which malloc reads only when a
+//   process starts. A restart costs a second start (Waltz 50: 8 ms of 35), which is why a small
+//   input does without (docs/performance.md, "huge pages").
+// The transposition table maps its own huge pages in either case (search/table_memory.h).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -19,7 +25,14 @@ namespace fas::cli {
 
 inline constexpr std::uintmax_t kHugePageInput = 16u << 20;
 inline constexpr std::string_view kHugePages = "glibc.malloc.hugetlb=1";
-inline constexpr std::string_view kTopPad = "glibc.malloc.top_pad=67108864";  // 64 MiB
+inline constexpr std::string_view kTopPad = "glibc.malloc.top_pad=67108864";  // 64 MiB (bench/run reads it)
+// The pad in bytes, for mallopt(M_TOP_PAD): kTopPad's value.
+inline constexpr std::size_t kTopPadBytes = [] {
+  std::size_t v = 0;
+  for (char c : kTopPad.substr(kTopPad.find('=') + 1)) v = v * 10 + static_cast<std::size_t>(c - '0');
+  return v;
+}();
+static_assert(kTopPadBytes == std::size_t{64} << 20);
 
 // Whether the command named (a subcommand's name, empty for none) runs rules.
 bool runs_rules(std::string_view command);
@@ -28,18 +41,24 @@ bool runs_rules(std::string_view command);
 // option's value (fasc [--stdlib DIR | --max-input SIZE | --error-limit N]... COMMAND ...).
 std::string_view subcommand_of(int argc, char** argv);
 
-// What GLIBC_TUNABLES should be for a run of `command` whose named files hold `input_bytes`,
-// given its value now (`tunables`, null when unset) and FASC_HUGE_PAGES (`setting`, null when
-// unset; "0" is no): the tunables with hugetlb and top_pad added (top_pad only where the user
-// has not set it), or nothing when the run goes on as it is (a command that runs no rules on a
-// small input, the hugetlb tunable already set either way, or the setting "0").
-std::optional<std::string> huge_page_tunables(std::string_view command, std::uintmax_t input_bytes, const char* tunables,
-                                              const char* setting);
+// How a run of `command` whose named files hold `input_bytes` takes huge pages, given
+// GLIBC_TUNABLES now (`tunables`, null when unset) and FASC_HUGE_PAGES (`setting`, null when
+// unset; "0" is no). None: a command that runs no rules on a small input, the hugetlb tunable
+// already set either way (by the user, or by the restart), or the setting "0". In the process:
+// a command that runs rules on a small input (`pad`: set the top pad, which the user has not).
+// A restart: 16 MiB of input or more, with `tunables` the GLIBC_TUNABLES to restart with (the
+// user's, hugetlb and top_pad added, top_pad only where the user has not set it).
+struct HugePagePlan {
+  enum class Way { None, InProcess, Restart } way = Way::None;
+  bool pad = false;
+  std::string tunables;
+};
+HugePagePlan huge_page_plan(std::string_view command, std::uintmax_t input_bytes, const char* tunables, const char* setting);
 
-// Starts fasc again with its arguments and the tunables when huge_page_tunables says so and the
-// kernel has transparent huge pages; returns only when it does not (or the restart fails). In
-// the process restarted, it puts GLIBC_TUNABLES back as the user had it (set or not), so that
-// the processes fasc starts inherit the user's environment, not its tunables.
-void restart_for_huge_pages(int argc, char** argv);
+// Does what huge_page_plan says where the kernel has transparent huge pages and malloc is
+// glibc's: a restart returns only when it fails (and the run goes on, on 4 KiB pages). In the
+// process restarted, it puts GLIBC_TUNABLES back as the user had it (set or not), so that the
+// processes fasc starts inherit the user's environment, not its tunables.
+void use_huge_pages(int argc, char** argv);
 
 }  // namespace fas::cli

@@ -49,7 +49,7 @@ int finish(int status) {
 
 int main(int argc, char** argv) {
   using namespace fas::cli;
-  restart_for_huge_pages(argc, argv);
+  use_huge_pages(argc, argv);
   CLI::App app{"fasc: a rule language and engine for scheduling flexible assembly systems"};
   app.set_version_flag("--version", std::string("fasc ") + fas::kVersion);
   app.require_subcommand(1);
