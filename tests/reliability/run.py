@@ -447,8 +447,8 @@ def folding_agrees_with_run_time(d):
 
 @case
 def runs_and_large_inputs_run_on_huge_pages(d):
-    """fasc started on 16 MiB or more of input starts itself again with glibc's huge-page and
-    top-pad tunables; started to run rules on a smaller input, it asks for huge pages for its heap
+    """fasc started on 16 MiB or more of input starts itself again with glibc's huge-page, top-pad
+    and mmap-threshold tunables; started to run rules on a smaller input, it asks for huge pages for its heap
     in the process, without a restart (tools/fasc/huge_pages.h); either where the kernel has
     transparent huge pages. Seen from the C++ compiler a --native check or run starts: the
     environment fasc was started with, and fasc's mappings advised as huge pages (the VmFlags
@@ -496,7 +496,7 @@ def runs_and_large_inputs_run_on_huge_pages(d):
         with open(seen) as f, open(advised) as g:
             return f.read(), int(g.read().strip() or 0) > 0
 
-    on = "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864"
+    on = "glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864:glibc.malloc.mmap_threshold=33554432"
     restarted, in_process, neither = (on, available), ("", available), ("", False)
     got = tunables(big)
     check(got == (restarted if available else neither), f"a large input: {got!r}")
@@ -520,8 +520,11 @@ def runs_and_large_inputs_run_on_huge_pages(d):
     check(got == (("glibc.malloc.arena_max=2:" + on, True) if available else ("glibc.malloc.arena_max=2", False)),
           f"the user's other tunables: {got!r}")
     got = tunables(big, GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
-    want = "glibc.malloc.top_pad=4096:glibc.malloc.hugetlb=1"
+    want = "glibc.malloc.top_pad=4096:glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432"
     check(got == ((want, True) if available else ("glibc.malloc.top_pad=4096", False)), f"the user's top_pad: {got!r}")
+    got = tunables(big, GLIBC_TUNABLES="glibc.malloc.mmap_threshold=65536")
+    want = "glibc.malloc.mmap_threshold=65536:glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864"
+    check(got == ((want, True) if available else ("glibc.malloc.mmap_threshold=65536", False)), f"the user's mmap_threshold: {got!r}")
     got = tunables(small, "run", GLIBC_TUNABLES="glibc.malloc.top_pad=4096")
     check(got == ("glibc.malloc.top_pad=4096", available), f"the user's top_pad on a run: {got!r}")
     for data in (big, small):

@@ -34,15 +34,18 @@ HugePagePlan huge_page_plan(std::string_view command, std::uintmax_t input_bytes
   std::string_view now = tunables ? tunables : "";
   if (now.find("glibc.malloc.hugetlb") != std::string_view::npos) return plan;  // set: by us, or by the user
   const bool user_pad = now.find("glibc.malloc.top_pad") != std::string_view::npos;
+  const bool user_threshold = now.find("glibc.malloc.mmap_threshold") != std::string_view::npos;
   if (input_bytes >= kHugePageInput) {
     plan.way = HugePagePlan::Way::Restart;
     plan.tunables = now;
     if (!plan.tunables.empty()) plan.tunables += ':';
     plan.tunables += kHugePages;
     if (!user_pad) (plan.tunables += ':') += kTopPad;
+    if (!user_threshold) (plan.tunables += ':') += kMmapThreshold;
   } else if (runs_rules(command)) {
     plan.way = HugePagePlan::Way::InProcess;
     plan.pad = !user_pad;
+    plan.threshold = !user_threshold;
   }
   return plan;
 }
@@ -83,18 +86,13 @@ void put_back(const std::optional<std::string>& tunables) {
   else unsetenv("GLIBC_TUNABLES");
 }
 
-// Allocations below this come from the heap, and so from its huge pages: a run's tables as they
-// grow by doubling (malloc's own threshold, 128 KiB, stays where it is once the pad is set, and
-// would map each table larger than that afresh, on 4 KiB pages). glibc's largest threshold.
-constexpr std::size_t kMmapThreshold = std::size_t{32} << 20;
-
 // The heap grown now by its pad (blocks below malloc's mmap threshold, taken until the heap
 // grows), and what it grew by asked for as huge pages: from the block that made it grow to the
 // heap's end, which is just past it by what it grew. Where that is not so (malloc's main arena
 // gone to mmap when brk was refused), the range is not the heap's, and is left alone.
-void heap_on_huge_pages(bool pad) {
+void heap_on_huge_pages(bool pad, bool threshold) {
   if (pad) mallopt(M_TOP_PAD, static_cast<int>(kTopPadBytes));
-  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold));
+  if (threshold) mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThresholdBytes));
   constexpr std::size_t kBlock = std::size_t{64} << 10, kPage = 4096;
   std::array<void*, 64> blocks{};
   std::size_t n = 0, grew = 0;
@@ -139,7 +137,7 @@ void use_huge_pages(int argc, char** argv) {
   const char* was = std::getenv("GLIBC_TUNABLES");
   HugePagePlan plan = huge_page_plan(subcommand_of(argc, argv), bytes, was, std::getenv("FASC_HUGE_PAGES"));
   if (plan.way == HugePagePlan::Way::None || !kernel_has_huge_pages()) return;
-  if (plan.way == HugePagePlan::Way::InProcess) return heap_on_huge_pages(plan.pad);
+  if (plan.way == HugePagePlan::Way::InProcess) return heap_on_huge_pages(plan.pad, plan.threshold);
   std::optional<std::string> before = was ? std::optional<std::string>(was) : std::nullopt;
   if (setenv(kRestarted, before ? ("set:" + *before).c_str() : "unset", 1) != 0) return;
   if (setenv("GLIBC_TUNABLES", plan.tunables.c_str(), 1) != 0) {

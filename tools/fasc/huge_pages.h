@@ -10,8 +10,8 @@
 //   outgrows the pad takes the rest on 4 KiB pages.
 // - By a restart (16 MiB of input or more: a run that will outgrow any pad): fasc starts itself
 //   again, once, with glibc.malloc.hugetlb=1 (malloc maps all its memory as transparent huge
-//   pages) and glibc.malloc.top_pad added to GLIBC_TUNABLES, which malloc reads only when a
-//   process starts. A restart costs a second start (Waltz 50: 8 ms of 35), which is why a small
+//   pages), glibc.malloc.top_pad and glibc.malloc.mmap_threshold added to GLIBC_TUNABLES, which
+//   malloc reads only when a process starts. A restart costs a second start (Waltz 50: 8 ms of 35), which is why a small
 //   input does without (docs/performance.md, "huge pages").
 // The transposition table maps its own huge pages in either case (search/table_memory.h).
 #pragma once
@@ -25,14 +25,20 @@ namespace fas::cli {
 
 inline constexpr std::uintmax_t kHugePageInput = 16u << 20;
 inline constexpr std::string_view kHugePages = "glibc.malloc.hugetlb=1";
-inline constexpr std::string_view kTopPad = "glibc.malloc.top_pad=67108864";  // 64 MiB (bench/run reads it)
-// The pad in bytes, for mallopt(M_TOP_PAD): kTopPad's value.
-inline constexpr std::size_t kTopPadBytes = [] {
+inline constexpr std::string_view kTopPad = "glibc.malloc.top_pad=67108864";  // 64 MiB
+// Allocations below it come from the heap, so from its huge pages, and a table that grows by
+// doubling takes again the memory its last size freed, which a mapping of its own would have the
+// kernel zero afresh (cell.clp 1M: 2.25 -> 2.0 s, peak 471 -> 497 MiB). glibc's largest.
+inline constexpr std::string_view kMmapThreshold = "glibc.malloc.mmap_threshold=33554432";  // 32 MiB
+// A tunable's value, for mallopt.
+constexpr std::size_t tunable_value(std::string_view tunable) {
   std::size_t v = 0;
-  for (char c : kTopPad.substr(kTopPad.find('=') + 1)) v = v * 10 + static_cast<std::size_t>(c - '0');
+  for (char c : tunable.substr(tunable.find('=') + 1)) v = v * 10 + static_cast<std::size_t>(c - '0');
   return v;
-}();
-static_assert(kTopPadBytes == std::size_t{64} << 20);
+}
+inline constexpr std::size_t kTopPadBytes = tunable_value(kTopPad);
+inline constexpr std::size_t kMmapThresholdBytes = tunable_value(kMmapThreshold);
+static_assert(kTopPadBytes == std::size_t{64} << 20 && kMmapThresholdBytes == std::size_t{32} << 20);
 
 // Whether the command named (a subcommand's name, empty for none) runs rules.
 bool runs_rules(std::string_view command);
@@ -45,12 +51,13 @@ std::string_view subcommand_of(int argc, char** argv);
 // GLIBC_TUNABLES now (`tunables`, null when unset) and FASC_HUGE_PAGES (`setting`, null when
 // unset; "0" is no). None: a command that runs no rules on a small input, the hugetlb tunable
 // already set either way (by the user, or by the restart), or the setting "0". In the process:
-// a command that runs rules on a small input (`pad`: set the top pad, which the user has not).
+// a command that runs rules on a small input (`pad`, `threshold`: set the top pad and the mmap
+// threshold, which the user has not).
 // A restart: 16 MiB of input or more, with `tunables` the GLIBC_TUNABLES to restart with (the
-// user's, hugetlb and top_pad added, top_pad only where the user has not set it).
+// user's, with hugetlb, and top_pad and mmap_threshold where the user has not set them).
 struct HugePagePlan {
   enum class Way { None, InProcess, Restart } way = Way::None;
-  bool pad = false;
+  bool pad = false, threshold = false;
   std::string tunables;
 };
 HugePagePlan huge_page_plan(std::string_view command, std::uintmax_t input_bytes, const char* tunables, const char* setting);
