@@ -447,9 +447,10 @@ def folding_agrees_with_run_time(d):
 
 @case
 def runs_and_large_inputs_run_on_huge_pages(d):
-    """fasc started on 16 MiB or more of input starts itself again with glibc's huge-page, top-pad
-    and mmap-threshold tunables; started to run rules on a smaller input, it asks for huge pages for its heap
-    in the process, without a restart (tools/fasc/huge_pages.h); either where the kernel has
+    """fasc started on 16 MiB or more of input, or to run rules on 1 MiB or more, starts itself
+    again with glibc's huge-page, top-pad and mmap-threshold tunables; started to run rules on a
+    smaller input, it asks for huge pages for its heap in the process, without a restart
+    (tools/fasc/huge_pages.h); either where the kernel has
     transparent huge pages. Seen from the C++ compiler a --native check or run starts: the
     environment fasc was started with, and fasc's mappings advised as huge pages (the VmFlags
     `hg` of its /proc smaps). The compiler itself inherits the user's environment, not the
@@ -464,6 +465,7 @@ def runs_and_large_inputs_run_on_huge_pages(d):
     rules = write(d, "rules.fas", "states { (A ?x) (B ?y) } init { (A 1) (A 2) }\n"
                                   "rule r { pre (A ?x) delete (A ?x) add (B ?x) }\n")
     big = write(d, "big.fas", "// " + "x" * (16 << 20) + "\n")
+    medium = write(d, "medium.fas", "// " + "x" * (1 << 20) + "\n")
     small = write(d, "small.fas", "// x\n")
     seen, own, advised = os.path.join(d, "tunables.txt"), os.path.join(d, "own.txt"), os.path.join(d, "advised.txt")
     # glibc (2.36) cuts the GLIBC_TUNABLES a process starts with at each ':' in place, so its
@@ -508,6 +510,10 @@ def runs_and_large_inputs_run_on_huge_pages(d):
     check(got == in_process, f"a run after a global option: {got!r}")
     got = tunables(big, "run")
     check(got == (restarted if available else neither), f"a run of a large input: {got!r}")
+    got = tunables(medium, "run")
+    check(got == (restarted if available else neither), f"a run of 1 MiB of input: {got!r}")
+    got = tunables(medium)
+    check(got == neither, f"a check of 1 MiB of input: {got!r}")
     got = tunables(big, FASC_HUGE_PAGES="0")
     check(got == neither, f"FASC_HUGE_PAGES=0: {got!r}")
     got = tunables(small, "run", FASC_HUGE_PAGES="0")

@@ -35,17 +35,18 @@ HugePagePlan huge_page_plan(std::string_view command, std::uintmax_t input_bytes
   if (now.find("glibc.malloc.hugetlb") != std::string_view::npos) return plan;  // set: by us, or by the user
   const bool user_pad = now.find("glibc.malloc.top_pad") != std::string_view::npos;
   const bool user_threshold = now.find("glibc.malloc.mmap_threshold") != std::string_view::npos;
-  if (input_bytes >= kHugePageInput) {
+  const bool runs = runs_rules(command);
+  if (runs && input_bytes < kRunRestartInput) {
+    plan.way = HugePagePlan::Way::InProcess;
+    plan.pad = !user_pad;
+    plan.threshold = !user_threshold;
+  } else if (runs || input_bytes >= kHugePageInput) {
     plan.way = HugePagePlan::Way::Restart;
     plan.tunables = now;
     if (!plan.tunables.empty()) plan.tunables += ':';
     plan.tunables += kHugePages;
     if (!user_pad) (plan.tunables += ':') += kTopPad;
     if (!user_threshold) (plan.tunables += ':') += kMmapThreshold;
-  } else if (runs_rules(command)) {
-    plan.way = HugePagePlan::Way::InProcess;
-    plan.pad = !user_pad;
-    plan.threshold = !user_threshold;
   }
   return plan;
 }

@@ -3,12 +3,15 @@
 // own, and in a virtual machine a fault costs microseconds (Waltz 50: 2,000 faults, a third of
 // its 40 ms); over a data file of millions of facts, random accesses to tables of hundreds of
 // MiB miss the TLB as well (cell.clp's million facts: 189,000 faults). Two ways:
-// - In the process (a command that runs rules on less than 16 MiB of input): malloc's heap
+// - In the process (a command that runs rules on less than 1 MiB of input): malloc's heap
 //   grown at once by a pad of 64 MiB (mallopt's M_TOP_PAD, as the tunable
 //   glibc.malloc.top_pad), its mmap threshold raised so that tables up to 32 MiB come from the
 //   heap, and that memory asked for as transparent huge pages (madvise). A run whose memory
-//   outgrows the pad takes the rest on 4 KiB pages.
-// - By a restart (16 MiB of input or more: a run that will outgrow any pad): fasc starts itself
+//   outgrows the pad takes the rest on 4 KiB pages: a run's memory grows with its data (cell.clp:
+//   about 20 times its data file), and one of 15.7 MB took 2.44 s in the process against 0.99-
+//   1.27 s restarted.
+// - By a restart (a run on 1 MiB of input or more, which will outgrow the pad and takes long
+//   enough for a second start not to count; any command on 16 MiB or more): fasc starts itself
 //   again, once, with glibc.malloc.hugetlb=1 (malloc maps all its memory as transparent huge
 //   pages), glibc.malloc.top_pad and glibc.malloc.mmap_threshold added to GLIBC_TUNABLES, which
 //   malloc reads only when a process starts. A restart costs a second start (Waltz 50: 8 ms of 35), which is why a small
@@ -23,7 +26,8 @@
 
 namespace fas::cli {
 
-inline constexpr std::uintmax_t kHugePageInput = 16u << 20;
+inline constexpr std::uintmax_t kHugePageInput = 16u << 20;  // any command
+inline constexpr std::uintmax_t kRunRestartInput = 1u << 20;  // a command that runs rules
 inline constexpr std::string_view kHugePages = "glibc.malloc.hugetlb=1";
 inline constexpr std::string_view kTopPad = "glibc.malloc.top_pad=67108864";  // 64 MiB
 // Allocations below it come from the heap, so from its huge pages, and a table that grows by
@@ -49,11 +53,11 @@ std::string_view subcommand_of(int argc, char** argv);
 
 // How a run of `command` whose named files hold `input_bytes` takes huge pages, given
 // GLIBC_TUNABLES now (`tunables`, null when unset) and FASC_HUGE_PAGES (`setting`, null when
-// unset; "0" is no). None: a command that runs no rules on a small input, the hugetlb tunable
-// already set either way (by the user, or by the restart), or the setting "0". In the process:
-// a command that runs rules on a small input (`pad`, `threshold`: set the top pad and the mmap
-// threshold, which the user has not).
-// A restart: 16 MiB of input or more, with `tunables` the GLIBC_TUNABLES to restart with (the
+// unset; "0" is no). None: a command that runs no rules on less than kHugePageInput, the
+// hugetlb tunable already set either way (by the user, or by the restart), or the setting "0".
+// In the process: a command that runs rules on less than kRunRestartInput (`pad`, `threshold`:
+// set the top pad and the mmap threshold, which the user has not). A restart: otherwise, with
+// `tunables` the GLIBC_TUNABLES to restart with (the
 // user's, with hugetlb, and top_pad and mmap_threshold where the user has not set them).
 struct HugePagePlan {
   enum class Way { None, InProcess, Restart } way = Way::None;
