@@ -36,6 +36,7 @@ add_executable(fasc_unit_tests
   unit/runtime/search/ida_star_test.cpp
   unit/runtime/search/parallel_test.cpp
   unit/runtime/search/transposition_table_test.cpp
+  unit/runtime/base/node_pool_test.cpp
   unit/runtime/match/working_memory_test.cpp
   unit/sema/check_test.cpp
   unit/sema/shape_index_test.cpp

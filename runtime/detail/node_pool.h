@@ -1,6 +1,9 @@
 // An allocator for node-based containers (std::set, std::map) whose nodes come and go all the
 // time: freed nodes go on a free list and are handed out again, one pointer pop or push each, and
-// the blocks behind them are released only with the pool. One pool per owner (an agenda), so
+// the blocks behind them are released only with the pool. A block's nodes are handed out in
+// order as they are first wanted, so the part of a block never used is never touched: in this
+// virtual machine a page's first touch costs about a millisecond a MiB (the kernel zeroing it),
+// and the last block, of 64 Ki nodes, was threaded into the free list whole when it came. One pool per owner (an agenda), so
 // owners in different threads share nothing. std::pmr's unsynchronized pool did the same job at
 // several times the cost a node (its size classes and chunk searches).
 #pragma once
@@ -23,10 +26,15 @@ class NodePool {
   void* allocate(std::size_t size) {
     if (size_ == 0) size_ = std::max(size, sizeof(Free));
     if (size != size_) return ::operator new(size);
-    if (!free_) refill();
-    Free* f = free_;
-    free_ = f->next;
-    return f;
+    if (free_) {
+      Free* f = free_;
+      free_ = f->next;
+      return f;
+    }
+    if (next_ == end_) refill();
+    void* p = next_;
+    next_ += stride_;
+    return p;
   }
   void deallocate(void* p, std::size_t size) {
     if (size != size_) {
@@ -41,16 +49,19 @@ class NodePool {
     Free* next;
   };
   static constexpr std::size_t kAlign = alignof(std::max_align_t);
+  // A new block, its nodes not yet handed out: next_ to end_.
   void refill() {
-    std::size_t stride = (size_ + kAlign - 1) / kAlign * kAlign;
+    stride_ = (size_ + kAlign - 1) / kAlign * kAlign;
     std::size_t count = blocks_.empty() ? 64 : 64u << std::min<std::size_t>(blocks_.size(), 10);
-    auto& block = blocks_.emplace_back(new std::max_align_t[(stride * count + kAlign - 1) / kAlign]);
-    auto* base = reinterpret_cast<unsigned char*>(block.get());
-    for (std::size_t i = count; i-- > 0;) free_ = new (base + i * stride) Free{free_};
+    auto& block = blocks_.emplace_back(new std::max_align_t[(stride_ * count + kAlign - 1) / kAlign]);
+    next_ = reinterpret_cast<unsigned char*>(block.get());
+    end_ = next_ + stride_ * count;
   }
 
-  std::size_t size_ = 0;
+  std::size_t size_ = 0, stride_ = 0;
   Free* free_ = nullptr;
+  unsigned char* next_ = nullptr;  // the current block's first node never handed out
+  unsigned char* end_ = nullptr;
   std::vector<std::unique_ptr<std::max_align_t[]>> blocks_;
 };
 

@@ -156,8 +156,18 @@ class Matcher {
   // The fact's row, kept until it is erased (its first `arity` fields; arity <= stride).
   [[gnu::noinline]] const V* store(std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {
     if (f >= present_.size()) {
-      // Ids come in order as a data file loads: grown by doubling, not one id at a time.
-      std::size_t n = std::max<std::size_t>(f + 1, present_.size() * 2);
+      // Ids come in order as a data file loads: room made by doubling, not one id at a time, and
+      // filled only as far as f, so that the room not yet used is memory not yet touched (a
+      // page's first touch is the kernel zeroing it: 23% of cell.clp 1M's time).
+      std::size_t n = f + 1;
+      if (n > present_.capacity()) {
+        std::size_t room = std::max<std::size_t>(n, present_.capacity() * 2);
+        present_.reserve(room);
+        rows_.reserve(room * stride_);
+        member_head_.reserve(room);
+        fact_head_.reserve(room);
+        links_.reserve(room);
+      }
       present_.resize(n, 0);
       rows_.resize(n * stride_);
       member_head_.resize(n, kNone);
