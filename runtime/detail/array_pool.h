@@ -31,8 +31,13 @@ class ArrayPool {
   }
   // Stores `items`; their offset.
   std::uint32_t put(std::span<const T> items) {
-    std::uint32_t offset = take(items.size());
-    std::copy(items.begin(), items.end(), items_.begin() + offset);
+    if (items.size() < free_.size() && !free_[items.size()].empty()) {
+      std::uint32_t offset = take(items.size());
+      std::copy(items.begin(), items.end(), items_.begin() + offset);
+      return offset;
+    }
+    auto offset = static_cast<std::uint32_t>(items_.size());
+    items_.insert(items_.end(), items.begin(), items.end());  // written once, not filled first
     return offset;
   }
   // The place at `offset` (taken with `length` items) is free.

@@ -157,9 +157,10 @@ class Matcher {
   [[gnu::noinline]] const V* store(std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {
     if (f >= present_.size()) {
       // Ids come in order as a data file loads: room made by doubling, not one id at a time, and
-      // filled only as far as f, so that the room not yet used is memory not yet touched (a
-      // page's first touch is the kernel zeroing it: 23% of cell.clp 1M's time).
-      std::size_t n = f + 1;
+      // filled a chunk of ids at a time, so that the room not yet used is memory not yet touched
+      // (a page's first touch is the kernel zeroing it: 23% of cell.clp 1M's time).
+      constexpr std::size_t kChunk = 1024;
+      std::size_t n = std::max<std::size_t>(f + 1, present_.size() + kChunk);
       if (n > present_.capacity()) {
         std::size_t room = std::max<std::size_t>(n, present_.capacity() * 2);
         present_.reserve(room);
