@@ -14,6 +14,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(FASC_ANTLR_INCLUDE ${_shim} ${ANTLR4_INCLUDE_DIR})
 endif()
 
+# The ANTLR runtime a target links: the shared one, but for a target that links it with the
+# property FASC_STATIC_ANTLR set (the fasc executable: a process start with one library fewer to
+# map and relocate, 1 ms of this machine's 7); installed, the shared one.
+set(FASC_ANTLR_RUNTIME
+    "$<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:FASC_STATIC_ANTLR>>,antlr4_static,antlr4_shared>>$<INSTALL_INTERFACE:antlr4_shared>")
+
 set(_fasc_antlr_lazy ${CMAKE_CURRENT_LIST_DIR}/FascAntlrLazy.cmake)
 
 function(fasc_antlr_grammar target)
@@ -38,5 +44,5 @@ function(fasc_antlr_grammar target)
   target_compile_options(${target} PRIVATE -w -fno-char8_t
                          $<$<CXX_COMPILER_ID:GNU>:-Wno-deprecated>)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(${target} PUBLIC antlr4_shared)
+  target_link_libraries(${target} PUBLIC ${FASC_ANTLR_RUNTIME})
 endfunction()

@@ -8,8 +8,10 @@ if(FASC_TESTS)
   find_package(doctest 2.4 REQUIRED CONFIG)
 endif()
 
-# The imported runtime target carries no include directory and links -luuid, which it does not
+# The imported runtime targets carry no include directory and link -luuid, which they do not
 # use (see shared notes/antlr-on-debian.md).
-target_include_directories(antlr4_shared INTERFACE ${ANTLR4_INCLUDE_DIR})
-set_property(TARGET antlr4_shared PROPERTY IMPORTED_LINK_INTERFACE_LIBRARIES_NONE "")
-set_property(TARGET antlr4_shared PROPERTY INTERFACE_LINK_LIBRARIES "")
+foreach(_antlr antlr4_shared antlr4_static)
+  target_include_directories(${_antlr} INTERFACE ${ANTLR4_INCLUDE_DIR})
+  set_property(TARGET ${_antlr} PROPERTY IMPORTED_LINK_INTERFACE_LIBRARIES_NONE "")
+  set_property(TARGET ${_antlr} PROPERTY INTERFACE_LINK_LIBRARIES "")
+endforeach()

@@ -41,7 +41,7 @@ target_include_directories(fas_compiler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 set_target_properties(fas_compiler PROPERTIES EXPORT_NAME compiler OUTPUT_NAME fas-compiler)
 add_library(fas::compiler ALIAS fas_compiler)
 target_link_libraries(fas_compiler PUBLIC fas_runtime $<BUILD_INTERFACE:fas_runtime_internal>
-                                    PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:fasc_warnings> antlr4_shared)
+                                    PRIVATE fmt::fmt $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:fasc_warnings> ${FASC_ANTLR_RUNTIME})
 # Only parse/ sees the generated parser and the ANTLR headers.
 set_source_files_properties(parse/error_listener.cpp parse/parse_aog.cpp parse/parse_fas.cpp parse/lex.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-char8_t")
