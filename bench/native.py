@@ -133,14 +133,15 @@ def chaining(fasc, runs, tmp):
                 # CLIPS is timed under the same malloc tunables too, so the ratio is not only malloc's.
                 "clips_huge": ["env", f"GLIBC_TUNABLES={B['FASC_TUNABLES']}", "clips", "-f2", bat]}
         secs = {k: [] for k in cmds}
-        peaks = {k: 0.0 for k in cmds}
+        # The peaks from one run of each side under GNU time; the times from runs of their own,
+        # not under it (bench/run's timed()).
+        peaks = {side: B["timed_with_peak"](cmd)[2] for side, cmd in cmds.items()}
         for _ in range(runs):
             outs = {}
             for side, cmd in cmds.items():
-                out, wall, peak = B["timed_with_peak"](cmd)
+                out, wall = B["timed"](cmd)
                 outs[side] = out
                 secs[side].append(wall)
-                peaks[side] = max(peaks[side], peak)
             fired = {B["fasc_firings"](outs["interpreter"]), B["fasc_firings"](outs["native"]), B["clips_firings"](outs["clips"]),
                      B["clips_firings"](outs["clips_huge"])}
             if len(fired) != 1:

@@ -20,7 +20,7 @@ class ArrayPool {
  public:
   // A place for `length` items (their values left as they were); its offset.
   std::uint32_t take(std::size_t length) {
-    if (length < free_.size() && !free_[length].empty()) {
+    if (has_free(length)) {
       std::uint32_t offset = free_[length].back();
       free_[length].pop_back();
       return offset;
@@ -31,7 +31,7 @@ class ArrayPool {
   }
   // Stores `items`; their offset.
   std::uint32_t put(std::span<const T> items) {
-    if (items.size() < free_.size() && !free_[items.size()].empty()) {
+    if (has_free(items.size())) {
       std::uint32_t offset = take(items.size());
       std::copy(items.begin(), items.end(), items_.begin() + offset);
       return offset;
@@ -61,6 +61,7 @@ class ArrayPool {
   explicit ArrayPool(T filler = T()) : filler_(filler) {}
 
  private:
+  [[nodiscard]] bool has_free(std::size_t length) const { return length < free_.size() && !free_[length].empty(); }
   std::vector<T> items_;
   std::vector<std::vector<std::uint32_t>> free_;  // by length: offsets to reuse
   T filler_;

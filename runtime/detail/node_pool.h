@@ -1,11 +1,11 @@
 // An allocator for node-based containers (std::set, std::map) whose nodes come and go all the
 // time: freed nodes go on a free list and are handed out again, one pointer pop or push each, and
 // the blocks behind them are released only with the pool. A block's nodes are handed out in
-// order as they are first wanted, so the part of a block never used is never touched: in this
-// virtual machine a page's first touch costs about a millisecond a MiB (the kernel zeroing it),
-// and the last block, of 64 Ki nodes, was threaded into the free list whole when it came. One pool per owner (an agenda), so
-// owners in different threads share nothing. std::pmr's unsynchronized pool did the same job at
-// several times the cost a node (its size classes and chunk searches).
+// order as they are first wanted, so the part of a block never used is never touched (a page's
+// first touch is the kernel zeroing it: about a millisecond a MiB in this virtual machine; the
+// last blocks are of 64 Ki nodes). One pool per owner (an agenda), so owners in different
+// threads share nothing. std::pmr's unsynchronized pool did the same job at several times the
+// cost a node (its size classes and chunk searches).
 #pragma once
 
 #include <cstddef>

@@ -8,11 +8,11 @@
 // holding the key xor the other three. An entry torn by two threads writing at once (words of
 // both) fails that check on reading and is a miss, so a reader sees only what one store wrote.
 //
-// The table is anonymous memory of its own (table_memory.h): the system's pages are zero already
-// and mapped only as they are first touched, so a search (one a simulator's decision makes) pays
-// for the entries it uses, not for clearing 64 MiB up front (a memset that was 6.5% of a
-// 30,000-node search); and they are transparent huge pages where the kernel has them, so that a
-// lookup, a random access over the whole table, does not miss the TLB as well as the cache.
+// The table's memory (table_memory.h) is the system's zero pages, mapped only as they are first
+// touched, so a search (one a simulator's decision makes) pays for the entries it uses, not for
+// clearing 64 MiB up front (a memset that was 6.5% of a 30,000-node search); from 2 MiB on it is
+// a mapping of its own on transparent huge pages where the kernel has them, so that a lookup, a
+// random access over the whole table, does not miss the TLB as well as the cache.
 // Entries are plain words, read and written through std::atomic_ref.
 #pragma once
 
