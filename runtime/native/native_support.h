@@ -161,19 +161,16 @@ class Matcher {
       // (a page's first touch is the kernel zeroing it: 23% of cell.clp 1M's time).
       constexpr std::size_t kChunk = 1024;
       std::size_t n = std::max<std::size_t>(f + 1, present_.size() + kChunk);
-      if (n > present_.capacity()) {
-        std::size_t room = std::max<std::size_t>(n, present_.capacity() * 2);
-        present_.reserve(room);
-        rows_.reserve(room * stride_);
-        member_head_.reserve(room);
-        fact_head_.reserve(room);
-        links_.reserve(room);
-      }
-      present_.resize(n, 0);
-      rows_.resize(n * stride_);
-      member_head_.resize(n, kNone);
-      fact_head_.resize(n, kNone);
-      links_.resize(n, 0);
+      std::size_t room = n > present_.capacity() ? std::max<std::size_t>(n, present_.capacity() * 2) : 0;
+      auto fit = [&](auto& per_fact, std::size_t width, auto fill) {  // width entries a fact
+        if (room) per_fact.reserve(room * width);
+        per_fact.resize(n * width, fill);
+      };
+      fit(present_, 1, std::uint8_t{0});
+      fit(rows_, stride_, V{});
+      fit(member_head_, 1, kNone);
+      fit(fact_head_, 1, kNone);
+      fit(links_, 1, std::uint32_t{0});
     }
     std::memcpy(static_cast<void*>(rows_.data() + static_cast<std::size_t>(f) * stride_), fields, arity * sizeof(V));
     present_[f] = 1;
