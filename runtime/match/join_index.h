@@ -1,10 +1,13 @@
 // A join node's hash index: the tokens (left) or facts (right) under each join key. Open
 // addressing with linear probing in one array, so a probe costs one cache line, not a walk
 // through linked nodes; a new key allocates nothing (a bucket holds two items inline). A key
-// whose bucket empties is removed at once by shifting its probe run back (no tombstones, no
-// sweeps), so memory follows the live keys even when keys never come back (ever-new seat
-// numbers, ids); the array doubles at three quarters full and halves at an eighth. Pointers to
-// buckets stay valid until the next add or erase of this index.
+// whose bucket empties keeps its slot, vacant, for its items' coming back: a search's facts
+// come and go under the same keys at every node, and removing the key (shifting its probe run
+// back) and putting it in again was 2% of the two-robot cell's instructions. The vacant slots
+// go when the array is rebuilt, at three quarters full of keys, live or vacant: to the size
+// its live keys need (doubled, kept or halved), so memory follows the live keys even when keys
+// never come back (ever-new seat numbers, ids). Pointers to buckets stay valid until the next
+// add of this index.
 #pragma once
 
 #include <algorithm>
@@ -16,13 +19,14 @@
 namespace fas {
 
 // The items under one key: two inline, more in an array of their own. 16 bytes (a
-// small_vector of the same inline size is 32), so an index slot is 24.
+// small_vector of the same inline size is 32), so an index slot is 24. Free (capacity 0, in a
+// slot with no key) until claimed.
 class JoinBucket {
  public:
   JoinBucket() = default;
   JoinBucket(const JoinBucket&) = delete;
   JoinBucket& operator=(const JoinBucket&) = delete;
-  JoinBucket(JoinBucket&& o) noexcept : size_(o.size_), cap_(o.cap_), u_(o.u_) { o.size_ = 0, o.cap_ = kInline; }
+  JoinBucket(JoinBucket&& o) noexcept : size_(o.size_), cap_(o.cap_), u_(o.u_) { o.size_ = 0, o.cap_ = 0; }
   JoinBucket& operator=(JoinBucket&& o) noexcept {
     if (this != &o) {
       release();
@@ -30,7 +34,7 @@ class JoinBucket {
       cap_ = o.cap_;
       u_ = o.u_;
       o.size_ = 0;
-      o.cap_ = kInline;
+      o.cap_ = 0;
     }
     return *this;
   }
@@ -42,7 +46,11 @@ class JoinBucket {
   [[nodiscard]] const std::uint32_t* end() const { return data() + size_; }
   [[nodiscard]] std::uint32_t operator[](std::size_t i) const { return data()[i]; }
 
-  void push_back(std::uint32_t v) {
+  // Free: never claimed (its slot has no key).
+  [[nodiscard]] bool free() const { return cap_ == 0; }
+  void claim() { cap_ = kInline; }
+
+  void push_back(std::uint32_t v) {  // claimed
     if (size_ == cap_) grow();
     data()[size_++] = v;
   }
@@ -52,16 +60,11 @@ class JoinBucket {
     d[i] = d[size_ - 1];
     --size_;
   }
-  void clear() {
-    release();
-    size_ = 0;
-    cap_ = kInline;
-  }
 
  private:
   static constexpr std::uint32_t kInline = 2;
-  [[nodiscard]] std::uint32_t* data() { return cap_ == kInline ? u_.items : u_.heap; }
-  [[nodiscard]] const std::uint32_t* data() const { return cap_ == kInline ? u_.items : u_.heap; }
+  [[nodiscard]] std::uint32_t* data() { return cap_ <= kInline ? u_.items : u_.heap; }
+  [[nodiscard]] const std::uint32_t* data() const { return cap_ <= kInline ? u_.items : u_.heap; }
   void grow() {
     auto* bigger = new std::uint32_t[2 * cap_];
     std::copy(data(), data() + size_, bigger);
@@ -70,9 +73,9 @@ class JoinBucket {
     cap_ *= 2;
   }
   void release() {
-    if (cap_ != kInline) delete[] u_.heap;
+    if (cap_ > kInline) delete[] u_.heap;
   }
-  std::uint32_t size_ = 0, cap_ = kInline;
+  std::uint32_t size_ = 0, cap_ = 0;
   union Items {
     std::uint32_t items[kInline];
     std::uint32_t* heap;
@@ -89,31 +92,34 @@ class JoinIndex {
   explicit JoinIndex(bool shrinks) : shrinks_(shrinks) {}
 
   void add(std::uint64_t key, std::uint32_t item) {
-    if (4 * (used_ + 1) > 3 * slots_.size()) rebuild(std::max<std::size_t>(16, 2 * slots_.size()));
+    if (4 * (used_ + 1) > 3 * slots_.size()) rebuild();
     Slot& s = slots_[probe(key)];
-    if (s.items.empty()) {
+    if (s.items.free()) {
       s.key = key;
+      s.items.claim();
       ++used_;
     }
+    if (s.items.empty()) ++live_;
     s.items.push_back(item);
   }
 
   void erase(std::uint64_t key, std::uint32_t item) {
     if (slots_.empty()) return;
-    std::size_t i = probe(key);
-    Bucket& b = slots_[i].items;
+    Bucket& b = slots_[probe(key)].items;
     // From the back: what goes first is most often what came last (a search undoes its
     // firings in reverse), and a large bucket is then not scanned whole.
     for (std::uint32_t k = b.size(); k-- > 0;) {
       if (b[k] != item) continue;
       b.swap_remove(k);
-      if (b.empty()) remove_slot(i);
+      if (b.empty()) --live_;  // the key stays, vacant
       return;
     }
   }
 
-  // Keys held (memory accounting, tests).
-  [[nodiscard]] std::size_t keys() const { return used_; }
+  // Keys with items (memory accounting, tests).
+  [[nodiscard]] std::size_t keys() const { return live_; }
+  // The array's size in slots (tests: memory follows the live keys).
+  [[nodiscard]] std::size_t capacity() const { return slots_.size(); }
 
   // The items under `key`, or nullptr.
   [[nodiscard]] const Bucket* find(std::uint64_t key) const {
@@ -123,7 +129,7 @@ class JoinIndex {
   }
 
  private:
-  struct Slot {  // free when its bucket is empty
+  struct Slot {  // free when its bucket is (no key); vacant when its bucket is empty
     std::uint64_t key = 0;
     Bucket items;
   };
@@ -136,31 +142,18 @@ class JoinIndex {
   [[nodiscard]] std::size_t probe(std::uint64_t key) const {
     std::size_t mask = slots_.size() - 1;
     std::size_t i = home(key);
-    while (!slots_[i].items.empty() && slots_[i].key != key) i = (i + 1) & mask;
+    while (!slots_[i].items.free() && slots_[i].key != key) i = (i + 1) & mask;
     return i;
   }
 
-  // Frees slot i: each later key of its probe run whose home is not between i and it moves
-  // back into the hole, so every key stays reachable from its home without gaps.
-  void remove_slot(std::size_t i) {
-    std::size_t mask = slots_.size() - 1;
-    for (std::size_t j = (i + 1) & mask; !slots_[j].items.empty(); j = (j + 1) & mask) {
-      std::size_t k = home(slots_[j].key);
-      bool stays = i <= j ? (i < k && k <= j) : (i < k || k <= j);
-      if (stays) continue;
-      slots_[i].key = slots_[j].key;
-      slots_[i].items = std::move(slots_[j].items);
-      i = j;
-    }
-    slots_[i].items.clear();
-    --used_;
-    // Half the array when an eighth is used: a quarter then, so it takes three times the keys
-    // to grow again (no rebuilding back and forth as a search's keys rise and fall).
-    if (shrinks_ && slots_.size() > 16 && 8 * used_ < slots_.size()) rebuild(slots_.size() / 2);
-  }
-
-  // A new array of `size` slots (a power of two) with every bucket.
-  void rebuild(std::size_t size) {
+  // A new array with the live keys alone (the vacant ones go), the least power of two that they
+  // and the key to come fill to three eighths at most, so that three eighths of it are left for
+  // new keys before the next rebuild; for an index that does not shrink (whose keys all come
+  // back), never smaller than now.
+  void rebuild() {
+    std::size_t size = 16;
+    while (8 * (live_ + 1) > 3 * size) size *= 2;
+    if (!shrinks_) size = std::max(size, slots_.size());
     std::vector<Slot> old = std::move(slots_);
     slots_ = std::vector<Slot>(size);
     used_ = 0;
@@ -173,8 +166,9 @@ class JoinIndex {
     }
   }
 
-  std::vector<Slot> slots_;  // a power of two in size, at most three quarters used
-  std::size_t used_ = 0;     // slots holding a key (each with a non-empty bucket)
+  std::vector<Slot> slots_;  // a power of two in size, at most three quarters keyed
+  std::size_t used_ = 0;     // slots holding a key (live or vacant)
+  std::size_t live_ = 0;     // of them, with a non-empty bucket
   bool shrinks_ = true;
 };
 

@@ -1,6 +1,6 @@
 // The join index against a plain model: items come and go under their keys (colliding keys
-// included, so probe runs wrap and shift back), an emptied key is gone at once, and memory
-// follows the live keys.
+// included, so probe runs wrap), an emptied key finds nothing at once (its slot kept vacant
+// until a rebuild), and memory follows the live keys.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -47,6 +47,7 @@ TEST_CASE("random adds and erases agree with a model, and keys that never come b
   std::mt19937 rng(6);
   JoinIndex ix;
   std::map<std::uint64_t, std::vector<std::uint32_t>> model;
+  std::size_t peak = 0;  // the most live keys seen
   for (int step = 0; step < 60000; ++step) {
     // Few keys at first (long probe runs in a small array), then ever-new ones.
     std::uint64_t key = step < 30000 ? rng() % 300 : 1000 + static_cast<std::uint64_t>(step) + rng() % 50;
@@ -68,6 +69,11 @@ TEST_CASE("random adds and erases agree with a model, and keys that never come b
         REQUIRE(items(ix, k) == sorted);
       }
       REQUIRE(ix.keys() == model.size());
+      // The vacant keys of the ever-new ones are dropped as the array is rebuilt: its size
+      // follows the live keys, not the 30,000 keys that have come. (Rebuilt for the live keys
+      // of then, at most three eighths full, and at the latest after as many new keys again.)
+      peak = std::max(peak, model.size());
+      REQUIRE(ix.capacity() <= std::max<std::size_t>(16, 16 * (peak + 1) / 3 * 2));
     }
   }
   // Everything erased: nothing left.
@@ -75,4 +81,38 @@ TEST_CASE("random adds and erases agree with a model, and keys that never come b
     for (std::uint32_t i : v) ix.erase(k, i);
   CHECK(ix.keys() == 0);
   for (std::uint64_t k = 0; k < 2000; ++k) CHECK(ix.find(k) == nullptr);
+}
+
+TEST_CASE("a key that empties and comes back keeps its slot; a rebuild drops the vacant keys") {
+  JoinIndex ix;
+  for (std::uint32_t k = 0; k < 10; ++k) ix.add(k, k);
+  const JoinIndex::Bucket* b = ix.find(3);
+  REQUIRE(b != nullptr);
+  ix.erase(3, 3);
+  CHECK(ix.find(3) == nullptr);
+  CHECK(ix.keys() == 9);
+  ix.add(3, 30);
+  CHECK(ix.find(3) == b);  // the same slot, not a new one
+  CHECK(items(ix, 3) == std::vector<std::uint32_t>{30});
+  // Keys going for good: their slots are vacant until the adds to come rebuild the array,
+  // which shrinks to what the live keys need.
+  JoinIndex big;
+  for (std::uint32_t k = 0; k < 5000; ++k) big.add(k, k);
+  std::size_t full = big.capacity();
+  for (std::uint32_t k = 0; k < 5000; ++k) big.erase(k, k);
+  CHECK(big.keys() == 0);
+  CHECK(big.capacity() == full);
+  for (std::uint32_t k = 10000; k < 10000 + 10000; ++k) {
+    big.add(k, k);
+    big.erase(k, k);
+  }
+  CHECK(big.capacity() == 16);
+  JoinIndex kept(false);  // an index that does not shrink
+  for (std::uint32_t k = 0; k < 5000; ++k) kept.add(k, k);
+  for (std::uint32_t k = 0; k < 5000; ++k) kept.erase(k, k);
+  for (std::uint32_t k = 10000; k < 10000 + 10000; ++k) {
+    kept.add(k, k);
+    kept.erase(k, k);
+  }
+  CHECK(kept.capacity() == full);
 }
