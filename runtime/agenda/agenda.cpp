@@ -62,12 +62,17 @@ bool fires_before_same_tags(const Activation& a, const Activation& b) {
 // fires_before).
 Agenda::Entry Agenda::entry(const Activation& a, Handle h) const {
   Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};  // tags zeroed
-  // The newest kKeyTags by insertion, straight into the key (its empty places 0, older than any tag).
+  // The newest kKeyTags by insertion, straight into the key (its empty places 0, older than any
+  // tag): each tag from the end of the n placed so far, not from the key's end (a search's
+  // activations have a few facts, and shifting them across the empty places was 2% of a node).
+  std::size_t n = 0;
   for (FactId f : a.facts) {
     if (!f.valid()) continue;
     std::uint64_t t = wm_.tag(f);
-    if (t <= e.tags[kKeyTags - 1]) continue;
-    std::size_t i = kKeyTags - 1;
+    std::size_t i;
+    if (n < kKeyTags) i = n++;
+    else if (t <= e.tags[kKeyTags - 1]) continue;  // older than all six kept
+    else i = kKeyTags - 1;
     for (; i > 0 && e.tags[i - 1] < t; --i) e.tags[i] = e.tags[i - 1];
     e.tags[i] = t;
   }

@@ -102,3 +102,52 @@ TEST_CASE("the agenda's orders agree with fires_before under random changes") {
     CHECK(peak > 300);  // hundreds at once: entries gone from the stack's middle, compacted
   }
 }
+
+// Activations of one to nine facts (more than the key's six tags), drawn from a few facts in any
+// order and with `not` levels: keys that fill up, that tie on their six newest tags and go on to
+// fires_before, and that are built from tags coming newest first, oldest first or mixed.
+TEST_CASE("the agenda orders long activations by all their tags, as fires_before does") {
+  CompiledRules rs;
+  for (int k = 0; k < 2; ++k) {
+    Rule r;
+    r.pattern_level = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+    rs.rules.push_back(r);
+  }
+  WorkingMemory wm;
+  std::vector<FactId> facts;
+  for (int i = 0; i < 12; ++i) facts.push_back(wm.insert(std::vector<Value>{Value::integer(i)}).id);
+  std::mt19937 rng(11);
+  Agenda ordered(wm, Agenda::Kind::Ordered), flat(wm, Agenda::Kind::Flat);
+  std::set<std::pair<std::uint32_t, std::vector<FactId>>> keys;
+  std::vector<Agenda::Handle> handles;
+  while (keys.size() < 400) {
+    RuleId rule = RuleId::from_index(rng() % 2);
+    std::vector<FactId> fs(1 + rng() % 9);
+    for (FactId& f : fs) f = rng() % 6 == 0 ? FactId() : facts[rng() % facts.size()];
+    if (!keys.insert({rule.value, fs}).second) continue;
+    Activation a = make_activation(rs, rule, fs);
+    handles.push_back(ordered.add(a, false));
+    flat.add(a, false);
+  }
+  std::sort(handles.begin(), handles.end(),
+            [&](Agenda::Handle a, Agenda::Handle b) { return fires_before(ordered.get(a), ordered.get(b), wm); });
+  std::vector<std::string> want;
+  for (Agenda::Handle h : handles) {
+    const Activation& x = ordered.get(h);
+    std::string s = std::to_string(x.rule.index());
+    for (FactId f : x.facts) s += " " + std::to_string(f.valid() ? f.index() : 99);
+    want.push_back(s);
+  }
+  auto text = [&](const Agenda& a) {
+    std::vector<std::string> out;
+    a.for_each_ordered([&](Agenda::Handle h) {
+      const Activation& x = a.get(h);
+      std::string s = std::to_string(x.rule.index());
+      for (FactId f : x.facts) s += " " + std::to_string(f.valid() ? f.index() : 99);
+      out.push_back(s);
+    });
+    return out;
+  };
+  CHECK(text(ordered) == want);
+  CHECK(text(flat) == want);
+}
