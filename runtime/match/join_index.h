@@ -3,11 +3,11 @@
 // through linked nodes; a new key allocates nothing (a bucket holds two items inline). A key
 // whose bucket empties keeps its slot, vacant, for its items' coming back: a search's facts
 // come and go under the same keys at every node, and removing the key (shifting its probe run
-// back) and putting it in again was 2% of the two-robot cell's instructions. The vacant slots
-// go when the array is rebuilt, at three quarters full of keys, live or vacant: to the size
-// its live keys need (doubled, kept or halved), so memory follows the live keys even when keys
-// never come back (ever-new seat numbers, ids). Pointers to buckets stay valid until the next
-// add of this index.
+// back) was 1.6% of the two-robot cell's native instructions, before putting it in again. The
+// vacant slots go when the array is rebuilt, at three quarters full of keys, live or vacant: to
+// the size its live keys need, larger or smaller, so memory follows the live keys (at the adds
+// after they go) even when keys never come back (ever-new seat numbers, ids). Pointers to
+// buckets stay valid until the next add of this index.
 #pragma once
 
 #include <algorithm>
@@ -129,7 +129,7 @@ class JoinIndex {
   }
 
  private:
-  struct Slot {  // free when its bucket is (no key); vacant when its bucket is empty
+  struct Slot {  // free when its bucket is free (no key); vacant when its bucket is empty
     std::uint64_t key = 0;
     Bucket items;
   };

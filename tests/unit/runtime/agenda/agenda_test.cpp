@@ -19,14 +19,16 @@ struct Live {
   std::pair<std::uint32_t, std::vector<FactId>> key;
 };
 
+// An activation as text: its rule, then its facts (99 at a `not`).
+std::string describe(const Activation& x) {
+  std::string s = std::to_string(x.rule.index());
+  for (FactId f : x.facts) s += " " + std::to_string(f.valid() ? f.index() : 99);
+  return s;
+}
+
 std::vector<std::string> order_of(const Agenda& a) {
   std::vector<std::string> out;
-  a.for_each_ordered([&](Agenda::Handle h) {
-    const Activation& x = a.get(h);
-    std::string s = std::to_string(x.rule.index());
-    for (FactId f : x.facts) s += " " + std::to_string(f.index());
-    out.push_back(s);
-  });
+  a.for_each_ordered([&](Agenda::Handle h) { out.push_back(describe(a.get(h))); });
   return out;
 }
 
@@ -87,12 +89,7 @@ TEST_CASE("the agenda's orders agree with fires_before under random changes") {
       std::sort(want.begin(), want.end(),
                 [&](Agenda::Handle a, Agenda::Handle b) { return fires_before(ordered.get(a), ordered.get(b), wm); });
       std::vector<std::string> want_text;
-      for (Agenda::Handle h : want) {
-        const Activation& x = ordered.get(h);
-        std::string s = std::to_string(x.rule.index());
-        for (FactId f : x.facts) s += " " + std::to_string(f.index());
-        want_text.push_back(s);
-      }
+      for (Agenda::Handle h : want) want_text.push_back(describe(ordered.get(h)));
       REQUIRE(ordered.size() == live.size());
       REQUIRE(order_of(ordered) == want_text);
       REQUIRE(order_of(flat) == want_text);
@@ -132,22 +129,7 @@ TEST_CASE("the agenda orders long activations by all their tags, as fires_before
   std::sort(handles.begin(), handles.end(),
             [&](Agenda::Handle a, Agenda::Handle b) { return fires_before(ordered.get(a), ordered.get(b), wm); });
   std::vector<std::string> want;
-  for (Agenda::Handle h : handles) {
-    const Activation& x = ordered.get(h);
-    std::string s = std::to_string(x.rule.index());
-    for (FactId f : x.facts) s += " " + std::to_string(f.valid() ? f.index() : 99);
-    want.push_back(s);
-  }
-  auto text = [&](const Agenda& a) {
-    std::vector<std::string> out;
-    a.for_each_ordered([&](Agenda::Handle h) {
-      const Activation& x = a.get(h);
-      std::string s = std::to_string(x.rule.index());
-      for (FactId f : x.facts) s += " " + std::to_string(f.valid() ? f.index() : 99);
-      out.push_back(s);
-    });
-    return out;
-  };
-  CHECK(text(ordered) == want);
-  CHECK(text(flat) == want);
+  for (Agenda::Handle h : handles) want.push_back(describe(ordered.get(h)));
+  CHECK(order_of(ordered) == want);
+  CHECK(order_of(flat) == want);
 }
