@@ -1,7 +1,6 @@
 #include "native/emit_native.h"
 
 #include <algorithm>
-#include <bit>
 #include <map>
 #include <optional>
 #include <set>
@@ -10,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "detail/hash.h"  // value_bits: a value's 64 bits, as fasc_value holds them
 #include "fas/version.h"
 #include "native/native_module.h"
 
@@ -48,11 +48,6 @@ struct IndexSpec {
   std::vector<std::pair<std::uint16_t, std::uint16_t>> fields;
   auto operator<=>(const IndexSpec&) const = default;
 };
-
-// A value's 64 bits as fasc_value holds them (a decimal's IEEE bits, else the integer or id).
-std::uint64_t value_bits(const Value& v) {
-  return v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
-}
 
 std::string value_code(const Value& v) {
   return fmt::format("V{{static_cast<std::int64_t>(0x{:x}ull), {}}}", value_bits(v), static_cast<int>(v.kind()));

@@ -23,16 +23,26 @@ constexpr std::uint64_t hash_combine(std::uint64_t h, std::uint64_t x) {
   return avalanche(h ^ avalanche(x + 0x9E3779B97F4A7C15ull));
 }
 
-inline std::uint64_t hash_value(std::uint64_t h, const Value& v) {
-  std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                      : static_cast<std::uint64_t>(v.as_int());
-  return hash_combine(hash_combine(h, static_cast<std::uint64_t>(v.kind())), bits);
+// The 64 bits a value's hash reads: a decimal's IEEE bits, else the integer or the id.
+inline std::uint64_t value_bits(const Value& v) {
+  return v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal()) : static_cast<std::uint64_t>(v.as_int());
 }
 
+inline std::uint64_t hash_value(std::uint64_t h, const Value& v) {
+  return hash_combine(hash_combine(h, static_cast<std::uint64_t>(v.kind())), value_bits(v));
+}
+
+// A fact's hash (working memory's index, the search's state hash): each field folded in by a
+// multiply and a rotation, each step a bijection of the state given the field (so two tuples
+// that differ in one field differ), one avalanche at the end. It was four avalanches a field
+// (hash_value's), 3% of a search node.
 inline std::uint64_t hash_fields(std::span<const Value> fields) {
-  std::uint64_t h = fields.size();
-  for (const Value& v : fields) h = hash_value(h, v);
-  return h;
+  std::uint64_t h = 0x9E3779B97F4A7C15ull * (fields.size() + 1);
+  for (const Value& v : fields) {
+    h ^= value_bits(v) + static_cast<std::uint64_t>(v.kind()) * 0xC2B2AE3D27D4EB4Full;
+    h = std::rotl(h * 0x9FB21C651E98DF25ull, 29);
+  }
+  return avalanche(h);
 }
 
 // A second tuple hash, independent of hash_fields (other constants, another mixing): the search
@@ -40,12 +50,10 @@ inline std::uint64_t hash_fields(std::span<const Value> fields) {
 inline std::uint64_t hash_fields_alt(std::span<const Value> fields) {
   std::uint64_t h = 0x243F6A8885A308D3ull ^ fields.size();
   for (const Value& v : fields) {
-    std::uint64_t bits = v.kind() == ValueKind::Decimal ? std::bit_cast<std::uint64_t>(v.as_decimal())
-                                                        : static_cast<std::uint64_t>(v.as_int());
-    h = std::rotl((h ^ avalanche(bits * 0xD6E8FEB86659FD93ull + static_cast<std::uint64_t>(v.kind()))) *
-                      0x9FB21C651E98DF25ull, 29);
+    h += value_bits(v) * 0xD6E8FEB86659FD93ull;
+    h = std::rotl(h ^ (static_cast<std::uint64_t>(v.kind()) * 0x452821E638D01377ull), 31) * 0xBF58476D1CE4E5B9ull;
   }
-  return avalanche(h ^ 0x452821E638D01377ull);
+  return avalanche(h ^ 0x13198A2E03707344ull);
 }
 
 // A fact's two hashes, computed once when it is made: working memory keeps them with the fact and
