@@ -87,8 +87,8 @@ class JoinIndex {
   using Bucket = JoinBucket;
 
   JoinIndex() = default;
-  // `shrinks` false: the array keeps its size when keys go (for an index whose keys all go and
-  // come back again and again, where halving would rebuild it up and down each time).
+  // `shrinks` false: a rebuild never makes the array smaller (for an index whose live keys fall
+  // and rise again and again, where a smaller array would only grow back).
   explicit JoinIndex(bool shrinks) : shrinks_(shrinks) {}
 
   void add(std::uint64_t key, std::uint32_t item) {
@@ -116,7 +116,7 @@ class JoinIndex {
     }
   }
 
-  // Keys with items (memory accounting, tests).
+  // Keys with items (tests).
   [[nodiscard]] std::size_t keys() const { return live_; }
   // The array's size in slots (tests: memory follows the live keys).
   [[nodiscard]] std::size_t capacity() const { return slots_.size(); }

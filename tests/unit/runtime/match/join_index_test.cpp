@@ -43,11 +43,12 @@ TEST_CASE("items come and go under their key; an emptied key is gone") {
   CHECK(items(ix, 9) == std::vector<std::uint32_t>{4});
 }
 
-TEST_CASE("random adds and erases agree with a model, and keys that never come back do not pile up") {
+// (Here the ever-new keys mostly keep an item, so the live keys grow to 18,000: the array's size
+// follows them whether or not the vacant keys go. The next case checks that those go.)
+TEST_CASE("random adds and erases agree with a model, on colliding keys and on ever-new ones") {
   std::mt19937 rng(6);
   JoinIndex ix;
   std::map<std::uint64_t, std::vector<std::uint32_t>> model;
-  std::size_t peak = 0;  // the most live keys seen
   for (int step = 0; step < 60000; ++step) {
     // Few keys at first (long probe runs in a small array), then ever-new ones.
     std::uint64_t key = step < 30000 ? rng() % 300 : 1000 + static_cast<std::uint64_t>(step) + rng() % 50;
@@ -69,11 +70,6 @@ TEST_CASE("random adds and erases agree with a model, and keys that never come b
         REQUIRE(items(ix, k) == sorted);
       }
       REQUIRE(ix.keys() == model.size());
-      // The vacant keys of the ever-new ones are dropped as the array is rebuilt: its size
-      // follows the live keys, not the 30,000 keys that have come. (Rebuilt for the live keys
-      // of then, at most three eighths full, and at the latest after as many new keys again.)
-      peak = std::max(peak, model.size());
-      REQUIRE(ix.capacity() <= std::max<std::size_t>(16, 16 * (peak + 1) / 3 * 2));
     }
   }
   // Everything erased: nothing left.
