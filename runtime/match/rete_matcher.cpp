@@ -327,9 +327,14 @@ void ReteMatcher::on_erase(FactId f) {
   // The matches that contain f go, with everything built on them.
   if (f.index() < fact_tokens_.size())
     while (fact_tokens_[f.index()] != kNone) remove_token(fact_tokens_[f.index()]);
-  auto memberships = fact_alphas_[f.index()];
-  boost::container::small_vector<std::uint64_t, 8> keys;  // each successor's key of f, in order
-  for (auto [a, pos] : memberships) {
+  // f leaves every alpha memory and index first, so that nothing matched from here on joins it.
+  // The `not`s it blocked are listed with their keys of f, to be blocked once less below.
+  struct Unblocking {
+    NodeId node;
+    std::uint64_t key;
+  };
+  boost::container::small_vector<Unblocking, 8> nots;
+  for (auto [a, pos] : fact_alphas_[f.index()]) {
     auto& items = alphas_[a.index()].items;
     FactId moved = items.back();
     items[pos] = moved;
@@ -339,23 +344,25 @@ void ReteMatcher::on_erase(FactId f) {
         if (m.first == a) m.second = pos;
     for (NodeId s : rs_.alpha(a).successors) {
       const BetaNode& n = rs_.node(s);
-      keys.push_back(n.tests.empty() ? 0 : right_key(n, f));
-      if (!n.tests.empty()) nodes_[s.index()].right.erase(keys.back(), f.value);
+      std::uint64_t key = n.tests.empty() ? 0 : right_key(n, f);
+      if (!n.tests.empty()) nodes_[s.index()].right.erase(key, f.value);
+      if (n.kind == NodeKind::Negative) nots.push_back({s, key});
     }
   }
   fact_alphas_[f.index()].clear();
-  // Then each `not` that f blocked is blocked once less; at zero its match goes on.
-  std::size_t k = 0;
-  for (auto [a, pos] : memberships) {
-    for (NodeId s : rs_.alpha(a).successors) {
-      const BetaNode& n = rs_.node(s);
-      std::uint64_t key = keys[k++];
-      if (n.kind != NodeKind::Negative) continue;
-      NodeState& ns = nodes_[s.index()];
-      for_each_candidate(n, ns.tokens, ns.left, key, [&](TokenId t) {
-        if (joins(n, tokens_[t].parent, f) && --tokens_[t].blockers == 0) unblock(t);
-      });
-    }
+  // Then each `not` that f blocked is blocked once less; at zero its match goes on. Deepest
+  // first: a match that a shallower `not` lets go on makes new matches below it, whose blockers
+  // are counted without f (it has left the memories), so a deeper `not` must not count f out of
+  // them again. Its own matches that counted f are the ones it had before, done first. (f can be
+  // in two alphas that feed one chain: `not (P1 1 ?x)` and `not (P1 ?_ ?o)`.)
+  std::stable_sort(nots.begin(), nots.end(),
+                   [&](const Unblocking& x, const Unblocking& y) { return rs_.node(x.node).level > rs_.node(y.node).level; });
+  for (const auto& [s, key] : nots) {
+    const BetaNode& n = rs_.node(s);
+    NodeState& ns = nodes_[s.index()];
+    for_each_candidate(n, ns.tokens, ns.left, key, [&](TokenId t) {
+      if (joins(n, tokens_[t].parent, f) && --tokens_[t].blockers == 0) unblock(t);
+    });
   }
 }
 

@@ -19,6 +19,9 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
   int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0, split = 0;
   for (unsigned seed = 1; seed <= 1000; ++seed) {
     Generator gen = Generator::for_seed(seed);
+    // Half the sets with `not`s over an ordering alone (`not { (P1 ?_ ?o) ?o > ?v0 }`), which
+    // put one fact in the alphas of two `not`s of a chain more often.
+    gen.ordered_nots = seed % 2 == 1;
     std::string text = gen.rule_set();
     not_blocks += text.find("not {") != std::string::npos;
     std::string errors;
@@ -32,7 +35,8 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     ReteMatcher rete(rs, wm, agenda), rete_flat(rs, wm, flat);
     split += static_cast<int>(rete.split_groups());
     NaiveMatcher naive(rs);
-    for (int step = 0; step < 40; ++step) {
+    // Long enough for a fact to block a match twice over and go (40 steps never did).
+    for (int step = 0; step < 150; ++step) {
       gen.delta(
           wm, rs.symbols,
           [&](FactId f) {
@@ -69,7 +73,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     CHECK(rete.token_count() == 1);
     CHECK(rete.goal_matches() == naive.goal_matches(wm));
   }
-  CHECK(checked == 40000);
+  CHECK(checked == 150000);
   // The sets are not trivially empty, and they hold what they claim to test.
   CHECK(activations_seen > 10000);
   CHECK(not_blocks > 100);
@@ -136,4 +140,59 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
   }
   CHECK(checked == 18000);
   CHECK(reordered > 60);  // rules whose network order is not the written one
+}
+
+// A fact in two alpha memories that feed two `not`s of one rule: `(B 1 7)` blocks both `not (B 1
+// ?x)` and `not { (B ?_ ?o) ?o > 5 }`, and `(B 2 9)` the second alone. When `(B 1 7)` goes, the
+// first `not`'s match goes on and makes the second's anew, counting `(B 2 9)` alone; that match
+// must stay blocked, not be counted out of `(B 1 7)` a second time. (Found by the native
+// differential test with more seeds: RETE let the match through, the naive matcher and the
+// native module did not.) Both orders of the two `not`s, and the erase in either order.
+TEST_CASE("a fact leaving two `not`s of one chain unblocks each of them once") {
+  for (const char* nots : {"not (B 1 ?x) not { (B ?_ ?o) ?o > 5 }", "not { (B ?_ ?o) ?o > 5 } not (B 1 ?x)"}) {
+    for (bool first_goes_first : {true, false}) {
+      std::string text = fmt::format("states {{ (A ?x) (B ?k ?v) }}\nrule r {{ pre (A ?x) {} }}\n", nots);
+      std::string errors;
+      auto compiled = test::compile_text(text, &errors);
+      INFO(text << errors << "first goes first: " << first_goes_first);
+      REQUIRE(compiled);
+      CompiledRules& rs = *compiled;
+      WorkingMemory wm;
+      Agenda agenda(wm);
+      ReteMatcher rete(rs, wm, agenda);
+      NaiveMatcher naive(rs);
+      auto sym = [&](const char* s) { return Value::symbol(rs.symbols.intern(s)); };
+      auto insert = [&](std::vector<Value> fields) {
+        auto r = wm.insert(fields);
+        REQUIRE(r.inserted);
+        rete.on_insert(r.id);
+        return r.id;
+      };
+      auto erase = [&](FactId f) {
+        rete.on_erase(f);
+        wm.erase(f);
+      };
+      auto agree = [&] {
+        std::string want, got;
+        for (const Activation& a : naive.activations(wm)) want += describe(rs, a) + "\n";
+        for (Agenda::Handle h : agenda.ordered()) got += describe(rs, agenda.get(h)) + "\n";
+        CHECK(got == want);
+        return want;
+      };
+      insert({sym("A"), Value::integer(7)});
+      FactId both = insert({sym("B"), Value::integer(1), Value::integer(7)});
+      FactId second = insert({sym("B"), Value::integer(2), Value::integer(9)});
+      CHECK(agree().empty());
+      if (first_goes_first) {
+        erase(both);
+        CHECK(agree().empty());  // still blocked by (B 2 9)
+        erase(second);
+      } else {
+        erase(second);
+        CHECK(agree().empty());  // still blocked by (B 1 7), twice
+        erase(both);
+      }
+      CHECK(agree() == "r( 0 - - )\n");
+    }
+  }
 }
