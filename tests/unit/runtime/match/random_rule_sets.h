@@ -25,6 +25,8 @@ struct Generator {
   // `not`s with one ordering test and no equality (`not { (P1 ?_ ?o) ?o > ?v0 }`), which the
   // native back end answers by ordered extremes; facts then hold decimals too.
   bool ordered_nots = false;
+  // Rules that delete some of the facts they match (`?d0 <- (P1 ...)` ... `delete ?d0`), with rhs.
+  bool deletes = false;
   std::vector<int> arity;
   std::vector<std::string> values{"a", "b", "0", "1", "2", "1.5"};
 
@@ -75,11 +77,20 @@ struct Generator {
     return out + ")";
   }
 
-  std::string conditions(std::vector<std::string>& bound, std::string prefix_text) {
+  // A rule's (or, with no `fact_vars`, the goal's) conditions after its first; with `deletes`,
+  // some positive ones are named (`?d0 <- (...)`) into fact_vars.
+  std::string conditions(std::vector<std::string>& bound, std::string prefix_text, std::vector<std::string>* fact_vars = nullptr) {
     std::string out = prefix_text;
     int positives = 1 + pick(3);
     int locals = 0;
-    for (int i = 0; i < positives; ++i) out += " " + pattern(pick(preds), bound, false, locals);
+    for (int i = 0; i < positives; ++i) {
+      out += " ";
+      if (deletes && fact_vars && chance(50)) {
+        fact_vars->push_back(fmt::format("?d{}", fact_vars->size()));
+        out += fact_vars->back() + " <- ";
+      }
+      out += pattern(pick(preds), bound, false, locals);
+    }
     int nots = pick(100) < 40 ? 1 + pick(2) : 0;
     static const char* ops[] = {"==", "!=", "<", ">="};
     for (int i = 0; i < nots; ++i) {
@@ -162,8 +173,13 @@ struct Generator {
         out += fmt::format("rule r{} {{ pre {} priority {} }}\n", r, conditions(bound, prefix), 1 + pick(3));
         continue;
       }
-      std::string pre = conditions(bound, prefix);
+      std::vector<std::string> fact_vars;
+      std::string pre = conditions(bound, prefix, &fact_vars);
       std::string right = right_side(bound);
+      std::string deleted;
+      for (const std::string& d : fact_vars)
+        if (chance(70)) deleted += " " + d;
+      if (!deleted.empty()) right = " delete" + deleted + right;
       out += fmt::format("rule r{} {{ pre {}{} priority {} }}\n", r, pre, right, 1 + pick(3));
     }
     if (chance(50)) {

@@ -4,14 +4,16 @@
 // with random asserts and retracts beside the interpreter; after every single delta the agendas
 // (every activation, in order) and the goal's matches must be the same, and so must every
 // activation's firing (adds, actions, delay, or the error), computed by the generated code and by
-// the interpreter. And a module is refused, with a message, for a rule set it was not made for
-// and when it is stale.
+// the interpreter. The same rule sets then go the way a search goes, in three environments
+// (the module, the interpreter, the naive matcher): firings, undos, time moving on. And a module
+// is refused, with a message, for a rule set it was not made for and when it is stale.
 #include <dlfcn.h>
 
 #include <doctest/doctest.h>
 
 #include "detail/artifact.h"
 #include "detail/run_error.h"
+#include "engine/environment.h"
 #include "engine/firing.h"
 #include "match/rete_matcher.h"
 #include "native/build_native.h"
@@ -28,11 +30,12 @@ namespace {
 
 constexpr unsigned kRuleSets = 60;
 
-// The generator of the RETE differential test's rule sets, with right-hand sides, `not`s with
-// one ordering test, and decimals among the facts' values.
+// The generator of the RETE differential test's rule sets, with right-hand sides (deletes among
+// them), `not`s with one ordering test, and decimals among the facts' values.
 test::Generator generator(unsigned seed) {
   test::Generator gen = test::Generator::for_seed(seed);
   gen.rhs = true;
+  gen.deletes = true;
   gen.ordered_nots = true;
   gen.values.push_back("1.5");
   return gen;
@@ -197,4 +200,110 @@ TEST_CASE("a native module is refused for another rule set, and when it is stale
   auto rules = mine.native->rules();
   CHECK(rules->native == mine.native);
   CHECK(native_network_hash(*rules) == native_network_hash(mine));
+}
+
+// The path a search takes, on the random rule sets: three environments, matching through the
+// module, the RETE interpreter and the naive matcher, take the same random walk (fire an
+// activation, with its deletes, adds and delays; undo back to an earlier mark; move time on; a
+// host asserting a random fact or retracting one). After every step the three agendas must be
+// the same, in order, and the goal's truth, the time and the state hash too. A firing whose
+// arithmetic fails must fail in all three and change nothing.
+TEST_CASE("native, RETE and naive environments agree along random walks on random rule sets") {
+  const test::NativeBatch& b = batch();
+  int steps = 0, fired = 0, failed = 0, deleted = 0, undone = 0, advanced = 0, retracted = 0, asserted = 0, nonempty = 0;
+  for (unsigned seed = 1; seed <= kRuleSets; ++seed) {
+    // One symbol table for the three: every value a fact can hold interned before the copies.
+    CompiledRules native = b.rules[seed - 1];
+    test::Generator gen = generator(seed);
+    (void)gen.rule_set();
+    for (const std::string& v : gen.values) (void)native.symbols.intern(v);
+    for (int p = 0; p < gen.preds; ++p) (void)native.symbols.intern(fmt::format("P{}", p));
+    CompiledRules interpreted = native;
+    interpreted.native = nullptr;
+    SymbolTable symbols = native.symbols;  // what the random facts intern into: nothing new
+    std::mt19937 rng(seed);
+    Environment a(native, MatchKind::Incremental), r(interpreted, MatchKind::Incremental), z(interpreted, MatchKind::Naive);
+    Environment* all[] = {&a, &r, &z};
+    std::vector<Environment::Mark> marks;
+    for (int step = 0; step < 200; ++step) {
+      auto text = [&](const Environment& env) {
+        std::vector<Activation> acts;
+        env.activations(acts);
+        std::string out = fmt::format("time {} hash {:x}{}\n", env.time().text(), env.hash(), env.goal_holds() ? " goal" : "");
+        for (const Activation& act : acts) out += test::describe(interpreted, act) + "\n";
+        return out;
+      };
+      std::string want = text(z);
+      CAPTURE(seed);
+      CAPTURE(step);
+      REQUIRE(text(r) == want);
+      REQUIRE(text(a) == want);
+      ++steps;
+      std::vector<Activation> acts[3];
+      for (int e = 0; e < 3; ++e) all[e]->activations(acts[e]);
+      nonempty += !acts[2].empty();
+      // With no activation, mostly a fact asserted; else mostly a firing, as a search goes.
+      unsigned roll = rng() % 100;
+      if (acts[2].empty()) roll = roll < 60 ? 99 : roll < 75 ? 80 : roll < 90 ? 60 : 90;
+      if (z.pending() && rng() % 100 < 15) roll = 75;  // time moves on where something is due
+      if (roll < 55) {
+        std::size_t k = rng() % acts[2].size();
+        marks.push_back(z.mark());
+        int errors = 0;
+        for (int e = 0; e < 3; ++e) {
+          EvaluatedFiring out;
+          try {
+            all[e]->fire(acts[e][k], out);
+          } catch (const RunError&) {
+            ++errors;
+          }
+        }
+        REQUIRE((errors == 0 || errors == 3));
+        if (errors) {
+          ++failed;
+          for (Environment* env : all) REQUIRE(env->mark() == marks.back());  // nothing changed
+          marks.pop_back();
+        } else {
+          ++fired;
+          deleted += !interpreted.rule(acts[2][k].rule).deletes.empty();
+        }
+      } else if (roll < 70 && !marks.empty()) {
+        std::size_t k = roll < 66 ? marks.size() - 1 : rng() % marks.size();
+        for (Environment* env : all) env->undo(marks[k]);
+        marks.resize(k);
+        ++undone;
+      } else if (roll < 80) {
+        marks.push_back(z.mark());
+        bool moved = z.advance();
+        REQUIRE(r.advance() == moved);
+        REQUIRE(a.advance() == moved);
+        advanced += moved;
+      } else if (roll < 87 && z.facts().size() > 0) {
+        std::vector<FactId> ids = z.facts().by_tag();
+        FactId f = ids[rng() % ids.size()];
+        marks.push_back(z.mark());
+        for (Environment* env : all) REQUIRE(env->retract_fact(f));  // the same ids in all three
+        ++retracted;
+      } else {
+        std::vector<Value> fields = gen.fact(symbols);
+        marks.push_back(z.mark());
+        bool in = z.assert_fact(fields).inserted;
+        REQUIRE(r.assert_fact(fields).inserted == in);
+        REQUIRE(a.assert_fact(fields).inserted == in);
+        asserted += in;
+      }
+    }
+  }
+  MESSAGE("steps " << steps << ", fired " << fired << " (deleting " << deleted << "), failed " << failed << ", undone " << undone
+                   << ", advanced " << advanced << ", retracted " << retracted << ", asserted " << asserted << ", with activations "
+                   << nonempty);
+  CHECK(steps == static_cast<int>(kRuleSets) * 200);
+  CHECK(fired > 600);
+  CHECK(deleted > 100);
+  CHECK(failed > 400);
+  CHECK(undone > 800);
+  CHECK(advanced > 60);
+  CHECK(retracted > 600);
+  CHECK(asserted > 2000);
+  CHECK(nonempty > steps / 3);
 }
