@@ -1,6 +1,8 @@
 #include "test_support.h"
 
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 
@@ -73,6 +75,25 @@ std::optional<CompiledRules> compile_text(const std::string& fas_text, std::stri
     return std::nullopt;
   }
   return compile_rule_set(*checked, join_order);
+}
+
+Seeds Seeds::from_environment() {
+  auto number = [](const char* name, unsigned fallback, unsigned least) {
+    const char* text = std::getenv(name);
+    if (!text || !*text) return fallback;
+    char* end = nullptr;
+    errno = 0;
+    unsigned long n = std::strtoul(text, &end, 10);
+    bool ok = *end == '\0' && errno == 0 && text[0] != '-' && n >= least && n <= 1'000'000'000;
+    std::string why = fmt::format("{} must be a whole number from {}, not '{}'", name, least, text);
+    REQUIRE_MESSAGE(ok, why);
+    return static_cast<unsigned>(n);
+  };
+  Seeds s;
+  s.scale = number("FASC_TEST_SEEDS", 1, 1);
+  s.base = number("FASC_TEST_SEED_BASE", 0, 0);
+  if (s.campaign()) MESSAGE("campaign: " << s.scale << " times the seeds, from " << s.base + 1);
+  return s;
 }
 
 }  // namespace fas::test

@@ -81,4 +81,17 @@ inline SearchOptions enhancements(int combo) {
   return o;
 }
 
+// The seeds of a random test: its own n seeds, 1..n, in the suite; a campaign's, for a longer
+// look for a disagreement, when the environment says so: FASC_TEST_SEEDS=K runs K times as many,
+// FASC_TEST_SEED_BASE=B moves them to B+1.. (docs/reliability.md, "Differential campaigns"). A
+// failure names its seed, so the two numbers reproduce it. A test's checks of its coverage (so
+// many activations seen, so many cells solved) are its own seeds' and hold only in the suite.
+struct Seeds {
+  unsigned base = 0, scale = 1;
+  static Seeds from_environment();
+  [[nodiscard]] bool campaign() const { return base != 0 || scale != 1; }
+  [[nodiscard]] unsigned count(unsigned n) const { return n * scale; }
+  [[nodiscard]] unsigned seed(unsigned i) const { return base + i; }  // the i-th, from 1
+};
+
 }  // namespace fas::test

@@ -16,8 +16,10 @@ using test::Generator;
 using test::describe;
 
 TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
+  const test::Seeds seeds = test::Seeds::from_environment();
   int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0, split = 0;
-  for (unsigned seed = 1; seed <= 1000; ++seed) {
+  for (unsigned nth = 1; nth <= seeds.count(1000); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     Generator gen = Generator::for_seed(seed);
     // Half the sets with `not`s over an ordering alone (`not { (P1 ?_ ?o) ?o > ?v0 }`), which
     // put one fact in the alphas of two `not`s of a chain more often.
@@ -73,8 +75,10 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
     CHECK(rete.token_count() == 1);
     CHECK(rete.goal_matches() == naive.goal_matches(wm));
   }
-  CHECK(checked == 150000);
+  CHECK(checked == static_cast<int>(seeds.count(1000)) * 150);
   // The sets are not trivially empty, and they hold what they claim to test.
+  MESSAGE("activations " << activations_seen << ", with not { } " << not_blocks << ", shared " << shared << ", split " << split);
+  if (seeds.campaign()) return;
   CHECK(activations_seen > 10000);
   CHECK(not_blocks > 100);
   CHECK(shared > 200);
@@ -82,8 +86,10 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
 }
 
 TEST_CASE("the join order the compiler chooses and the written one: the same agenda after every delta") {
+  const test::Seeds seeds = test::Seeds::from_environment();
   int reordered = 0, checked = 0;
-  for (unsigned seed = 1; seed <= 600; ++seed) {
+  for (unsigned nth = 1; nth <= seeds.count(600); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     Generator gen = Generator::for_seed(seed);
     std::string text = gen.rule_set();
     // Initial facts, so that the optimiser has sizes to go by (and some shapes are static).
@@ -138,8 +144,8 @@ TEST_CASE("the join order the compiler chooses and the written one: the same age
       ++checked;
     }
   }
-  CHECK(checked == 18000);
-  CHECK(reordered > 60);  // rules whose network order is not the written one
+  CHECK(checked == static_cast<int>(seeds.count(600)) * 30);
+  if (!seeds.campaign()) CHECK(reordered > 60);  // rules whose network order is not the written one
 }
 
 // A fact in two alpha memories that feed two `not`s of one rule: `(B 1 7)` blocks both `not (B 1

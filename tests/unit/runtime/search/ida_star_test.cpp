@@ -28,8 +28,10 @@ using test::random_cell;
 using test::uniform_cost;
 
 TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhancement on and off") {
+  const test::Seeds seeds = test::Seeds::from_environment();
   int solved = 0;
-  for (unsigned seed = 1; seed <= 200; ++seed) {
+  for (unsigned nth = 1; nth <= seeds.count(200); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     std::mt19937 rng(seed);
     std::string text = random_cell(rng);
     std::string errors;
@@ -47,15 +49,17 @@ TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhan
     }
     solved += want.has_value();
   }
-  CHECK(solved > 150);
+  if (!seeds.campaign()) CHECK(solved > 150);
 }
 
 TEST_CASE("decimal durations: IDA* proves the uniform-cost optimum, one iteration per hundredth at most") {
   // Seed 000's search over floating-point sums stalled: a bound of 22.2 met f values an ulp
   // above it for ever (shared/repro/decimal-stall). Times are exact ticks now.
+  const test::Seeds seeds = test::Seeds::from_environment();
   int solved = 0;
   for (int decimals : {1, 2}) {
-    for (unsigned seed = 1; seed <= 60; ++seed) {
+    for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
+      const unsigned seed = seeds.seed(nth);
       std::mt19937 rng(seed * 7919 + static_cast<unsigned>(decimals));
       std::string text = random_cell(rng, decimals);
       auto rs = test::compile_text(text);
@@ -77,14 +81,16 @@ TEST_CASE("decimal durations: IDA* proves the uniform-cost optimum, one iteratio
       solved += want.has_value();
     }
   }
-  CHECK(solved > 100);
+  if (!seeds.campaign()) CHECK(solved > 100);
 }
 
 TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random assembly cells") {
   // The estimate is not zero here, so Sort reorders and the commuting reduction's bound
   // checks matter; put_back makes it inconsistent (h rises when a part leaves a robot).
+  const test::Seeds seeds = test::Seeds::from_environment();
   int checked = 0;
-  for (unsigned seed = 1; seed <= 60; ++seed) {
+  for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     std::optional<test::AssemblyCase> cell = test::assembly_case(seed);
     if (!cell) continue;
     ++checked;
@@ -97,11 +103,13 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
       CHECK(r.makespan == cell->optimum);
     }
   }
-  CHECK(checked >= 45);
+  if (!seeds.campaign()) CHECK(checked >= 45);
 }
 
 TEST_CASE("incremental and naive matching give the same schedule and the same node counts") {
-  for (unsigned seed = 1; seed <= 40; ++seed) {
+  const test::Seeds seeds = test::Seeds::from_environment();
+  for (unsigned nth = 1; nth <= seeds.count(40); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     std::mt19937 rng(seed);
     auto rs = test::compile_text(random_cell(rng));
     REQUIRE(rs);
@@ -330,8 +338,10 @@ TEST_CASE("a state and its mirror image under interchangeable robots have one ca
 }
 
 TEST_CASE("the symmetry reduction keeps every makespan: random cells of identical robots, and the cell with 3 robots") {
+  const test::Seeds seeds = test::Seeds::from_environment();
   int pruned_cells = 0;
-  for (unsigned seed = 1; seed <= 60; ++seed) {
+  for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     std::mt19937 rng(seed);
     auto rs = test::compile_text(random_cell(rng, seed % 3 == 0 ? 1 : 0, true));
     REQUIRE(rs);
@@ -351,7 +361,7 @@ TEST_CASE("the symmetry reduction keeps every makespan: random cells of identica
         else pruned_cells += b.stats.symmetry_prunes > 0;
       }
   }
-  CHECK(pruned_cells > 20);
+  if (!seeds.campaign()) CHECK(pruned_cells > 20);
   // The two-robot cell's flashlight with a third robot, R3, as Adept and CRS are: the same
   // makespan. (Fewer nodes is not promised: a skipped child's states are not in the
   // transposition table for later siblings, and the count can rise.)
