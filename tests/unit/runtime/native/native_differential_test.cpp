@@ -13,6 +13,7 @@
 
 #include "detail/artifact.h"
 #include "detail/run_error.h"
+#include "engine/chain_session.h"
 #include "engine/environment.h"
 #include "engine/firing.h"
 #include "match/rete_matcher.h"
@@ -92,6 +93,18 @@ bool evaluates_natively(const CompiledRules& rs, const WorkingMemory& wm, const 
 const test::NativeBatch& batch() {
   static const test::NativeBatch b = build_batch();
   return b;
+}
+
+// The batch's nth rule set with every symbol its random facts can hold interned, so that copies
+// of it (one for each matcher) share one symbol table; and its generator, past the rule set,
+// to make those facts.
+std::pair<CompiledRules, test::Generator> with_fact_symbols(unsigned nth) {
+  CompiledRules rs = batch().rules[nth - 1];
+  test::Generator gen = generator(seeds().seed(nth));
+  (void)gen.rule_set();  // the same stream as when it was generated
+  for (const std::string& v : gen.values) (void)rs.symbols.intern(v);
+  for (int p = 0; p < gen.preds; ++p) (void)rs.symbols.intern(fmt::format("P{}", p));
+  return {std::move(rs), std::move(gen)};
 }
 
 }  // namespace
@@ -220,16 +233,10 @@ TEST_CASE("a native module is refused for another rule set, and when it is stale
 // the same, in order, and the goal's truth, the time and the state hash too. A firing whose
 // arithmetic fails must fail in all three and change nothing.
 TEST_CASE("native, RETE and naive environments agree along random walks on random rule sets") {
-  const test::NativeBatch& b = batch();
   int steps = 0, fired = 0, failed = 0, deleted = 0, undone = 0, advanced = 0, retracted = 0, asserted = 0, nonempty = 0;
   for (unsigned nth = 1; nth <= rule_sets(); ++nth) {
     const unsigned seed = seeds().seed(nth);
-    // One symbol table for the three: every value a fact can hold interned before the copies.
-    CompiledRules native = b.rules[nth - 1];
-    test::Generator gen = generator(seed);
-    (void)gen.rule_set();
-    for (const std::string& v : gen.values) (void)native.symbols.intern(v);
-    for (int p = 0; p < gen.preds; ++p) (void)native.symbols.intern(fmt::format("P{}", p));
+    auto [native, gen] = with_fact_symbols(nth);
     CompiledRules interpreted = native;
     interpreted.native = nullptr;
     SymbolTable symbols = native.symbols;  // what the random facts intern into: nothing new
@@ -319,4 +326,61 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
   CHECK(retracted > 600);
   CHECK(asserted > 2000);
   CHECK(nonempty > steps / 4);
+}
+
+// Chain runs on the random rule sets: from the same random facts, a session matching through the
+// module and one through the interpreter fire the same activations, in order, at the same times,
+// with the same actions, and stop alike (nothing left, or the same error).
+TEST_CASE("native and interpreted chain runs fire alike on random rule sets") {
+  int runs = 0, firings = 0, errors = 0, advanced = 0;
+  for (unsigned nth = 1; nth <= rule_sets(); ++nth) {
+    const unsigned seed = seeds().seed(nth);
+    auto [rules, gen] = with_fact_symbols(nth);
+    auto native = std::make_shared<CompiledRules>(std::move(rules));
+    auto interpreted = std::make_shared<CompiledRules>(*native);
+    interpreted->native = nullptr;
+    SymbolTable symbols = native->symbols;
+    for (int run = 0; run < 5; ++run) {
+      ChainSession a(native), z(interpreted);
+      for (int k = 0; k < 8 + gen.pick(12); ++k) {
+        std::vector<Value> fields = gen.fact(symbols);
+        REQUIRE(a.assert_fact(fields).inserted == z.assert_fact(fields).inserted);
+      }
+      ++runs;
+      for (int step = 0; step < 60; ++step) {
+        CAPTURE(seed);
+        CAPTURE(run);
+        CAPTURE(step);
+        auto fire = [](ChainSession& s) -> std::string {
+          try {
+            std::optional<ChainFiring> f = s.step();
+            if (!f) return "done";
+            std::string out = fmt::format("{} r{}", f->time.text(), f->rule.value);
+            for (FactId id : f->facts) out += id.valid() ? fmt::format(" {}", id.value) : std::string(" -");
+            for (const auto& action : f->actions)
+              for (const Value& v : action) out += " " + v.to_string(s.rules().symbols);
+            return out + " delay " + f->delay.text();
+          } catch (const RunError& e) {
+            return std::string("error: ") + e.what();
+          }
+        };
+        Time before = z.time();
+        std::string want = fire(z);
+        REQUIRE(fire(a) == want);
+        REQUIRE(a.goal_holds() == z.goal_holds());
+        if (want == "done" || want.starts_with("error")) {
+          errors += want.starts_with("error");
+          break;
+        }
+        ++firings;
+        advanced += z.time() > before;
+      }
+    }
+  }
+  MESSAGE("runs " << runs << ", firings " << firings << " (" << advanced << " after time moved on), stopped by an error " << errors);
+  CHECK(runs == static_cast<int>(rule_sets()) * 5);
+  if (seeds().campaign()) return;
+  CHECK(firings > 300);
+  CHECK(errors > 30);
+  CHECK(advanced >= 3);  // few: a delay computed from random facts mostly fails
 }
