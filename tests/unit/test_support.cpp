@@ -78,20 +78,21 @@ std::optional<CompiledRules> compile_text(const std::string& fas_text, std::stri
 }
 
 Seeds Seeds::from_environment() {
-  auto number = [](const char* name, unsigned fallback, unsigned least) {
+  auto number = [](const char* name, unsigned fallback, unsigned least, unsigned most) {
     const char* text = std::getenv(name);
     if (!text || !*text) return fallback;
     char* end = nullptr;
     errno = 0;
     unsigned long n = std::strtoul(text, &end, 10);
-    bool ok = *end == '\0' && errno == 0 && text[0] != '-' && n >= least && n <= 1'000'000'000;
-    std::string why = fmt::format("{} must be a whole number from {}, not '{}'", name, least, text);
+    bool ok = *end == '\0' && errno == 0 && text[0] != '-' && n >= least && n <= most;
+    std::string why = fmt::format("{} must be a whole number from {} to {}, not '{}'", name, least, most, text);
     REQUIRE_MESSAGE(ok, why);
     return static_cast<unsigned>(n);
   };
   Seeds s;
-  s.scale = number("FASC_TEST_SEEDS", 1, 1);
-  s.base = number("FASC_TEST_SEED_BASE", 0, 0);
+  // Bounds that keep a seed in 32 bits: a test's own seeds are at most a thousand.
+  s.scale = number("FASC_TEST_SEEDS", 1, 1, 1'000'000);
+  s.base = number("FASC_TEST_SEED_BASE", 0, 0, 1'000'000'000);
   if (s.campaign()) MESSAGE("campaign: " << s.scale << " times the seeds, from " << s.base + 1);
   return s;
 }

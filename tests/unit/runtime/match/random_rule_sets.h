@@ -77,8 +77,9 @@ struct Generator {
     return out + ")";
   }
 
-  // A rule's (or, with no `fact_vars`, the goal's) conditions after its first; with `deletes`,
-  // some positive ones are named (`?d0 <- (...)`) into fact_vars.
+  // Conditions after `prefix_text` (a rule's first pattern; nothing for the goal). With `deletes`
+  // and `fact_vars` (a rule's, not the goal's), some positive ones are named (`?d0 <- (...)`)
+  // into fact_vars, for the rule to delete.
   std::string conditions(std::vector<std::string>& bound, std::string prefix_text, std::vector<std::string>* fact_vars = nullptr) {
     std::string out = prefix_text;
     int positives = 1 + pick(3);

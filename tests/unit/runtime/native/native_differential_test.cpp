@@ -5,8 +5,9 @@
 // (every activation, in order) and the goal's matches must be the same, and so must every
 // activation's firing (adds, actions, delay, or the error), computed by the generated code and by
 // the interpreter. The same rule sets then go the way a search goes, in three environments
-// (the module, the interpreter, the naive matcher): firings, undos, time moving on. And a module
-// is refused, with a message, for a rule set it was not made for and when it is stale.
+// (the module, the interpreter, the naive matcher): firings, undos, time moving on; and they run
+// in chain mode both ways. And a module is refused, with a message, for a rule set it was not
+// made for and when it is stale.
 #include <dlfcn.h>
 
 #include <doctest/doctest.h>
