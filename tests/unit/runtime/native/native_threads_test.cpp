@@ -18,19 +18,21 @@ using namespace fas;
 TEST_CASE("threads: the parallel search through native modules gives the interpreter's schedules") {
   std::vector<CompiledRules> rules;
   std::vector<Time> optimum;  // of the assembly cells (the reference search's), else none
-  for (unsigned seed = 1; seed <= 12; ++seed) {
+  const test::Seeds seeds = test::Seeds::from_environment();
+  for (unsigned nth = 1; nth <= seeds.count(12); ++nth) {
+    const unsigned seed = seeds.seed(nth);
     std::mt19937 rng(seed);
     auto rs = test::compile_text(test::random_cell(rng, seed % 4 == 0 ? 1 : 0, seed % 3 == 0));
     REQUIRE(rs);
     rules.push_back(std::move(*rs));
     optimum.push_back(Time::infinity());
   }
-  for (unsigned seed = 1; seed <= 12; ++seed)
-    if (std::optional<test::AssemblyCase> cell = test::assembly_case(seed)) {
+  for (unsigned nth = 1; nth <= seeds.count(12); ++nth)
+    if (std::optional<test::AssemblyCase> cell = test::assembly_case(seeds.seed(nth))) {
       rules.push_back(std::move(cell->rules));
       optimum.push_back(cell->optimum);
     }
-  REQUIRE(rules.size() >= 20);
+  if (!seeds.campaign()) REQUIRE(rules.size() >= 20);
   std::vector<CompiledRules> interpreted = rules;
   test::NativeBatch b = test::build_native_batch(std::move(rules), "cell");
   for (std::size_t i = 0; i < b.rules.size(); ++i) {

@@ -54,12 +54,14 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
   }
   std::vector<CompiledRules> interpreted = rules;
   test::NativeBatch b = test::build_native_batch(std::move(rules), "walk");
+  const test::Seeds seeds = test::Seeds::from_environment();
   int steps = 0, fired = 0, undone = 0, advanced = 0, retracted = 0, asserted = 0, nonempty = 0;
   for (std::size_t i = 0; i < b.rules.size(); ++i) {
     const CompiledRules& native = b.rules[i];
     const CompiledRules& plain = interpreted[i];
     REQUIRE(native.native);
-    for (unsigned walk = 1; walk <= 20; ++walk) {
+    for (unsigned nth = 1; nth <= seeds.count(20); ++nth) {
+      const unsigned walk = seeds.seed(nth);
       std::mt19937 rng(static_cast<unsigned>(i * 100 + walk));
       Environment a(native, MatchKind::Incremental), z(plain, MatchKind::Incremental);
       std::vector<Environment::Mark> marks;
@@ -121,6 +123,7 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
   }
   MESSAGE("steps " << steps << ", fired " << fired << ", undone " << undone << ", advanced " << advanced << ", retracted "
                    << retracted << ", asserted " << asserted);
+  if (seeds.campaign()) return;
   CHECK(fired > 2000);
   CHECK(undone > 500);
   CHECK(advanced > 300);
