@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <ranges>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,8 @@ struct Seeds {
   [[nodiscard]] bool campaign() const { return base != 0 || scale != 1; }
   [[nodiscard]] unsigned count(unsigned n) const { return n * scale; }
   [[nodiscard]] unsigned seed(unsigned i) const { return base + i; }  // the i-th, from 1
+  // The seeds of a test whose own are 1..n: `for (unsigned seed : seeds.of(200))`.
+  [[nodiscard]] auto of(unsigned n) const { return std::views::iota(seed(1), seed(count(n)) + 1); }
 };
 
 }  // namespace fas::test

@@ -18,8 +18,7 @@ using test::describe;
 TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule sets") {
   const test::Seeds seeds = test::Seeds::from_environment();
   int checked = 0, activations_seen = 0, not_blocks = 0, shared = 0, split = 0;
-  for (unsigned nth = 1; nth <= seeds.count(1000); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(1000)) {
     Generator gen = Generator::for_seed(seed);
     // Half the sets with `not`s over an ordering alone (`not { (P1 ?_ ?o) ?o > ?v0 }`), which
     // put one fact in the alphas of two `not`s of a chain more often.
@@ -88,8 +87,7 @@ TEST_CASE("RETE and naive matching agree after every delta on 1000 random rule s
 TEST_CASE("the join order the compiler chooses and the written one: the same agenda after every delta") {
   const test::Seeds seeds = test::Seeds::from_environment();
   int reordered = 0, checked = 0;
-  for (unsigned nth = 1; nth <= seeds.count(600); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(600)) {
     Generator gen = Generator::for_seed(seed);
     std::string text = gen.rule_set();
     // Initial facts, so that the optimiser has sizes to go by (and some shapes are static).

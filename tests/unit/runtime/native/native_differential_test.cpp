@@ -108,6 +108,22 @@ std::pair<CompiledRules, test::Generator> with_fact_symbols(unsigned nth) {
   return {std::move(rs), std::move(gen)};
 }
 
+// A chain session's next firing as text (its time, rule, facts, actions and delay), "done" when
+// nothing is left, or the error it stops with.
+std::string chain_step(ChainSession& s) {
+  try {
+    std::optional<ChainFiring> f = s.step();
+    if (!f) return "done";
+    std::string out = fmt::format("{} r{}", f->time.text(), f->rule.value);
+    for (FactId id : f->facts) out += id.valid() ? fmt::format(" {}", id.value) : std::string(" -");
+    for (const auto& action : f->actions)
+      for (const Value& v : action) out += " " + v.to_string(s.rules().symbols);
+    return out + " delay " + f->delay.text();
+  } catch (const RunError& e) {
+    return std::string("error: ") + e.what();
+  }
+}
+
 }  // namespace
 
 TEST_CASE("native modules and the RETE interpreter agree after every delta on random rule sets") {
@@ -127,9 +143,7 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
   }
   for (unsigned nth = 1; nth <= rule_sets(); ++nth) {
     const unsigned seed = seeds().seed(nth);
-    CompiledRules rs = b.rules[nth - 1];  // a copy: the facts' symbols are interned into it
-    test::Generator gen = generator(seed);
-    (void)gen.rule_set();  // the same stream as when it was generated
+    auto [rs, gen] = with_fact_symbols(nth);
     WorkingMemory wm;
     Agenda rete_agenda(wm), native_agenda(wm);
     ReteMatcher rete(rs, wm, rete_agenda);
@@ -352,22 +366,9 @@ TEST_CASE("native and interpreted chain runs fire alike on random rule sets") {
         CAPTURE(seed);
         CAPTURE(run);
         CAPTURE(step);
-        auto fire = [](ChainSession& s) -> std::string {
-          try {
-            std::optional<ChainFiring> f = s.step();
-            if (!f) return "done";
-            std::string out = fmt::format("{} r{}", f->time.text(), f->rule.value);
-            for (FactId id : f->facts) out += id.valid() ? fmt::format(" {}", id.value) : std::string(" -");
-            for (const auto& action : f->actions)
-              for (const Value& v : action) out += " " + v.to_string(s.rules().symbols);
-            return out + " delay " + f->delay.text();
-          } catch (const RunError& e) {
-            return std::string("error: ") + e.what();
-          }
-        };
         Time before = z.time();
-        std::string want = fire(z);
-        REQUIRE(fire(a) == want);
+        std::string want = chain_step(z);
+        REQUIRE(chain_step(a) == want);
         REQUIRE(a.goal_holds() == z.goal_holds());
         if (want == "done" || want.starts_with("error")) {
           errors += want.starts_with("error");

@@ -19,16 +19,15 @@ TEST_CASE("threads: the parallel search through native modules gives the interpr
   std::vector<CompiledRules> rules;
   std::vector<Time> optimum;  // of the assembly cells (the reference search's), else none
   const test::Seeds seeds = test::Seeds::from_environment();
-  for (unsigned nth = 1; nth <= seeds.count(12); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(12)) {
     std::mt19937 rng(seed);
     auto rs = test::compile_text(test::random_cell(rng, seed % 4 == 0 ? 1 : 0, seed % 3 == 0));
     REQUIRE(rs);
     rules.push_back(std::move(*rs));
     optimum.push_back(Time::infinity());
   }
-  for (unsigned nth = 1; nth <= seeds.count(12); ++nth)
-    if (std::optional<test::AssemblyCase> cell = test::assembly_case(seeds.seed(nth))) {
+  for (unsigned seed : seeds.of(12))
+    if (std::optional<test::AssemblyCase> cell = test::assembly_case(seed)) {
       rules.push_back(std::move(cell->rules));
       optimum.push_back(cell->optimum);
     }

@@ -60,8 +60,7 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
     const CompiledRules& native = b.rules[i];
     const CompiledRules& plain = interpreted[i];
     REQUIRE(native.native);
-    for (unsigned nth = 1; nth <= seeds.count(20); ++nth) {
-      const unsigned walk = seeds.seed(nth);
+    for (unsigned walk : seeds.of(20)) {
       std::mt19937 rng(static_cast<unsigned>(i * 100 + walk));
       Environment a(native, MatchKind::Incremental), z(plain, MatchKind::Incremental);
       std::vector<Environment::Mark> marks;

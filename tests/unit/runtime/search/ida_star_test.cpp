@@ -30,8 +30,7 @@ using test::uniform_cost;
 TEST_CASE("IDA* finds the optimal makespan on 200 random cells, with every enhancement on and off") {
   const test::Seeds seeds = test::Seeds::from_environment();
   int solved = 0;
-  for (unsigned nth = 1; nth <= seeds.count(200); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(200)) {
     std::mt19937 rng(seed);
     std::string text = random_cell(rng);
     std::string errors;
@@ -58,8 +57,7 @@ TEST_CASE("decimal durations: IDA* proves the uniform-cost optimum, one iteratio
   const test::Seeds seeds = test::Seeds::from_environment();
   int solved = 0;
   for (int decimals : {1, 2}) {
-    for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
-      const unsigned seed = seeds.seed(nth);
+    for (unsigned seed : seeds.of(60)) {
       std::mt19937 rng(seed * 7919 + static_cast<unsigned>(decimals));
       std::string text = random_cell(rng, decimals);
       auto rs = test::compile_text(text);
@@ -89,8 +87,7 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
   // checks matter; put_back makes it inconsistent (h rises when a part leaves a robot).
   const test::Seeds seeds = test::Seeds::from_environment();
   int checked = 0;
-  for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(60)) {
     std::optional<test::AssemblyCase> cell = test::assembly_case(seed);
     if (!cell) continue;
     ++checked;
@@ -108,8 +105,7 @@ TEST_CASE("IDA* with the assembly estimate finds the optimal makespan on random 
 
 TEST_CASE("incremental and naive matching give the same schedule and the same node counts") {
   const test::Seeds seeds = test::Seeds::from_environment();
-  for (unsigned nth = 1; nth <= seeds.count(40); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(40)) {
     std::mt19937 rng(seed);
     auto rs = test::compile_text(random_cell(rng));
     REQUIRE(rs);
@@ -340,8 +336,7 @@ TEST_CASE("a state and its mirror image under interchangeable robots have one ca
 TEST_CASE("the symmetry reduction keeps every makespan: random cells of identical robots, and the cell with 3 robots") {
   const test::Seeds seeds = test::Seeds::from_environment();
   int pruned_cells = 0;
-  for (unsigned nth = 1; nth <= seeds.count(60); ++nth) {
-    const unsigned seed = seeds.seed(nth);
+  for (unsigned seed : seeds.of(60)) {
     std::mt19937 rng(seed);
     auto rs = test::compile_text(random_cell(rng, seed % 3 == 0 ? 1 : 0, true));
     REQUIRE(rs);
