@@ -80,8 +80,12 @@ class Generator {
         const Level& lv = term.levels[l];
         (lv.negated ? neg_ : pos_)[lv.alpha.index()].push_back(seed_function(t, static_cast<std::uint16_t>(l)));
       }
+      // Its whole join (for a recomputing matcher; a terminal of `not`s alone: its match at creation).
+      in_full_ = true;
+      full_.push_back(seed_function(t, kNoSeed));
+      in_full_ = false;
       if (std::none_of(term.levels.begin(), term.levels.end(), [](const Level& lv) { return !lv.negated; }))
-        inits_.push_back(seed_function(t, kNoSeed));
+        inits_.push_back(full_.back());
     }
     std::string out = header();
     // A namespace of its own around the anonymous one: several generated sources can be compiled
@@ -208,7 +212,8 @@ class Generator {
   }
   std::uint32_t index_of(IndexSpec spec) {
     auto [it, added] = index_ids_.emplace(spec, static_cast<std::uint32_t>(indexes_.size()));
-    if (added) indexes_.push_back(spec);
+    if (added) indexes_.push_back(spec), index_in_full_.push_back(false);
+    if (in_full_) index_in_full_[it->second] = true;
     return it->second;
   }
 
@@ -350,7 +355,8 @@ class Generator {
 
   std::uint32_t extremes_of(AlphaId alpha, std::uint16_t field) {
     auto [it, added] = extreme_ids_.emplace(std::pair(alpha, field), static_cast<std::uint32_t>(extremes_.size()));
-    if (added) extremes_.emplace_back(alpha, field);
+    if (added) extremes_.emplace_back(alpha, field), extremes_in_full_.push_back(false);
+    if (in_full_) extremes_in_full_[it->second] = true;
     return it->second;
   }
 
@@ -394,7 +400,7 @@ class Generator {
   };
 
   // The checks of terminal t's match, each with the levels it reads, for a search seeded at
-  // `seed` (kNoSeed: none, at creation).
+  // `seed` (kNoSeed: none, the whole join).
   std::vector<Check> checks(std::size_t ti, std::uint16_t seed) {
     const Terminal& t = terminals_[ti];
     bool neg_seed = seed != kNoSeed && t.levels[seed].negated;
@@ -481,7 +487,8 @@ class Generator {
 
   // pos_T_S (a fact arrived at positive level S: the new matches it makes), neg_T_S (a fact g
   // joins `not` S: the matches, in the memories without g, it blocks now or blocked until now),
-  // init_T (a terminal with no positive level: its match at creation).
+  // init_T (no seed: the terminal's whole join, every match in the memories now; what a
+  // recomputing matcher runs at each ask, and a terminal with no positive level at creation).
   // A seed function's shape and its parameter table.
   struct SeedCall {
     std::uint32_t shape;
@@ -602,7 +609,7 @@ class Generator {
     if (added)
       shape_texts_.push_back(fmt::format("// {} (and every rule of its shape): {}\n"
                                          "[[gnu::noinline]] void shape_{}({}, [[maybe_unused]] const std::uint32_t* p) {{\n{}}}\n\n",
-                                         t.label, seed == kNoSeed ? "its match at creation"
+                                         t.label, seed == kNoSeed ? "its whole join (recomputing; and at creation, for a rule of `not`s alone)"
                                                   : neg_seed     ? fmt::format("a fact g joins the `not` at level {}", seed)
                                                                  : fmt::format("a fact arrives at level {}", seed),
                                          it->second, args, s));
@@ -673,11 +680,16 @@ class Generator {
     }
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
       std::size_t ix0 = nix, pos0 = npos, neg0 = nneg, ex0 = nex;
-      for (std::uint32_t i : alpha_indexes[a]) ix += fmt::format("{}u, ", i), ++nix;
-      for (std::uint32_t i : alpha_extremes[a]) ex += fmt::format("    {{{}u, {}u}},\n", i, extremes_[i].second), ++nex;
+      // The indexes and extremes a whole join reads first: a recomputing matcher keeps those only.
+      std::stable_partition(alpha_indexes[a].begin(), alpha_indexes[a].end(), [&](std::uint32_t i) { return index_in_full_[i]; });
+      std::stable_partition(alpha_extremes[a].begin(), alpha_extremes[a].end(), [&](std::uint32_t i) { return extremes_in_full_[i]; });
+      std::size_t ix_full = ix0, ex_full = ex0;
+      for (std::uint32_t i : alpha_indexes[a]) ix += fmt::format("{}u, ", i), ++nix, ix_full += index_in_full_[i];
+      for (std::uint32_t i : alpha_extremes[a]) ex += fmt::format("    {{{}u, {}u}},\n", i, extremes_[i].second), ++nex, ex_full += extremes_in_full_[i];
       for (const SeedCall& c : pos_[a]) pos += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++npos;
       for (const SeedCall& c : neg_[a]) neg += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++nneg;
-      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, nix, pos0, npos, neg0, nneg, ex0, nex);
+      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, ix_full, nix, pos0, npos, neg0, nneg,
+                            ex0, ex_full, nex);
     }
     s += "struct Range {\n  std::uint32_t begin, end;\n};\n";
     s += fmt::format("const std::array<std::uint16_t, {}> kKeyFields = {{{}}};\n", nfields, fields);
@@ -690,18 +702,22 @@ class Generator {
     s += fmt::format("const std::array<NegCall, {}> kNeg = {{{{\n{}}}}};\n", nneg, neg);
     s += "struct Extreme {\n  std::uint32_t id, field;\n};\n";
     s += fmt::format("const std::array<Extreme, {}> kExtremes = {{{{\n{}}}}};\n", nex, ex);
-    s += "struct AlphaCode {\n  bool (*test)(const V*);\n  std::uint32_t ix_begin, ix_end, pos_begin, pos_end, neg_begin, neg_end, ex_begin, ex_end;\n};\n";
+    s += "// ix_full, ex_full: the end of the indexes and extremes a recomputing matcher keeps.\n"
+         "struct AlphaCode {\n  bool (*test)(const V*);\n"
+         "  std::uint32_t ix_begin, ix_full, ix_end, pos_begin, pos_end, neg_begin, neg_end, ex_begin, ex_full, ex_end;\n};\n";
     s += fmt::format("const std::array<AlphaCode, {}> kAlphas = {{{{\n{}}}}};\n\n", rs_.alphas.size(), alphas);
     s += "std::uint64_t key_of(std::uint32_t index, const V* x) {\n  std::uint64_t h = 0;\n"
          "  for (std::uint32_t k = kIndexFields[index].begin; k < kIndexFields[index].end; ++k) h = key(h, x[kKeyFields[k]]);\n"
          "  return h;\n}\n"
          "// A fact of alpha a in (its memory, its indexes), out, and the seeds it starts.\n"
          "void alpha_in(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n  m.alpha_add(a, f);\n"
-         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
-         "  for (std::uint32_t k = kAlphas[a].ex_begin; k < kAlphas[a].ex_end; ++k) m.extremes_add(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
+         "  const AlphaCode& c = kAlphas[a];\n  const bool full = m.recomputes();\n"
+         "  for (std::uint32_t k = c.ix_begin, end = full ? c.ix_full : c.ix_end; k < end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
+         "  for (std::uint32_t k = c.ex_begin, end = full ? c.ex_full : c.ex_end; k < end; ++k) m.extremes_add(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
          "void alpha_out(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n"
-         "  for (std::uint32_t k = kAlphas[a].ix_begin; k < kAlphas[a].ix_end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
-         "  for (std::uint32_t k = kAlphas[a].ex_begin; k < kAlphas[a].ex_end; ++k) m.extremes_remove(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
+         "  const AlphaCode& c = kAlphas[a];\n  const bool full = m.recomputes();\n"
+         "  for (std::uint32_t k = c.ix_begin, end = full ? c.ix_full : c.ix_end; k < end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
+         "  for (std::uint32_t k = c.ex_begin, end = full ? c.ex_full : c.ex_end; k < end; ++k) m.extremes_remove(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
          "void alpha_pos(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f) {\n"
          "  for (std::uint32_t k = kAlphas[a].pos_begin; k < kAlphas[a].pos_end; ++k) kPos[k].fn(m, f, kPos[k].p);\n}\n"
          "void alpha_neg(fasc_native::Matcher& m, std::uint32_t a, const V* g, bool gain) {\n"
@@ -823,7 +839,7 @@ class Generator {
     return fmt::format(
         "// Generated by fasc {} (fasc compile --native): the matcher of rule set `{}`, specialised to\n"
         "// its network. Do not edit; generate it again from the rule files.\n"
-        "#include <algorithm>\n#include <array>\n#include <cstdint>\n\n#include \"fasc_native_support.h\"\n\n",
+        "#include <algorithm>\n#include <array>\n#include <cstdint>\n#include <span>\n\n#include \"fasc_native_support.h\"\n\n",
         kVersion, name_);
   }
 
@@ -837,9 +853,23 @@ class Generator {
     std::string s;
     std::size_t levels = max_levels();
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
-    s += "void* create(const fasc_native_host* host) {\n";
+    // Per terminal its whole join, for a recomputing matcher: the ordinary rules', the
+    // unconditional rules', the goal's.
+    std::string ordinary, periodic, goal;
+    std::size_t nordinary = 0, nperiodic = 0;
+    for (std::size_t t = 0; t < terminals_.size(); ++t) {
+      std::string call = fmt::format("    {{shape_{}, {}}},\n", full_[t].shape, full_[t].table);
+      if (!terminals_[t].rule) goal = fmt::format("  shape_{}(m, {});\n", full_[t].shape, full_[t].table);
+      else if (rs_.rules[*terminals_[t].rule].unconditional) periodic += call, ++nperiodic;
+      else ordinary += call, ++nordinary;
+    }
+    s += "struct Full {\n  void (*fn)(fasc_native::Matcher&, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
+    s += fmt::format("const std::array<Full, {}> kFull = {{{{\n{}}}}};\n", nordinary, ordinary);
+    s += fmt::format("const std::array<Full, {}> kFullPeriodic = {{{{\n{}}}}};\n\n", nperiodic, periodic);
+    s += "void* create(const fasc_native_host* host, std::uint32_t flags) {\n";
     s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u, {}u, kMemoKeys);\n", levels, rs_.alphas.size(),
                      indexes_.size(), extremes_.size(), memo_terminal_.size());
+    s += "  if (flags & FASC_NATIVE_RECOMPUTE) {\n    m->recompute();\n    return m;\n  }\n";
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
     s += "  return m;\n}\n";
     s += "void destroy(void* p) { delete static_cast<fasc_native::Matcher*>(p); }\n";
@@ -856,6 +886,7 @@ class Generator {
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
          "  const V* x = m.store(f, fields, arity);\n"
          "  std::uint32_t n = accept(x, arity, acc.data());\n"
+         "  if (m.recomputes()) return memories_in(m, acc.data(), n, f, x);\n"
          "  // The matches f blocks go first, found in the memories without it; then f goes in, and\n"
          "  // the matches it makes come.\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, false);\n"
@@ -868,9 +899,10 @@ class Generator {
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
          "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
          "  // f's matches go, then f; then the matches it blocked come, found in the memories without it.\n"
-         "  m.drop_matches_of(f);\n"
+         "  if (!m.recomputes()) m.drop_matches_of(f);\n"
          "  memories_out(m, acc.data(), n, f, x);\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, true);\n"
+         "  if (!m.recomputes())\n"
+         "    for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, true);\n"
          "  m.forget(f);\n}\n";
     s += "void keep_log(void* p) { static_cast<fasc_native::Matcher*>(p)->keep_log(); }\n"
          "std::uint64_t log_mark(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->log_mark(); }\n"
@@ -890,7 +922,12 @@ class Generator {
          "    memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
          "  }\n"
          "  m.rewind(mark);\n}\n";
-    s += "std::uint64_t goal_matches(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->goal_matches(); }\n";
+    s += "std::uint64_t goal_matches(void* p) {\n  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
+         "  if (!m.recomputes()) return m.goal_matches();\n  m.collect();\n" + goal + "  return m.goal_matches();\n}\n";
+    s += "const std::uint32_t* matches(void* p, int periodic, std::uint64_t* words) {\n"
+         "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n  m.collect();\n"
+         "  for (const Full& f : periodic ? std::span<const Full>(kFullPeriodic) : std::span<const Full>(kFull)) f.fn(m, f.p);\n"
+         "  *words = m.collected().size();\n  return m.collected().data();\n}\n";
     s += "int evaluate(std::uint32_t rule, const fasc_value* const* rows, fasc_value* out, fasc_value* delay) {\n"
          "  const Fire& f = kFire[rule];\n"
          "  return f.fn(reinterpret_cast<const V* const*>(rows), f.c, reinterpret_cast<V*>(out), reinterpret_cast<V*>(delay));\n}\n\n";
@@ -906,7 +943,7 @@ class Generator {
     s += fmt::format(
         "const fasc_native_module kModule = {{\n    FASC_NATIVE_ABI, \"{}\", 0x{:x}ull, 0x{:x}ull,\n"
         "    reinterpret_cast<const unsigned char*>(kFasb), sizeof kFasb - 1, \"{}\",\n"
-        "    create, destroy, insert, erase, keep_log, log_mark, uninsert, unerase, goal_matches, evaluate}};\n\n}}  // namespace\n}}  // namespace fasc_rules_{}\n\n",
+        "    create, destroy, insert, erase, keep_log, log_mark, uninsert, unerase, goal_matches, matches, evaluate}};\n\n}}  // namespace\n}}  // namespace fasc_rules_{}\n\n",
         kVersion, native_support_hash(), native_network_hash(rs_), name_, name_);
     s += fmt::format(
         "// A host that compiles these sources in calls {0}_native(); a module file is found by\n"
@@ -934,6 +971,11 @@ class Generator {
   std::string params_;                            // the parameter tables
   std::vector<std::vector<SeedCall>> pos_, neg_;  // per alpha: the seeds a fact of it starts
   std::vector<SeedCall> inits_;
+  std::vector<SeedCall> full_;  // per terminal: its whole join
+  // Generating a whole join; the indexes and extremes one reads (a recomputing matcher keeps
+  // only those).
+  bool in_full_ = false;
+  std::vector<bool> index_in_full_, extremes_in_full_;
   std::size_t stride_ = 1, max_accept_ = 1;
   std::vector<std::uint32_t> memo_terminal_;  // per memo: its terminal
   std::size_t max_memo_keys_ = 0;

@@ -57,37 +57,53 @@ bool fires_before_same_tags(const Activation& a, const Activation& b) {
   return std::lexicographical_compare(a.facts.begin(), a.facts.end(), b.facts.begin(), b.facts.end());
 }
 
-// The key fires_before orders by first: the priority, then the tags newest first (an activation
-// with fewer tags has 0 for the missing one, and tags start at 1, so the longer list wins, as in
-// fires_before).
-Agenda::Entry Agenda::entry(const Activation& a, Handle h) const {
-  Entry e{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}, h};  // tags zeroed
-  // The newest kKeyTags by insertion, straight into the key (its empty places 0, older than any
+// An activation with fewer tags has 0 for the missing one, and tags start at 1, so the longer
+// list wins, as in fires_before.
+ActivationKey activation_key(const Activation& a, const WorkingMemory& wm) {
+  constexpr std::size_t kTags = ActivationKey::kTags;
+  ActivationKey k{static_cast<std::uint64_t>(a.priority) ^ (std::uint64_t{1} << 63), {}};  // tags zeroed
+  // The newest kTags by insertion, straight into the key (its empty places 0, older than any
   // tag): each tag from the end of the n placed so far, not from the key's end (a search's
   // activations have a few facts, and shifting them across the empty places was 2% of a node).
   std::size_t n = 0;
   for (FactId f : a.facts) {
     if (!f.valid()) continue;
-    std::uint64_t t = wm_.tag(f);
+    std::uint64_t t = wm.tag(f);
     std::size_t i;
-    if (n < kKeyTags) i = n++;
-    else if (t <= e.tags[kKeyTags - 1]) continue;  // older than all six kept
-    else i = kKeyTags - 1;
-    for (; i > 0 && e.tags[i - 1] < t; --i) e.tags[i] = e.tags[i - 1];
-    e.tags[i] = t;
+    if (n < kTags) i = n++;
+    else if (t <= k.tags[kTags - 1]) continue;  // older than all six kept
+    else i = kTags - 1;
+    for (; i > 0 && k.tags[i - 1] < t; --i) k.tags[i] = k.tags[i - 1];
+    k.tags[i] = t;
   }
-  return e;
+  return k;
 }
 
-bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
+bool fires_before(const ActivationKey& a, const Activation& x, const ActivationKey& b, const Activation& y, const WorkingMemory& wm) {
+  constexpr std::size_t kTags = ActivationKey::kTags;
   if (a.priority != b.priority) return a.priority > b.priority;
-  for (std::size_t i = 0; i < kKeyTags; ++i)
+  for (std::size_t i = 0; i < kTags; ++i)
     if (a.tags[i] != b.tags[i]) return a.tags[i] > b.tags[i];
-  const Activation &x = self->slots_[a.handle].activation, &y = self->slots_[b.handle].activation;
   // Equal keys are equal tags when the key holds all of them: its last place is empty, or
   // neither has more levels than the key has places.
-  if (a.tags[kKeyTags - 1] == 0 || (x.facts.size() <= kKeyTags && y.facts.size() <= kKeyTags)) return fires_before_same_tags(x, y);
-  return fires_before(x, y, self->wm_);
+  if (a.tags[kTags - 1] == 0 || (x.facts.size() <= kTags && y.facts.size() <= kTags)) return fires_before_same_tags(x, y);
+  return fires_before(x, y, wm);
+}
+
+void ActivationSort::operator()(std::vector<Activation>& acts, const WorkingMemory& wm) {
+  keys_.clear();
+  for (std::size_t i = 0; i < acts.size(); ++i) keys_.emplace_back(activation_key(acts[i], wm), static_cast<std::uint32_t>(i));
+  std::sort(keys_.begin(), keys_.end(),
+            [&](const auto& a, const auto& b) { return fires_before(a.first, acts[a.second], b.first, acts[b.second], wm); });
+  sorted_.resize(acts.size());
+  for (std::size_t i = 0; i < keys_.size(); ++i) sorted_[i] = std::move(acts[keys_[i].second]);
+  acts.swap(sorted_);
+}
+
+Agenda::Entry Agenda::entry(const Activation& a, Handle h) const { return {activation_key(a, wm_), h}; }
+
+bool Agenda::Before::operator()(const Entry& a, const Entry& b) const {
+  return fires_before(a.key, self->slots_[a.handle].activation, b.key, self->slots_[b.handle].activation, self->wm_);
 }
 
 Agenda::Handle Agenda::add(Activation a, bool periodic) {

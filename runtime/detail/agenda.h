@@ -45,6 +45,30 @@ bool fires_before(const Activation& a, const Activation& b, const WorkingMemory&
 // The same for a and b of one priority with the same tags: by rule, then facts.
 bool fires_before_same_tags(const Activation& a, const Activation& b);
 
+// What fires_before orders by first, made once an activation: the priority (biased so that it
+// compares unsigned) and the six newest tags (0: none), each whole; greater fires first. Two keys
+// decide a comparison unless two activations share their six newest facts (a rule's matches at
+// one step of a chain run share the step's facts: Manners' find_seating matches share four of
+// their five, and with two tags in the key fires_before was 9% of the run).
+struct ActivationKey {
+  static constexpr std::size_t kTags = 6;
+  std::uint64_t priority;
+  std::array<std::uint64_t, kTags> tags;
+};
+ActivationKey activation_key(const Activation& a, const WorkingMemory& wm);
+// fires_before(x, y, wm), from their keys first.
+bool fires_before(const ActivationKey& kx, const Activation& x, const ActivationKey& ky, const Activation& y, const WorkingMemory& wm);
+// A list of activations put in fires_before's order, each one's key made once (what a matcher
+// that keeps no agenda gives a search at each node). Its storage is reused from call to call.
+class ActivationSort {
+ public:
+  void operator()(std::vector<Activation>& acts, const WorkingMemory& wm);
+
+ private:
+  std::vector<std::pair<ActivationKey, std::uint32_t>> keys_;
+  std::vector<Activation> sorted_;
+};
+
 class Agenda {
  public:
   using Handle = std::uint32_t;
@@ -110,16 +134,10 @@ class Agenda {
   [[nodiscard]] std::vector<Handle> periodic(RuleId rule) const;
 
  private:
-  // An entry of an order: the activation's handle with its sort key, the priority (biased so
-  // that it compares unsigned) and the six newest tags (0: none), each whole: greater fires
-  // first, as fires_before orders them, which breaks the key's ties. Comparisons end at the key,
-  // without reading the activations, unless two activations share their six newest facts (a
-  // rule's matches at one step of a chain run share the step's facts: Manners' find_seating
-  // matches share four of their five, and with two tags in the key fires_before was 9% of the run).
-  static constexpr std::size_t kKeyTags = 6;
+  // An entry of an order: the activation's handle with its key (comparisons end at the key,
+  // without reading the activations, but for ties).
   struct Entry {
-    std::uint64_t priority;
-    std::array<std::uint64_t, kKeyTags> tags;
+    ActivationKey key;
     Handle handle;
   };
   struct Before {

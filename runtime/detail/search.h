@@ -10,6 +10,7 @@
 
 #include "detail/environment_state.h"
 #include "detail/compiled_rules.h"
+#include "detail/match_kind.h"
 #include "fas/proof.h"
 #include "fas/time.h"
 
@@ -40,7 +41,10 @@ struct SearchOptions {
   bool symmetry = false;
   std::size_t tt_mb = 64;  // 0: none; at most kMaxTranspositionMb
   bool wait = false;    // also wait for the next event when something is enabled
-  bool naive = false;   // rematch every node (seed 000's Algorithms 1-2) instead of deltas
+  // How each node's activations are found (detail/match_kind.h): with a native module, its joins
+  // afresh from its memories; without one, the RETE interpreter's deltas. Naive: every rule
+  // rematched at every node (seed 000's Algorithms 1-2).
+  MatchKind match = MatchKind::Recompute;
   // Threads searching (search/parallel.h): 1 is the serial search. The makespan does not depend
   // on it; the schedule of a large search may be another of the same makespan.
   unsigned threads = 1;

@@ -41,9 +41,9 @@ std::uint64_t Environment::HashSums::check(Time now) const {
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, FactList* init)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(wm_, trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
       ticks_(rs.rules.size(), Time::infinity()) {
-  if (kind == MatchKind::Incremental && rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_);
-  else if (kind == MatchKind::Incremental) delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
-  else naive_ = std::make_unique<NaiveMatcher>(rs);
+  if (kind == MatchKind::Naive) naive_ = std::make_unique<NaiveMatcher>(rs);
+  else if (rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_, kind == MatchKind::Recompute);
+  else delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   for (std::size_t r = 0; r < rs.rules.size(); ++r)
     if (rs.rules[r].unconditional)
       ticks_[r] = plan_period(rs.rules[r]);
@@ -76,6 +76,12 @@ EnvironmentState Environment::snapshot() const {
 Time Environment::next_event() const {
   Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
   // An unconditional rule's tick counts only while it has a match to fire (as in advance()).
+  if (delta_ && delta_->recomputes()) {
+    std::vector<Activation> periodic;
+    delta_->activations(true, periodic);
+    for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
+    return next;
+  }
   if (delta_) {
     agenda_.for_each_periodic([&](Agenda::Handle h) { next = std::min(next, ticks_[agenda_.get(h).rule.index()]); });
     return next;
@@ -116,6 +122,7 @@ void Environment::activations(std::vector<Activation>& out) const {
     out = naive_->activations(wm_);
     return;
   }
+  if (delta_->recomputes()) return delta_->activations(false, out);
   agenda_.for_each_ordered([&](Agenda::Handle h) { out.push_back(agenda_.get(h)); });
 }
 
@@ -252,6 +259,7 @@ void Environment::periodic_activations(std::vector<Activation>& out) const {
     out = naive_->activations(wm_, true);
     return;
   }
+  if (delta_->recomputes()) return delta_->activations(true, out);
   for (std::size_t r = 0; r < rs_.rules.size(); ++r)
     if (rs_.rules[r].unconditional)
       agenda_.for_each_periodic([&](Agenda::Handle h) {

@@ -4,7 +4,9 @@
 // search), firing a child or advancing time records what it changed, and backtracking undoes
 // exactly that; off (chain runs, the simulator), nothing is recorded. The matcher follows every
 // fact in and out, so the agenda comes from the deltas (incremental: the RETE interpreter, or the
-// rule set's native module when it has one), or is rematched from scratch (naive, the reference).
+// rule set's native module when it has one), or the activations are joined afresh from the native
+// module's memories at each ask (recompute: the agenda stays empty, activations() gives them), or
+// rematched from scratch (naive, the reference); detail/match_kind.h.
 #pragma once
 
 #include <cstdint>
@@ -20,13 +22,13 @@
 #include "detail/environment_state.h"
 #include "detail/array_pool.h"
 #include "detail/compiled_rules.h"
+#include "detail/match_kind.h"
 #include "detail/working_memory.h"
 #include "match/naive_matcher.h"
 #include "match/delta_matcher.h"
 
 namespace fas {
 
-enum class MatchKind { Incremental, Naive };
 enum class Trail { On, Off };
 
 // Told of every fact entering (+1) and leaving (-1) the state and delayed lists (the search's

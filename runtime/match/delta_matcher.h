@@ -5,7 +5,9 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
+#include "detail/agenda.h"
 #include "detail/working_memory.h"
 
 namespace fas {
@@ -35,6 +37,12 @@ class DeltaMatcher {
   virtual void undo_insert(FactId f, [[maybe_unused]] std::size_t mark) { on_erase(f); }
   // Undoes on_erase(f); f is back in the working memory, under the same id.
   virtual void undo_erase(FactId f, [[maybe_unused]] std::size_t mark) { on_insert(f); }
+
+  // A matcher may keep no agenda (recomputes()): it follows the facts into its memories and
+  // indexes only, and joins them afresh when asked for the activations, which it gives in agenda
+  // order (the unconditional rules' with `periodic`, else the others'), as the naive matcher does.
+  [[nodiscard]] virtual bool recomputes() const { return false; }
+  virtual void activations([[maybe_unused]] bool periodic, std::vector<Activation>& out) const { out.clear(); }
 };
 
 }  // namespace fas

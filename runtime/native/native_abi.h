@@ -13,11 +13,15 @@ extern "C" {
 #endif
 
 /* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
-#define FASC_NATIVE_ABI 3
+#define FASC_NATIVE_ABI 4
 /* A level of a match with no fact (a `not`). */
 #define FASC_NO_FACT 0xFFFFFFFFu
 /* The rule index the goal's matches are reported under (it has no activation). */
 #define FASC_GOAL_RULE 0xFFFFFFFFu
+/* create()'s flags. RECOMPUTE: the matcher keeps its memories and indexes only, and reports no
+ * matches through the host; matches() and goal_matches() join them afresh at each call (what a
+ * search asks once a node). */
+#define FASC_NATIVE_RECOMPUTE 1u
 
 /* A fact's field, laid out as fas::Value: the payload (an integer, a decimal's bits, or a
  * symbol's or string's id), then the kind (0 symbol, 1 integer, 2 decimal, 3 string). */
@@ -47,8 +51,8 @@ typedef struct fasc_native_module {
   const unsigned char* fasb;     /* the rule set itself, as a .fasb file's bytes */
   uint64_t fasb_size;
   const char* name;              /* the rule set's name, for messages */
-  /* One matcher: its memories start empty (no facts). */
-  void* (*create)(const fasc_native_host* host);
+  /* One matcher: its memories start empty (no facts); `flags`: FASC_NATIVE_RECOMPUTE or 0. */
+  void* (*create)(const fasc_native_host* host, uint32_t flags);
   void (*destroy)(void* matcher);
   /* A fact entered the state list (`fields`, `arity` of them), or is about to leave it. */
   void (*insert)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity);
@@ -63,7 +67,12 @@ typedef struct fasc_native_module {
   /* Undo erase(fact) likewise: the fact is back, under the same id, with these fields. */
   void (*unerase)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity, uint64_t mark);
   /* The matches of the goal's conditions that hold now. */
-  uint64_t (*goal_matches)(const void* matcher);
+  uint64_t (*goal_matches)(void* matcher);
+  /* A recomputing matcher's matches now, of the unconditional rules (periodic 1) or of the others
+   * (0), in no particular order: per match its rule, then its facts per level (as many as the
+   * rule has, FASC_NO_FACT at a `not`), into a buffer of the matcher's, valid until its next
+   * call; `words` gets the buffer's length. */
+  const uint32_t* (*matches)(void* matcher, int periodic, uint64_t* words);
   /* A firing of rule `rule` evaluated (it needs no matcher): `rows` holds its match's facts'
    * fields per level (null at a `not`). Writes the fields of its adds, then of its actions, in
    * the order the rule writes them, into `out`, and its delay's value into `delay` when the

@@ -7,9 +7,9 @@
 
 namespace fas {
 
-NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda)
+NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda, bool recompute)
     : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove, &NativeMatcher::suspend, &NativeMatcher::resume},
-      matcher_(api_.create(&host_)) {}
+      recompute_(recompute), matcher_(api_.create(&host_, recompute ? FASC_NATIVE_RECOMPUTE : 0u)) {}
 
 NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
 
@@ -44,6 +44,21 @@ void NativeMatcher::on_insert(FactId f) {
 void NativeMatcher::on_erase(FactId f) { api_.erase(matcher_, f.value); }
 
 std::size_t NativeMatcher::goal_matches() const { return api_.goal_matches(matcher_); }
+
+void NativeMatcher::activations(bool periodic, std::vector<Activation>& out) const {
+  std::uint64_t words = 0;
+  const std::uint32_t* m = api_.matches(matcher_, periodic ? 1 : 0, &words);
+  out.clear();
+  for (const std::uint32_t* end = m + words; m < end;) {
+    std::uint32_t rule = *m++;
+    std::uint32_t levels = rs_.rules[rule].levels;
+    Activation& a = out.emplace_back(make_activation(rs_, RuleId::from_index(rule), {}));
+    a.facts.resize(levels, boost::container::default_init);
+    std::memcpy(static_cast<void*>(a.facts.data()), m, levels * sizeof(FactId));  // the module's words are FactIds (add())
+    m += levels;
+  }
+  sort_(out, wm_);
+}
 
 void NativeMatcher::keep_log() { api_.keep_log(matcher_); }
 

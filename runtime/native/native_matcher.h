@@ -16,7 +16,9 @@ namespace fas {
 
 class NativeMatcher final : public DeltaMatcher {
  public:
-  NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda);
+  // `recompute`: the module keeps its memories only, and the activations are joined at each ask
+  // (DeltaMatcher::recomputes), not kept in `agenda`.
+  NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda, bool recompute = false);
   ~NativeMatcher() override;
 
   void on_insert(FactId f) override;
@@ -26,6 +28,8 @@ class NativeMatcher final : public DeltaMatcher {
   [[nodiscard]] std::size_t log_mark() const override;
   void undo_insert(FactId f, std::size_t mark) override;
   void undo_erase(FactId f, std::size_t mark) override;
+  [[nodiscard]] bool recomputes() const override { return recompute_; }
+  void activations(bool periodic, std::vector<Activation>& out) const override;
 
  private:
   static std::uint32_t add(void* self, std::uint32_t rule, const std::uint32_t* facts);
@@ -40,7 +44,9 @@ class NativeMatcher final : public DeltaMatcher {
   Agenda& agenda_;
   const fasc_native_module& api_;
   fasc_native_host host_;
+  bool recompute_;
   void* matcher_;
+  mutable ActivationSort sort_;  // recomputing: activations() puts its matches in order
 };
 
 }  // namespace fas

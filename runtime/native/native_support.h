@@ -234,8 +234,28 @@ class Matcher {
     }
   }
 
+  // Recomputing (FASC_NATIVE_RECOMPUTE): only the memories and indexes are kept; the joins run
+  // afresh at each collect(), and found() adds to its buffer instead of making records.
+  void recompute() { recompute_ = true; }
+  [[nodiscard]] bool recomputes() const { return recompute_; }
+  // The buffer emptied (and the goal's count zeroed) for a new round of joins.
+  void collect() {
+    collected_.clear();
+    goal_ = 0;
+  }
+  [[nodiscard]] const std::vector<std::uint32_t>& collected() const { return collected_; }
+
   // A new match of `rule` (facts per level).
   [[gnu::noinline]] void found(std::uint32_t rule, const std::uint32_t* facts, std::uint32_t levels) {
+    if (recompute_) {
+      if (rule == FASC_GOAL_RULE) {
+        ++goal_;
+        return;
+      }
+      collected_.push_back(rule);
+      collected_.insert(collected_.end(), facts, facts + levels);
+      return;
+    }
     std::uint32_t a = record(facts, levels);
     Act& act = acts_[a];
     act.rule = rule;
@@ -505,6 +525,8 @@ class Matcher {
   std::vector<std::pair<std::uint32_t, std::uint64_t>> memo_index_keys_;  // memo_keys_ per record: (index, key)
   std::uint64_t goal_ = 0;
   bool logging_ = false;
+  bool recompute_ = false;
+  std::vector<std::uint32_t> collected_;  // recomputing: per match, its rule then its facts
   std::vector<std::uint32_t> log_;  // record << 1, | 1 when it went (kept for rewind())
 };
 

@@ -27,7 +27,7 @@ constexpr int kProbes = 2000;
 
 DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
   DiveResult r;
-  Environment env(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start);
+  Environment env(rs, o.match, Trail::On, o.start);
   Estimator est(rs);
   env.track(est);
   std::unordered_set<std::uint64_t> seen;

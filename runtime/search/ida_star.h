@@ -49,7 +49,7 @@ class IdaStar {
   // A parallel search's threads share `shared` and the lead's table (`table`).
   IdaStar(const CompiledRules& rs, const SearchOptions& o, SharedSearch* shared = nullptr,
           TranspositionTable* table = nullptr)
-      : rs_(rs), o_(o), env_(rs, o.naive ? MatchKind::Naive : MatchKind::Incremental, Trail::On, o.start),
+      : rs_(rs), o_(o), env_(rs, o.match, Trail::On, o.start),
         estimator_(rs), own_tt_(o.trans && !table ? o.tt_mb : 0), tt_(table ? *table : own_tt_),
         budget_(o_, shared ? shared->start : std::chrono::steady_clock::now()),
         commute_(o.commute), shared_(shared) {

@@ -54,7 +54,9 @@ def a_module_runs_as_the_interpreter_does(d):
     clean_exit(rc, err, 0)
     rc, want, err = fasc("run", CELL, "--threads", "1")
     clean_exit(rc, err, 0)
-    for args in ([module], [CELL, "--native"]):
+    # The module's joins recomputed at each node (the default) or its matches kept: the same plan,
+    # node for node.
+    for args in ([module], [CELL, "--native"], [module, "--match", "recompute"], [module, "--match", "incremental"]):
         rc, got, err = fasc("run", *args, "--threads", "1")
         clean_exit(rc, err, 0)
         check(steady(got) == steady(want), f"{args}: the plan differs:\n{got}\n---\n{want}")
@@ -72,6 +74,13 @@ def a_module_runs_as_the_interpreter_does(d):
         rc2, got, err2 = fasc("simulate", stream, "--scenario", path, "--trace", "--native")
         clean_exit(rc2, err2, 0)
         check(steady(got) == steady(want) and "decisions" in want, f"simulate {scn}:\n{got[:800]}\n---\n{want[:800]}")
+
+
+@case
+def recomputing_needs_a_module(d):
+    rc, out, err = fasc("run", CELL, "--match", "recompute")
+    clean_exit(rc, err, 2)
+    check("--match recompute" in err and "--native" in err and out == "", err)
 
 
 @case

@@ -37,7 +37,7 @@ struct RunArgs {
   std::string trace = "firings";
   bool facts = false;
   SearchOptions search;
-  std::string match = "incremental";
+  std::string match;  // empty: recompute with a native module, else incremental
 };
 
 // Brent's cycle detection on a chain run's states (ChainSession::state_key, with the number of
@@ -211,7 +211,11 @@ int run_plan(const CompiledRules& rs, const RunArgs& args) {
     return kExitInputError;
   }
   SearchOptions o = args.search;
-  o.naive = args.match == "naive";
+  if (args.match == "recompute" && !rs.native) {
+    std::cerr << "fasc: error: --match recompute joins a native module's memories: run with --native, or a module (NAME.so)\n";
+    return kExitUsage;
+  }
+  o.match = args.match == "naive" ? MatchKind::Naive : args.match == "incremental" ? MatchKind::Incremental : MatchKind::Recompute;
   InterruptScope interrupt;
   o.interrupt = interrupt.flag();
   if (isatty(STDERR_FILENO)) {
@@ -310,8 +314,12 @@ Command add_run(CLI::App& app, const GlobalOptions& global) {
       ->check(integer_in(0, kMaxTranspositionMb))
       ->type_name("MB");
   sub->add_flag("--wait", args->search.wait, "plan: also wait for the next event when something is enabled");
-  sub->add_option("--match", args->match, "plan: incremental (RETE deltas) or naive (rematch every node)")
-      ->check(CLI::IsMember({"incremental", "naive"}))
+  sub->add_option("--match", args->match,
+                  "plan: how each node's activations are found: recompute (a native module's joins, afresh at each node, "
+                  "over memories kept from the deltas; the default with a module), incremental (kept from the deltas: the "
+                  "RETE interpreter, the default without a module, or the module's matches with an undo log), or naive "
+                  "(every rule rematched against the whole state)")
+      ->check(CLI::IsMember({"recompute", "incremental", "naive"}))
       ->type_name("HOW");
   args->search.threads = std::max(1u, std::thread::hardware_concurrency());
   sub->add_option("--threads", args->search.threads,

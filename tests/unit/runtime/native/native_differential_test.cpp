@@ -241,13 +241,14 @@ TEST_CASE("a native module is refused for another rule set, and when it is stale
   CHECK(native_network_hash(*rules) == native_network_hash(mine));
 }
 
-// The path a search takes, on the random rule sets: three environments, matching through the
-// module, the RETE interpreter and the naive matcher, take the same random walk (fire an
-// activation, with its deletes, adds and delays; undo back to an earlier mark; move time on; a
-// host asserting a random fact or retracting one). After every step the three agendas must be
-// the same, in order, and the goal's truth, the time and the state hash too. A firing whose
-// arithmetic fails must fail in all three and change nothing.
-TEST_CASE("native, RETE and naive environments agree along random walks on random rule sets") {
+// The path a search takes, on the random rule sets: four environments, matching through the
+// module keeping its matches (with its undo log), the module recomputing its joins at each ask,
+// the RETE interpreter and the naive matcher, take the same random walk (fire an activation, with
+// its deletes, adds and delays; undo back to an earlier mark; move time on; a host asserting a
+// random fact or retracting one). After every step the four agendas must be the same, in order,
+// and the goal's truth, the time and the state hash too. A firing whose arithmetic fails must
+// fail in all four and change nothing.
+TEST_CASE("native (kept and recomputed), RETE and naive environments agree along random walks on random rule sets") {
   int steps = 0, fired = 0, failed = 0, deleted = 0, undone = 0, advanced = 0, retracted = 0, asserted = 0, nonempty = 0;
   for (unsigned nth = 1; nth <= rule_sets(); ++nth) {
     const unsigned seed = seeds().seed(nth);
@@ -256,8 +257,10 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
     interpreted.native = nullptr;
     SymbolTable symbols = native.symbols;  // what the random facts intern into: nothing new
     std::mt19937 rng(seed);
-    Environment a(native, MatchKind::Incremental), r(interpreted, MatchKind::Incremental), z(interpreted, MatchKind::Naive);
-    Environment* all[] = {&a, &r, &z};
+    Environment a(native, MatchKind::Incremental), c(native, MatchKind::Recompute), r(interpreted, MatchKind::Incremental),
+        z(interpreted, MatchKind::Naive);
+    Environment* all[] = {&a, &c, &r, &z};
+    constexpr int kEnvs = 4, kNaive = 3;
     std::vector<Environment::Mark> marks;
     for (int step = 0; step < 200; ++step) {
       auto text = [&](const Environment& env) {
@@ -272,19 +275,20 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
       CAPTURE(step);
       REQUIRE(text(r) == want);
       REQUIRE(text(a) == want);
+      REQUIRE(text(c) == want);
       ++steps;
-      std::vector<Activation> acts[3];
-      for (int e = 0; e < 3; ++e) all[e]->activations(acts[e]);
-      nonempty += !acts[2].empty();
+      std::vector<Activation> acts[kEnvs];
+      for (int e = 0; e < kEnvs; ++e) all[e]->activations(acts[e]);
+      nonempty += !acts[kNaive].empty();
       // With no activation, mostly a fact asserted; else mostly a firing, as a search goes.
       unsigned roll = rng() % 100;
-      if (acts[2].empty()) roll = roll < 60 ? 99 : roll < 75 ? 80 : roll < 90 ? 60 : 90;
+      if (acts[kNaive].empty()) roll = roll < 60 ? 99 : roll < 75 ? 80 : roll < 90 ? 60 : 90;
       if (z.pending() && rng() % 100 < 15) roll = 75;  // time moves on where something is due
       if (roll < 55) {
-        std::size_t k = rng() % acts[2].size();
+        std::size_t k = rng() % acts[kNaive].size();
         marks.push_back(z.mark());
         int errors = 0;
-        for (int e = 0; e < 3; ++e) {
+        for (int e = 0; e < kEnvs; ++e) {
           EvaluatedFiring out;
           try {
             all[e]->fire(acts[e][k], out);
@@ -292,14 +296,14 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
             ++errors;
           }
         }
-        REQUIRE((errors == 0 || errors == 3));
+        REQUIRE((errors == 0 || errors == kEnvs));
         if (errors) {
           ++failed;
           for (Environment* env : all) REQUIRE(env->mark() == marks.back());  // nothing changed
           marks.pop_back();
         } else {
           ++fired;
-          deleted += !interpreted.rule(acts[2][k].rule).deletes.empty();
+          deleted += !interpreted.rule(acts[kNaive][k].rule).deletes.empty();
         }
       } else if (roll < 70 && !marks.empty()) {
         std::size_t k = roll < 66 ? marks.size() - 1 : rng() % marks.size();
@@ -311,12 +315,13 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
         bool moved = z.advance();
         REQUIRE(r.advance() == moved);
         REQUIRE(a.advance() == moved);
+        REQUIRE(c.advance() == moved);
         advanced += moved;
       } else if (roll < 87 && z.facts().size() > 0) {
         std::vector<FactId> ids = z.facts().by_tag();
         FactId f = ids[rng() % ids.size()];
         marks.push_back(z.mark());
-        for (Environment* env : all) REQUIRE(env->retract_fact(f));  // the same ids in all three
+        for (Environment* env : all) REQUIRE(env->retract_fact(f));  // the same ids in all four
         ++retracted;
       } else {
         std::vector<Value> fields = gen.fact(symbols);
@@ -324,6 +329,7 @@ TEST_CASE("native, RETE and naive environments agree along random walks on rando
         bool in = z.assert_fact(fields).inserted;
         REQUIRE(r.assert_fact(fields).inserted == in);
         REQUIRE(a.assert_fact(fields).inserted == in);
+        REQUIRE(c.assert_fact(fields).inserted == in);
         asserted += in;
       }
     }

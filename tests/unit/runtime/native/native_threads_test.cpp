@@ -2,7 +2,8 @@
 // instance of the module's matcher, and the module's tables are shared read-only. Seeded random
 // cells (robots and jobs, and assembly cells with an estimate, Sort and Commute), each compiled to
 // a module, must give the interpreter's schedules: serially node for node, and in parallel the
-// same makespans and proofs. Run with ThreadSanitizer in CI, the modules built with it too
+// same makespans and proofs, with the module recomputing its joins at each node (the default)
+// and keeping its matches. Run with ThreadSanitizer in CI, the modules built with it too
 // (scripts/test.sh, FASC_SANITIZE=thread sets FASC_NATIVE_CXXFLAGS).
 #include <doctest/doctest.h>
 
@@ -42,23 +43,29 @@ TEST_CASE("threads: the parallel search through native modules gives the interpr
     SearchOptions o = optimum[i].finite() ? SearchOptions{} : test::enhancements(0b1111);
     o.threads = 1;
     SearchResult want = plan_schedule(plain, o);
-    SearchResult serial = plan_schedule(native, o);
-    REQUIRE(serial.found == want.found);
-    CHECK(serial.makespan == want.makespan);
-    CHECK(serial.stats.expanded == want.stats.expanded);
-    CHECK(serial.schedule.size() == want.schedule.size());
-    for (unsigned threads : {2u, 3u}) {
-      o.threads = threads;
-      o.parallel_from = 0;  // every iteration split, so that small cells exercise the threads
-      SearchResult par = plan_schedule(native, o);
-      CAPTURE(threads);
-      REQUIRE(par.found == want.found);
-      CHECK(par.proof == want.proof);
-      CHECK(par.makespan == want.makespan);
-      if (optimum[i].finite()) CHECK(par.makespan == optimum[i]);
-      // Each thread ran its own environment, and so its own instance of the module's matcher
-      // (how many nodes each expands is the scheduler's, not asserted).
-      CHECK(par.stats.threads == threads);
+    for (MatchKind match : {MatchKind::Recompute, MatchKind::Incremental}) {
+      CAPTURE(static_cast<int>(match));
+      o.match = match;
+      o.threads = 1;
+      SearchResult serial = plan_schedule(native, o);
+      REQUIRE(serial.found == want.found);
+      CHECK(serial.makespan == want.makespan);
+      CHECK(serial.stats.expanded == want.stats.expanded);
+      CHECK(serial.schedule.size() == want.schedule.size());
+      for (unsigned threads : {2u, 3u}) {
+        o.threads = threads;
+        o.parallel_from = 0;  // every iteration split, so that small cells exercise the threads
+        SearchResult par = plan_schedule(native, o);
+        CAPTURE(threads);
+        REQUIRE(par.found == want.found);
+        CHECK(par.proof == want.proof);
+        CHECK(par.makespan == want.makespan);
+        if (optimum[i].finite()) CHECK(par.makespan == optimum[i]);
+        // Each thread ran its own environment, and so its own instance of the module's matcher
+        // (how many nodes each expands is the scheduler's, not asserted).
+        CHECK(par.stats.threads == threads);
+      }
+      o.parallel_from = SearchOptions{}.parallel_from;
     }
   }
 }

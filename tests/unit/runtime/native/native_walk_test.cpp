@@ -1,8 +1,10 @@
-// The native back end against the RETE interpreter on the examples' own rule sets: two
-// environments, one matching through the rule set's native module and one through the
-// interpreter, take the same random walk (fire an activation, undo back to an earlier mark, move
-// time on, a host retracting a fact or asserting one again), and after every step their agendas
-// must be the same, activation for activation in order, and so must the goal's truth. This is
+// The native back end against the RETE interpreter on the examples' own rule sets: three
+// environments, two matching through the rule set's native module (one keeping its matches with
+// its undo log, one recomputing its joins at each ask, as a search does by default) and one
+// through the interpreter, take the same random walk (fire an activation, undo back to an earlier
+// mark, move time on, a host retracting a fact or asserting one again), and after every step
+// their agendas must be the same, activation for activation in order, and so must the goal's
+// truth. This is
 // the path a search takes (firings and their undoing, in any order), where the random rule sets
 // of the differential test are driven by single asserts and retracts.
 #include <doctest/doctest.h>
@@ -62,7 +64,7 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
     REQUIRE(native.native);
     for (unsigned walk : seeds.of(20)) {
       std::mt19937 rng(static_cast<unsigned>(i * 100 + walk));
-      Environment a(native, MatchKind::Incremental), z(plain, MatchKind::Incremental);
+      Environment a(native, MatchKind::Incremental), c(native, MatchKind::Recompute), z(plain, MatchKind::Incremental);
       std::vector<Environment::Mark> marks;
       std::vector<std::vector<Value>> gone;  // facts a host retracted, to assert again
       for (int step = 0; step < 300; ++step) {
@@ -71,9 +73,11 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
         CAPTURE(walk);
         CAPTURE(step);
         REQUIRE(agenda_text(native, a) == want);
+        REQUIRE(agenda_text(native, c) == want);
         ++steps;
-        std::vector<Activation> na, za;
+        std::vector<Activation> na, ca, za;
         a.activations(na);
+        c.activations(ca);
         z.activations(za);
         nonempty += !za.empty();
         unsigned r = rng() % 100;
@@ -81,14 +85,17 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
           std::size_t k = rng() % za.size();
           marks.push_back(z.mark());
           REQUIRE(a.mark() == marks.back());
-          EvaluatedFiring ea, ez;
+          REQUIRE(c.mark() == marks.back());
+          EvaluatedFiring ea, ec, ez;
           a.fire(na[k], ea);
+          c.fire(ca[k], ec);
           z.fire(za[k], ez);
           ++fired;
         } else if (r < 80 && !marks.empty()) {
           // Mostly one step back, as a search backtracks; now and then further.
           std::size_t k = r < 75 ? marks.size() - 1 : rng() % marks.size();
           a.undo(marks[k]);
+          c.undo(marks[k]);
           z.undo(marks[k]);
           marks.resize(k);
           ++undone;
@@ -96,17 +103,20 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
           marks.push_back(z.mark());
           bool moved = z.advance();
           REQUIRE(a.advance() == moved);
+          REQUIRE(c.advance() == moved);
           advanced += moved;
         } else if (r < 95 && z.facts().size() > 0) {
-          // A host's fact out (a part taken away): the same fact in both, by its fields.
+          // A host's fact out (a part taken away): the same fact in all three, by its fields.
           std::vector<FactId> ids = z.facts().by_tag();
           FactId f = ids[rng() % ids.size()];
           std::span<const Value> fields = z.facts().fields(f);
-          FactId g = a.facts().find(fields);
+          FactId g = a.facts().find(fields), h = c.facts().find(fields);
           REQUIRE(g.valid());
+          REQUIRE(h.valid());
           gone.emplace_back(fields.begin(), fields.end());
           marks.push_back(z.mark());
           REQUIRE(a.retract_fact(g));
+          REQUIRE(c.retract_fact(h));
           REQUIRE(z.retract_fact(f));
           ++retracted;
         } else if (!gone.empty()) {
@@ -115,6 +125,7 @@ TEST_CASE("native modules and the RETE interpreter agree along random walks thro
           marks.push_back(z.mark());
           bool in = z.assert_fact(fields).inserted;
           REQUIRE(a.assert_fact(fields).inserted == in);
+          REQUIRE(c.assert_fact(fields).inserted == in);
           asserted += in;
         }
       }

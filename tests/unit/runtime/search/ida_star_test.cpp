@@ -111,7 +111,7 @@ TEST_CASE("incremental and naive matching give the same schedule and the same no
     REQUIRE(rs);
     SearchOptions inc, naive;
     inc.tt_mb = naive.tt_mb = 1;
-    naive.naive = true;
+    naive.match = MatchKind::Naive;
     SearchResult a = plan_schedule(*rs, inc), b = plan_schedule(*rs, naive);
     CAPTURE(seed);
     REQUIRE(a.found == b.found);
