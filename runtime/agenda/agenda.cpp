@@ -91,6 +91,7 @@ bool fires_before(const ActivationKey& a, const Activation& x, const ActivationK
 }
 
 void ActivationSort::operator()(std::vector<Activation>& acts, const WorkingMemory& wm) {
+  if (acts.size() < 2) return;  // (a search's node has a few, often one)
   keys_.clear();
   for (std::size_t i = 0; i < acts.size(); ++i) keys_.emplace_back(activation_key(acts[i], wm), static_cast<std::uint32_t>(i));
   std::sort(keys_.begin(), keys_.end(),

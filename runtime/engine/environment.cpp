@@ -45,8 +45,10 @@ Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, c
   else if (rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_, kind == MatchKind::Recompute);
   else delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
   for (std::size_t r = 0; r < rs.rules.size(); ++r)
-    if (rs.rules[r].unconditional)
+    if (rs.rules[r].unconditional) {
       ticks_[r] = plan_period(rs.rules[r]);
+      periodic_rules_ = true;
+    }
   if (!start) {
     if (init) adopt_initial(*init);
     else insert_initial(rs.init);
@@ -255,6 +257,7 @@ void Environment::apply(const Activation& a, const EvaluatedFiring& out) {
 
 void Environment::periodic_activations(std::vector<Activation>& out) const {
   out.clear();
+  if (!periodic_rules_) return;  // (asked twice at every time step)
   if (naive_) {
     out = naive_->activations(wm_, true);
     return;

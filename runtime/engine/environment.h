@@ -206,6 +206,7 @@ class Environment {
   Delayed delayed_;
   FieldPool delayed_fields_{Value::integer(0)};
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
+  bool periodic_rules_ = false;  // some rule is unconditional
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
