@@ -539,13 +539,31 @@ class Generator {
         for (const Eq& e : t.eqs) ties += (e.b == l && probe_bound.count(e.a)) || (e.a == l && probe_bound.count(e.b));
         return ties;
       };
+      // Every field of level l a constant or tied to a bound level: at most one fact matches it
+      // (the state is a set), so it only checks what is bound.
+      auto determined = [&](std::uint16_t l) {
+        const AlphaNode& a = rs_.alpha(t.levels[l].alpha);
+        for (std::uint16_t f = 0; f < a.arity; ++f) {
+          bool known = std::any_of(a.consts.begin(), a.consts.end(), [&](const ConstTest& c) { return c.field == f; });
+          for (const Eq& e : t.eqs)
+            known = known || (e.b == l && e.fb == f && probe_bound.count(e.a)) || (e.a == l && e.fa == f && probe_bound.count(e.b));
+          if (!known) return false;
+        }
+        return true;
+      };
       // The next level: the unbound positive one most tied to the bound ones (the first such); a
-      // seed in the memo takes the memo's levels first, one outside takes the memo as one.
+      // seed in the memo takes the memo's levels first, one outside takes the memo as one. A
+      // whole join takes a determined level first (`(Controller Free)`, `(Ready ?r)` once ?r is bound):
+      // a check, made before the levels it would otherwise wait behind multiply the partial matches.
       int best = -1, best_ties = -1;
       for (std::uint16_t l = 0; l < L; ++l) {
         if (t.levels[l].negated || bound.count(l)) continue;
         if (memo && !memo_filed && !t.in_memo[l]) continue;
         if (memo && !seed_in_memo && t.in_memo[l]) continue;
+        if (in_full_ && determined(l)) {
+          best = l;
+          break;
+        }
         int ties = ties_to_bound(l);
         if (ties > best_ties) best = l, best_ties = ties;
       }

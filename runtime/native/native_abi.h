@@ -70,8 +70,8 @@ typedef struct fasc_native_module {
   uint64_t (*goal_matches)(void* matcher);
   /* A recomputing matcher's matches now, of the unconditional rules (periodic 1) or of the others
    * (0), in no particular order: per match its rule, then its facts per level (as many as the
-   * rule has, FASC_NO_FACT at a `not`), into a buffer of the matcher's, valid until its next
-   * call; `words` gets the buffer's length. */
+   * rule has, FASC_NO_FACT at a `not`), into a buffer of the matcher's, valid until the next
+   * call of matches or goal_matches; `words` gets the buffer's length. */
   const uint32_t* (*matches)(void* matcher, int periodic, uint64_t* words);
   /* A firing of rule `rule` evaluated (it needs no matcher): `rows` holds its match's facts'
    * fields per level (null at a `not`). Writes the fields of its adds, then of its actions, in
