@@ -25,10 +25,14 @@ void Environment::HashSums::fact(FactHash h, int sign) {
   facts_check += s * h.alt;
 }
 
-void Environment::HashSums::delayed_fact(Time due, FactHash h, int sign) {
+Environment::DelayedTerms Environment::HashSums::delayed_terms(Time due, FactHash h) {
+  return {hash_combine(h.main, time_bits(due)), avalanche(h.alt ^ std::rotl(time_bits(due), 31))};
+}
+
+void Environment::HashSums::add_delayed(const DelayedTerms& t, int sign) {
   auto s = static_cast<std::uint64_t>(static_cast<std::int64_t>(sign));
-  delayed += s * hash_combine(h.main, time_bits(due));
-  delayed_check += s * avalanche(h.alt ^ std::rotl(time_bits(due), 31));
+  delayed += s * t.main;
+  delayed_check += s * t.check;
 }
 
 std::uint64_t Environment::HashSums::hash(Time now) const { return hash_combine(hash_combine(facts, delayed), time_bits(now)); }
@@ -338,21 +342,22 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
 
 std::uint32_t Environment::save(std::span<const Value> fields) {
   auto offset = static_cast<std::uint32_t>(saved_.size());
-  saved_.insert(saved_.end(), fields.begin(), fields.end());
+  for (const Value& v : fields) saved_.push_back(v);  // (a few: a range insert's set-up cost more)
   return offset;
 }
 
 void Environment::delayed_in(Key key, std::span<const Value> fields, const FactHash* known) {
   FactHash h = known ? *known : fact_hash(fields);
-  sums_.delayed_fact(key.first, h, 1);
+  DelayedTerms terms = HashSums::delayed_terms(key.first, h);
+  sums_.add_delayed(terms, 1);
   if (tracker_) tracker_->count(fields, 1);
-  delayed_.emplace(key, Pending{delayed_fields_.put(fields), static_cast<std::uint16_t>(fields.size()), h});
+  delayed_.emplace(key, Pending{delayed_fields_.put(fields), static_cast<std::uint16_t>(fields.size()), h, terms});
 }
 
 void Environment::delayed_out(Delayed::iterator it, bool keep) {
   const Pending& p = it->second;
   std::span<const Value> fields = delayed_fields_.get(p.offset, p.arity);
-  sums_.delayed_fact(it->first.first, p.hash, -1);
+  sums_.add_delayed(p.terms, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (keep) save(fields);
   delayed_fields_.free(p.offset, p.arity);

@@ -72,10 +72,16 @@ class Environment {
   // its fact's fields in a pool (so an entry that moves moves a few words), and once grown,
   // entries coming and going allocate nothing.
   using Key = std::pair<Time, std::uint64_t>;
+  // A delayed fact's terms in the hash sums (HashSums::delayed_terms): made when it is put on the
+  // list, and taken off with it (a search's node puts each fact on and off twice).
+  struct DelayedTerms {
+    std::uint64_t main = 0, check = 0;
+  };
   struct Pending {
     std::uint32_t offset;  // of its fields in delayed_fields_
     std::uint16_t arity;
     FactHash hash;  // fact_hash(fields)
+    DelayedTerms terms;
   };
   using Delayed = boost::container::flat_map<Key, Pending>;
   // The facts on the delayed list, in no particular order.
@@ -124,7 +130,10 @@ class Environment {
     void delayed_fact(Time due, std::span<const Value> fields, int sign) { delayed_fact(due, fact_hash(fields), sign); }
     // The same from the fact's hashes.
     void fact(FactHash h, int sign);
-    void delayed_fact(Time due, FactHash h, int sign);
+    void delayed_fact(Time due, FactHash h, int sign) { add_delayed(delayed_terms(due, h), sign); }
+    // A delayed fact's two terms, and their adding (+1) or taking off (-1).
+    static DelayedTerms delayed_terms(Time due, FactHash h);
+    void add_delayed(const DelayedTerms& t, int sign);
     [[nodiscard]] std::uint64_t hash(Time now) const;
     [[nodiscard]] std::uint64_t check(Time now) const;
   };
