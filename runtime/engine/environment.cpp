@@ -82,17 +82,13 @@ EnvironmentState Environment::snapshot() const {
 Time Environment::next_event() const {
   Time next = delayed_.empty() ? Time::infinity() : delayed_.begin()->first.first;
   // An unconditional rule's tick counts only while it has a match to fire (as in advance()).
-  if (delta_ && delta_->recomputes()) {
-    std::vector<Activation> periodic;
-    delta_->activations(true, periodic);
-    for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
-    return next;
-  }
-  if (delta_) {
+  if (delta_ && !delta_->recomputes()) {
     agenda_.for_each_periodic([&](Agenda::Handle h) { next = std::min(next, ticks_[agenda_.get(h).rule.index()]); });
     return next;
   }
-  for (const Activation& a : naive_->activations(wm_, true)) next = std::min(next, ticks_[a.rule.index()]);
+  std::vector<Activation> periodic;
+  periodic_activations(periodic);
+  for (const Activation& a : periodic) next = std::min(next, ticks_[a.rule.index()]);
   return next;
 }
 

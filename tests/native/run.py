@@ -77,6 +77,24 @@ def a_module_runs_as_the_interpreter_does(d):
 
 
 @case
+def unconditional_rules_plan_alike_through_a_module_both_ways(d):
+    # The unconditional rules' matches are asked for apart from the others' (at each time step).
+    rules = write(d, "tick.fas", """states { (A ?n:int) (B ?n:int) (Count ?k:int) (Ready ?r) }
+init { (A 1) (A 2) (A 3) (Count 0) (Ready r1) (Ready r2) }
+rule start { pre (A ?n) (Ready ?r) delete (A ?n) (Ready ?r) add (B ?n) (Ready ?r) delay ?n * 2 }
+rule tick { pre (B ?n) (Count ?k) delete (B ?n) (Count ?k) add (Count ?k + 1) unconditional every 3 }
+goal (Count 3)
+""")
+    rc, want, err = fasc("run", rules, "--threads", "1")
+    clean_exit(rc, err, 0)
+    check("makespan 9" in want, want)
+    for match in ("recompute", "incremental"):
+        rc, got, err = fasc("run", rules, "--native", "--match", match, "--threads", "1")
+        clean_exit(rc, err, 0)
+        check(steady(got) == steady(want), f"{match}:\n{got}\n---\n{want}")
+
+
+@case
 def recomputing_needs_a_module(d):
     rc, out, err = fasc("run", CELL, "--match", "recompute")
     clean_exit(rc, err, 2)
