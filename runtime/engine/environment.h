@@ -106,7 +106,7 @@ class Environment {
   }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
-  // The agenda (incremental matching only).
+  // The agenda (incremental matching only; empty when recomputing, which activations() reads).
   [[nodiscard]] const Agenda& agenda() const { return agenda_; }
   // Per rule, the next tick of an unconditional rule.
   [[nodiscard]] const std::vector<Time>& ticks() const { return ticks_; }

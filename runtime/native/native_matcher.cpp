@@ -13,15 +13,24 @@ NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, A
 
 NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
 
+namespace {
+// A match's facts as the module gives them (a word per level) into `ids`, sized to them.
+// FASC_NO_FACT is an invalid FactId's value, and a FactId is its word: the ids are the module's
+// words, copied as they are.
+template <class Ids>
+void fact_ids(const std::uint32_t* words, std::size_t levels, Ids& ids) {
+  static_assert(FactId::kInvalid == FASC_NO_FACT && sizeof(FactId) == sizeof(std::uint32_t) &&
+                std::is_trivially_copyable_v<FactId>);
+  ids.resize(levels, boost::container::default_init);
+  std::memcpy(static_cast<void*>(ids.data()), words, levels * sizeof(FactId));  // trivially copyable, asserted
+}
+}  // namespace
+
 std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint32_t* facts) {
   auto& m = *static_cast<NativeMatcher*>(self);
   const Rule& r = m.rs_.rules[rule];
-  // FASC_NO_FACT is an invalid FactId's value, and a FactId is its word: the ids are the
-  // module's words, copied as they are.
-  static_assert(FactId::kInvalid == FASC_NO_FACT && sizeof(FactId) == sizeof(std::uint32_t) &&
-                std::is_trivially_copyable_v<FactId>);
-  boost::container::small_vector<FactId, 8> ids(r.levels, boost::container::default_init);
-  std::memcpy(static_cast<void*>(ids.data()), facts, r.levels * sizeof(FactId));  // trivially copyable, asserted
+  boost::container::small_vector<FactId, 8> ids;
+  fact_ids(facts, r.levels, ids);
   return m.agenda_.add(m.rs_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
 }
 
@@ -53,8 +62,7 @@ void NativeMatcher::activations(bool periodic, std::vector<Activation>& out) con
     std::uint32_t rule = *m++;
     std::uint32_t levels = rs_.rules[rule].levels;
     Activation& a = out.emplace_back(make_activation(rs_, RuleId::from_index(rule), {}));
-    a.facts.resize(levels, boost::container::default_init);
-    std::memcpy(static_cast<void*>(a.facts.data()), m, levels * sizeof(FactId));  // the module's words are FactIds (add())
+    fact_ids(m, levels, a.facts);
     m += levels;
   }
   sort_(out, wm_);
