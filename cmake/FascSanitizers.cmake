@@ -1,6 +1,9 @@
 # FASC_SANITIZE=ON instruments everything we compile (and links the runtimes) with ASan+UBSan.
+# The sanitizer builds compile at -O1 with line tables only (-g1), whatever the build type: the
+# same checks and stack traces with file:line, in about half the compile time of -O2 -g (the
+# options come after the build type's, so they win).
 if(FASC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   # GCC's maybe-uninitialized is unreliable under the sanitizers' instrumentation (it fires inside
   # libstdc++ headers); the plain build keeps it.
@@ -16,7 +19,7 @@ if(FASC_TSAN)
   if(FASC_SANITIZE)
     message(FATAL_ERROR "FASC_TSAN and FASC_SANITIZE cannot be combined")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=thread)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized -Wno-tsan)
