@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -79,6 +81,27 @@ int run(const std::vector<std::string>& argv, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// An exclusive lock on a file of the cache, held while it lives: builds of the same module in
+// several processes at once (a test suite's, a build system's) compile it once, the others
+// waiting and then finding it built. Where the file system has no locks, nothing is held and
+// each compiles (the module is moved into place whole, so either result is whole).
+class CacheLock {
+ public:
+  explicit CacheLock(const fs::path& p) : fd_(::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) return;
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) break;
+  }
+  ~CacheLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 }  // namespace
 
 std::string find_cxx(std::string& error) {
@@ -120,6 +143,15 @@ NativeBuild build_native(const NativeSources& sources, const std::string& opt) {
     out.module = module.string();
     out.cached = true;
     return out;
+  }
+  std::optional<CacheLock> lock;
+  if (caching) {
+    lock.emplace(cache / fmt::format("fasc-native-{:016x}.lock", h));
+    if (fs::is_regular_file(module, ec)) {  // built by another process while this one waited
+      out.module = module.string();
+      out.cached = true;
+      return out;
+    }
   }
   // A folder of its own for the sources, so builds in parallel never meet; the module is moved
   // into place whole.

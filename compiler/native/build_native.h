@@ -1,6 +1,7 @@
 // Compiles a native module's generated sources (native/emit_native.h) with the system's C++
 // compiler into a shared module, through a cache keyed by the sources, the compiler and its
-// flags: a second build of the same rule set is a file lookup.
+// flags: a second build of the same rule set is a file lookup, and builds of the same module in
+// several processes at once compile it once (a lock file beside it in the cache).
 #pragma once
 
 #include <string>

@@ -12,6 +12,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from script_cases import Cases, check, write  # noqa: E402
@@ -138,15 +139,60 @@ def a_second_build_of_the_same_rules_is_a_cache_hit(d):
     env = {"FASC_CACHE_DIR": cache}
     rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "a.so"), env=env)
     clean_exit(rc, err, 0)
-    built = glob.glob(os.path.join(cache, "*"))
-    check(len(built) == 1 and built[0].endswith(".so"), f"the cache holds {built}")
+    built = glob.glob(os.path.join(cache, "*.so"))
+    check(len(built) == 1, f"the cache holds {built}")
     stamp = os.stat(built[0]).st_mtime_ns
     # No compiler is needed the second time: the module is found by its sources' hash.
     rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "b.so"), env={**env, "CXX": "/nonexistent/c++"})
     check(rc == 9, "CXX is consulted before the cache, so the second build must still find the compiler")
     rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "b.so"), env=env)
     clean_exit(rc, err, 0)
-    check(glob.glob(os.path.join(cache, "*")) == built and os.stat(built[0]).st_mtime_ns == stamp, "built again")
+    check(glob.glob(os.path.join(cache, "*.so")) == built and os.stat(built[0]).st_mtime_ns == stamp, "built again")
+    with open(os.path.join(d, "a.so"), "rb") as a, open(os.path.join(d, "b.so"), "rb") as b:
+        check(a.read() == b.read(), "the two modules differ")
+
+
+@case
+def builds_of_one_module_at_once_compile_it_once(d):
+    """A build that finds another process building the same module (its lock held) waits, and
+    then takes the module that process put in the cache instead of compiling it again. The
+    other process here is this test: it holds the lock, sees the build wait on it (/proc/locks
+    lists a blocked request), puts the module in place and lets go."""
+    import fcntl
+    cache = os.path.join(d, "cache")
+    calls = os.path.join(d, "calls")
+    cxx = write(d, "cxx", f'#!/bin/sh\necho "$@" >> {calls}\nexec c++ "$@"\n')
+    os.chmod(cxx, 0o755)
+    env = {"FASC_CACHE_DIR": cache, "CXX": cxx}
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "a.so"), env=env)
+    clean_exit(rc, err, 0)
+    (module,) = glob.glob(os.path.join(cache, "*.so"))
+    lock_path = module[:-3] + ".lock"
+    check(os.path.exists(lock_path), f"no lock beside {module}")
+    saved = os.path.join(d, "saved.so")
+    shutil.move(module, saved)
+    e = dict(os.environ)
+    e.update(env)
+    with open(lock_path, "r+") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        p = subprocess.Popen([CASES.binary, "compile", CELL, "--native", "-o", os.path.join(d, "b.so")], env=e,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        ino = f":{os.stat(lock_path).st_ino} "
+        waited = False
+        for _ in range(6000):  # until the build is seen waiting (10 minutes at most)
+            with open("/proc/locks") as locks:
+                if any("->" in line and ino in line for line in locks):
+                    waited = True
+                    break
+            if p.poll() is not None:
+                break
+            time.sleep(0.1)
+        check(waited, f"the build did not wait on the lock (exit {p.poll()})")
+        shutil.move(saved, module)
+    out, err = p.communicate(timeout=600)
+    clean_exit(p.returncode, err.decode(), 0)
+    with open(calls) as f:
+        check(len(f.readlines()) == 1, "the module was compiled again")
     with open(os.path.join(d, "a.so"), "rb") as a, open(os.path.join(d, "b.so"), "rb") as b:
         check(a.read() == b.read(), "the two modules differ")
 
