@@ -17,6 +17,7 @@ include(GNUInstallDirs)
 include(FascCcache)
 include(FascWarnings)
 include(FascSanitizers)
+include(FascUnity)
 include(FascDependencies)
 include(FascAntlr)
 

@@ -43,6 +43,9 @@ add_executable(fasc_unit_tests
   unit/test_support.cpp)
 target_link_libraries(fasc_unit_tests PRIVATE fas_compiler doctest::doctest fasc_warnings ${CMAKE_DL_LIBS})
 target_include_directories(fasc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+# Batches of test files compiled as one (FASC_UNITY, CMakeLists.txt); doctest's main apart.
+fasc_unity(fasc_unit_tests)
+set_source_files_properties(unit/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(fasc_unit_tests PRIVATE
   FASC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FASC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

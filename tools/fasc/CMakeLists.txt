@@ -10,3 +10,4 @@ target_link_libraries(fasc PRIVATE fas_compiler fasc_serve CLI11::CLI11 nlohmann
 target_compile_definitions(fasc PRIVATE FASC_STDLIB_DIR="${PROJECT_SOURCE_DIR}/stdlib")
 set_target_properties(fasc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} FASC_STATIC_ANTLR ON)
 add_executable(fas::fasc ALIAS fasc)
+fasc_unity(fasc)  # CMakeLists.txt, FASC_UNITY

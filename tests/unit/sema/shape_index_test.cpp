@@ -11,8 +11,8 @@ struct Fixture {
   std::vector<Shape> shapes;
   Diagnostics diags;
   Value sym(const char* s) { return Value::symbol(symbols.intern(s)); }
-  Slot c(const char* s) { return Slot{true, sym(s), Type::Any, ""}; }
-  static Slot v(const char* name, Type t = Type::Any) { return Slot{false, Value::integer(0), t, name}; }
+  sema::Slot c(const char* s) { return sema::Slot{true, sym(s), Type::Any, ""}; }
+  static sema::Slot v(const char* name, Type t = Type::Any) { return sema::Slot{false, Value::integer(0), t, name}; }
   FieldInfo fc(Value x) { return FieldInfo{true, x, type_of(x), {}}; }
   static FieldInfo fv(Type t = Type::Any) { return FieldInfo{false, Value::integer(0), t, {}}; }
 

@@ -99,6 +99,6 @@ TEST_CASE("a file with a valid checksum but references out of range is refused, 
   CHECK_FALSE(refused([](CompiledRules& rs) { rs.exprs.push_back(Expr{ExprOp::Add, Value::integer(0), {}, ExprId(5000), ExprId(0)}); rs.rules[0].adds[0].fields[0] = ExprId::from_index(rs.exprs.size() - 1); }).empty());
   CHECK_FALSE(refused([](CompiledRules& rs) { rs.rules[0].deletes.push_back(3); }).empty());  // the `not` level (the delay lookup is level 2)
   CHECK_FALSE(refused([](CompiledRules& rs) { rs.init.push_back({Value::symbol(SymbolId(100000))}); }).empty());
-  CHECK_FALSE(refused([](CompiledRules& rs) { rs.nodes[1].children.push_back(NodeId(1)); }).empty());
-  CHECK_FALSE(refused([](CompiledRules& rs) { rs.rules[0].terminal = NodeId(1); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.nodes[1].children.push_back(fas::NodeId(1)); }).empty());
+  CHECK_FALSE(refused([](CompiledRules& rs) { rs.rules[0].terminal = fas::NodeId(1); }).empty());
 }
