@@ -228,10 +228,13 @@ add_test(NAME fuzz/seeds
 find_program(FASC_CLANGXX clang++)
 if(FASC_CLANGXX AND NOT FASC_SANITIZE AND NOT CMAKE_BUILD_TYPE STREQUAL "Release")
   set(fuzz_build ${CMAKE_CURRENT_BINARY_DIR}/fuzz-build)
-  add_test(NAME fuzz/libfuzzer/build COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run --build-only --build ${fuzz_build})
+  # The seeds' .fasb files come from this build's fasc, so the fuzz build makes the targets alone.
+  add_test(NAME fuzz/libfuzzer/build COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run --build-only --build ${fuzz_build}
+                                             --fasc $<TARGET_FILE:fasc>)
   set_tests_properties(fuzz/libfuzzer/build PROPERTIES FIXTURES_SETUP fuzz_build TIMEOUT 1800)
   foreach(t front_end fasb serve)
-    add_test(NAME fuzz/libfuzzer/${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run ${t} 10 --build ${fuzz_build})
+    add_test(NAME fuzz/libfuzzer/${t} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run ${t} 10 --build ${fuzz_build}
+                                                --fasc $<TARGET_FILE:fasc>)
     set_tests_properties(fuzz/libfuzzer/${t} PROPERTIES FIXTURES_REQUIRED fuzz_build)
   endforeach()
 endif()
