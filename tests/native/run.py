@@ -6,6 +6,7 @@ refused with a message and a clean exit status.
 
 The command line is tests/script_cases.py's.
 """
+import fcntl
 import glob
 import os
 import re
@@ -39,6 +40,11 @@ def clean_exit(rc, err, want):
 def steady(out):
     """The output without the run's own time and rate."""
     return re.sub(r"seconds [0-9.]+, [0-9]+ nodes/s", "seconds S", out)
+
+
+def same_bytes(a, b):
+    with open(a, "rb") as x, open(b, "rb") as y:
+        return x.read() == y.read()
 
 
 def compile_so(d, source, out, *extra):
@@ -148,8 +154,7 @@ def a_second_build_of_the_same_rules_is_a_cache_hit(d):
     rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "b.so"), env=env)
     clean_exit(rc, err, 0)
     check(glob.glob(os.path.join(cache, "*.so")) == built and os.stat(built[0]).st_mtime_ns == stamp, "built again")
-    with open(os.path.join(d, "a.so"), "rb") as a, open(os.path.join(d, "b.so"), "rb") as b:
-        check(a.read() == b.read(), "the two modules differ")
+    check(same_bytes(os.path.join(d, "a.so"), os.path.join(d, "b.so")), "the two modules differ")
 
 
 @case
@@ -158,7 +163,6 @@ def builds_of_one_module_at_once_compile_it_once(d):
     then takes the module that process put in the cache instead of compiling it again. The
     other process here is this test: it holds the lock, sees the build wait on it (/proc/locks
     lists a blocked request), puts the module in place and lets go."""
-    import fcntl
     cache = os.path.join(d, "cache")
     calls = os.path.join(d, "calls")
     cxx = write(d, "cxx", f'#!/bin/sh\necho "$@" >> {calls}\nexec c++ "$@"\n')
@@ -193,8 +197,7 @@ def builds_of_one_module_at_once_compile_it_once(d):
     clean_exit(p.returncode, err.decode(), 0)
     with open(calls) as f:
         check(len(f.readlines()) == 1, "the module was compiled again")
-    with open(os.path.join(d, "a.so"), "rb") as a, open(os.path.join(d, "b.so"), "rb") as b:
-        check(a.read() == b.read(), "the two modules differ")
+    check(same_bytes(os.path.join(d, "a.so"), os.path.join(d, "b.so")), "the two modules differ")
 
 
 @case
