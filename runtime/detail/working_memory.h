@@ -31,17 +31,25 @@ class WorkingMemory {
   // changes since then, newest first, leaves), which a matcher's undo log refers to it by.
   Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr, FactId id = {});
   // An empty working memory takes `values` as its fields' pool, facts laid out in it (a data
-  // file's, FactList::take_values), to be inserted by insert_adopted without a copy.
+  // file's, FactList::take_values), to be inserted by insert_stored without a copy.
   void adopt_fields(std::vector<Value> values) { values_.adopt(std::move(values)); }
-  // insert() of the `arity` fields at `offset` in the adopted pool (their hashes `known`): a fact
-  // already there leaves its place unused.
-  Insert insert_adopted(std::uint32_t offset, std::uint16_t arity, const FactHash& known);
-  // The `arity` fields at `offset` in the adopted pool (a fact to come, or one there).
-  [[nodiscard]] std::span<const Value> adopted(std::uint32_t offset, std::uint16_t arity) const { return values_.get(offset, arity); }
+  // Fields kept in the pool for a fact not in the state (yet, or any more): the delayed list's,
+  // and a search's erased facts, which its undo puts back where they lie. store() copies them in
+  // and gives their offset, release() frees the place.
+  std::uint32_t store(std::span<const Value> fields) { return values_.put(fields); }
+  void release(std::uint32_t offset, std::uint16_t arity) { values_.free(offset, arity); }
+  // The `arity` fields at `offset` in the pool (stored, adopted, or a fact's).
+  [[nodiscard]] std::span<const Value> stored(std::uint32_t offset, std::uint16_t arity) const { return values_.get(offset, arity); }
+  // insert() of the `arity` fields at `offset` in the pool (their hashes `known`), without a
+  // copy: an inserted fact takes the place as its own; a fact already there leaves it to the
+  // caller.
+  Insert insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag = 0, FactId id = {});
   // Whether adopt_fields would take a pool (nothing stored yet).
   [[nodiscard]] bool can_adopt() const { return values_.empty(); }
   // Removes a fact that is there; returns false (and changes nothing) for one that is not.
-  bool erase(FactId id);
+  // `keep_fields`: its fields stay where they are (offset(id) says where), the caller's to
+  // insert_stored again or release.
+  bool erase(FactId id, bool keep_fields = false);
 
   // Room for `facts` facts of `values` fields in all without growing (a data file's facts).
   void reserve(std::size_t facts, std::size_t values);
@@ -60,6 +68,8 @@ class WorkingMemory {
     return values_.get(r.offset, r.arity);
   }
   [[nodiscard]] std::uint64_t tag(FactId id) const { return facts_[id.index()].tag; }
+  // Where the fact's fields are in the pool.
+  [[nodiscard]] std::uint32_t offset(FactId id) const { return facts_[id.index()].offset; }
   // fact_hash(fields(id)), kept since the fact came in.
   [[nodiscard]] FactHash hashes(FactId id) const { return {facts_[id.index()].hash, facts_[id.index()].alt}; }
   [[nodiscard]] std::size_t size() const { return live_; }

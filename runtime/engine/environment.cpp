@@ -72,7 +72,7 @@ EnvironmentState Environment::snapshot() const {
   s.time = now_;
   for (FactId f : wm_.by_tag()) s.facts.emplace_back(wm_.fields(f).begin(), wm_.fields(f).end());
   for (const auto& [key, p] : delayed_) {
-    auto fields = delayed_fields_.get(p.offset, p.arity);
+    auto fields = wm_.stored(p.offset, p.arity);
     s.delayed.push_back({key.first, std::vector<Value>(fields.begin(), fields.end())});
   }
   s.ticks = ticks_;
@@ -176,9 +176,9 @@ void Environment::adopt_initial(FactList& facts) {
   wm_.adopt_fields(facts.take_values());
   auto offset = [&](std::size_t i) { return static_cast<std::uint32_t>(facts.begin_of(i)); };
   auto arity = [&](std::size_t i) { return static_cast<std::uint16_t>(facts.end_of(i) - facts.begin_of(i)); };
-  insert_ahead(facts.size(), [&](std::size_t i) { return wm_.adopted(offset(i), arity(i)); },
+  insert_ahead(facts.size(), [&](std::size_t i) { return wm_.stored(offset(i), arity(i)); },
                [&](std::size_t i, const FactHash& h) {
-                 auto r = wm_.insert_adopted(offset(i), arity(i), h);
+                 auto r = wm_.insert_stored(offset(i), arity(i), h);
                  if (r.inserted) admitted(r, wm_.fields(r.id), false);
                });
 }
@@ -201,12 +201,13 @@ void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
   FactHash h = wm_.hashes(f);
-  if (record && trail_on_)
-    trail_.push_back(Erased{save(fields), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h, f, delta_ ? delta_->log_mark() : 0});
+  bool keep = record && trail_on_;  // its fields stay in the pool for the undo
+  if (keep)
+    trail_.push_back(Erased{wm_.offset(f), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h, f, delta_ ? delta_->log_mark() : 0});
   sums_.fact(h, -1);
   if (tracker_) tracker_->count(fields, -1);
   if (delta_) delta_->on_erase(f);
-  wm_.erase(f);
+  wm_.erase(f, keep);
 }
 
 void Environment::undo(const Inserted& x) {
@@ -218,13 +219,22 @@ void Environment::undo(const Inserted& x) {
 }
 
 void Environment::undo(const Erased& x) {
-  std::span<const Value> fields(saved_.data() + x.offset, x.arity);
-  auto r = wm_.insert(fields, x.tag, &x.hash, x.id);
+  auto r = wm_.insert_stored(x.offset, x.arity, x.hash, x.tag, x.id);
   if (!r.inserted) throw std::logic_error("environment: an undone erase finds its fact there");
   sums_.fact(x.hash, 1);
-  if (tracker_) tracker_->count(fields, 1);
+  if (tracker_) tracker_->count(wm_.fields(r.id), 1);
   if (delta_) delta_->undo_erase(x.id, x.log);
-  saved_.erase(saved_.begin() + x.offset, saved_.end());
+}
+
+void Environment::undo(const Arrived& x) {
+  if (x.id.valid()) {
+    if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone arrival finds its fact gone");
+    sums_.fact(x.pending.hash, -1);
+    if (tracker_) tracker_->count(wm_.fields(x.id), -1);
+    if (delta_) delta_->undo_insert(x.id, x.log);
+    wm_.erase(x.id, true);  // its fields are the delayed entry's again
+  }
+  delayed_back(x.key, x.pending);
 }
 
 void Environment::fire(const Activation& a, EvaluatedFiring& out) {
@@ -281,13 +291,13 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
     Key key = it->first;
-    std::uint16_t arity = it->second.arity;
-    FactHash h = it->second.hash;
-    delayed_out(it, true);
-    std::uint32_t offset = static_cast<std::uint32_t>(saved_.size() - arity);
-    insert(std::span<const Value>(saved_.data() + offset, arity), 0, true, &h);
-    if (trail_on_) trail_.push_back(DelayedOut{key, offset, arity, h});
-    else saved_.erase(saved_.begin() + offset, saved_.end());
+    Pending p = delayed_out(it);
+    // The fact takes its fields where they lie; under the trail, the arrival is one entry.
+    std::size_t log = delta_ ? delta_->log_mark() : 0;
+    auto r = wm_.insert_stored(p.offset, p.arity, p.hash);
+    if (r.inserted) admitted(r, wm_.fields(r.id), false);
+    if (trail_on_) trail_.push_back(Arrived{key, p, r.inserted ? r.id : FactId(), log});
+    else if (!r.inserted) wm_.release(p.offset, p.arity);
   }
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
   // instant included, as in a chain run), in agenda order.
@@ -336,35 +346,30 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   return true;
 }
 
-std::uint32_t Environment::save(std::span<const Value> fields) {
-  auto offset = static_cast<std::uint32_t>(saved_.size());
-  for (const Value& v : fields) saved_.push_back(v);  // (a few: a range insert's set-up cost more)
-  return offset;
+void Environment::delayed_in(Key key, std::span<const Value> fields) {
+  FactHash h = fact_hash(fields);
+  delayed_back(key, Pending{wm_.store(fields), static_cast<std::uint16_t>(fields.size()), h, HashSums::delayed_terms(key.first, h)});
 }
 
-void Environment::delayed_in(Key key, std::span<const Value> fields, const FactHash* known) {
-  FactHash h = known ? *known : fact_hash(fields);
-  DelayedTerms terms = HashSums::delayed_terms(key.first, h);
-  sums_.add_delayed(terms, 1);
-  if (tracker_) tracker_->count(fields, 1);
-  delayed_.emplace(key, Pending{delayed_fields_.put(fields), static_cast<std::uint16_t>(fields.size()), h, terms});
+void Environment::delayed_back(Key key, const Pending& p) {
+  sums_.add_delayed(p.terms, 1);
+  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), 1);
+  delayed_.emplace(key, p);
 }
 
-void Environment::delayed_out(Delayed::iterator it, bool keep) {
-  const Pending& p = it->second;
-  std::span<const Value> fields = delayed_fields_.get(p.offset, p.arity);
+Environment::Pending Environment::delayed_out(Delayed::iterator it) {
+  Pending p = it->second;
   sums_.add_delayed(p.terms, -1);
-  if (tracker_) tracker_->count(fields, -1);
-  if (keep) save(fields);
-  delayed_fields_.free(p.offset, p.arity);
+  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), -1);
   delayed_.erase(it);
+  return p;
 }
 
 void Environment::track(FactCounter& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
     if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
-  for (const auto& [key, p] : delayed_) e.count(delayed_fields_.get(p.offset, p.arity), 1);
+  for (const auto& [key, p] : delayed_) e.count(wm_.stored(p.offset, p.arity), 1);
 }
 
 void Environment::undo(Mark m) {
@@ -373,13 +378,11 @@ void Environment::undo(Mark m) {
     trail_.pop_back();
     std::visit([&](auto& x) {
       using T = std::decay_t<decltype(x)>;
-      if constexpr (std::is_same_v<T, Inserted> || std::is_same_v<T, Erased>) {
+      if constexpr (std::is_same_v<T, Inserted> || std::is_same_v<T, Erased> || std::is_same_v<T, Arrived>) {
         undo(x);
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
-        delayed_out(delayed_.find(x.key), false);
-      } else if constexpr (std::is_same_v<T, DelayedOut>) {
-        delayed_in(x.key, std::span<const Value>(saved_.data() + x.offset, x.arity), &x.hash);
-        saved_.erase(saved_.begin() + x.offset, saved_.end());
+        Pending p = delayed_out(delayed_.find(x.key));
+        wm_.release(p.offset, p.arity);
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;
       } else {

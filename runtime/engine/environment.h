@@ -69,8 +69,9 @@ class Environment {
   // The delayed list: by due time, then creation order, as a sorted vector (it holds the
   // operations in flight, a few entries; a search adds and removes one at nearly every node, and a
   // tree's node allocation and rebalancing cost more than moving a few entries). An entry names
-  // its fact's fields in a pool (so an entry that moves moves a few words), and once grown,
-  // entries coming and going allocate nothing.
+  // its fact's fields in the working memory's pool (so an entry that moves moves a few words, and
+  // its fact arrives there without a copy), and once grown, entries coming and going allocate
+  // nothing.
   using Key = std::pair<Time, std::uint64_t>;
   // A delayed fact's terms in the hash sums (HashSums::delayed_terms): made when it is put on the
   // list, and taken off with it (a search's node puts each fact on and off twice).
@@ -78,7 +79,7 @@ class Environment {
     std::uint64_t main = 0, check = 0;
   };
   struct Pending {
-    std::uint32_t offset;  // of its fields in delayed_fields_
+    std::uint32_t offset;  // of its fields in the working memory's pool (WorkingMemory::stored)
     std::uint16_t arity;
     FactHash hash;  // fact_hash(fields)
     DelayedTerms terms;
@@ -87,22 +88,22 @@ class Environment {
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
     const Delayed& m;
-    const FieldPool& fields;
+    const WorkingMemory& wm;
     struct It {
       Delayed::const_iterator i;
-      const FieldPool* fields;
-      std::span<const Value> operator*() const { return fields->get(i->second.offset, i->second.arity); }
+      const WorkingMemory* wm;
+      std::span<const Value> operator*() const { return wm->stored(i->second.offset, i->second.arity); }
       It& operator++() { ++i; return *this; }
       bool operator!=(const It& o) const { return i != o.i; }
     };
-    [[nodiscard]] It begin() const { return {m.begin(), &fields}; }
-    [[nodiscard]] It end() const { return {m.end(), &fields}; }
+    [[nodiscard]] It begin() const { return {m.begin(), &wm}; }
+    [[nodiscard]] It end() const { return {m.end(), &wm}; }
   };
-  [[nodiscard]] PendingFacts pending_facts() const { return {delayed_, delayed_fields_}; }
+  [[nodiscard]] PendingFacts pending_facts() const { return {delayed_, wm_}; }
   // f(due time, fields) for each fact on the delayed list, by due time.
   template <class F>
   void for_each_pending(F&& f) const {
-    for (const auto& [key, p] : delayed_) f(key.first, delayed_fields_.get(p.offset, p.arity));
+    for (const auto& [key, p] : delayed_) f(key.first, wm_.stored(p.offset, p.arity));
   }
   // The enabled (ordinary) activations, in agenda order.
   void activations(std::vector<Activation>& out) const;
@@ -167,17 +168,19 @@ class Environment {
   void track(FactCounter& c);
 
  private:
-  // A trail entry that must restore a fact's fields keeps them in saved_ (a stack, popped as
-  // the trail is): offset and arity, and the fact's hashes. A fact's coming or going keeps the
-  // matcher's log mark from before it (DeltaMatcher::log_mark), and a going the fact's id, which
-  // the undo gives it back.
+  // A fact's fields stay where they are in the working memory's pool while the trail can bring
+  // them back: an erased fact's (Erased: its offset, arity, tag and hashes), and a delayed fact's
+  // from its firing on (DelayedIn), through its arrival (Arrived: its entry as it was, and the id
+  // it took, none when the state had it already), which the undo puts back on the list as it was.
+  // Nothing is copied or hashed again. A fact's coming or going keeps the matcher's log mark from
+  // before it (DeltaMatcher::log_mark), and a going the fact's id, which the undo gives it back.
   struct Inserted { FactId id; std::size_t log; };
   struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; FactHash hash; FactId id; std::size_t log; };
   struct DelayedIn { Key key; };
-  struct DelayedOut { Key key; std::uint32_t offset; std::uint16_t arity; FactHash hash; };
+  struct Arrived { Key key; Pending pending; FactId id; std::size_t log; };
   struct TimeWas { Time time; };
   struct TickWas { std::size_t rule; Time time; };
-  using Entry = std::variant<Inserted, Erased, DelayedIn, DelayedOut, TimeWas, TickWas>;
+  using Entry = std::variant<Inserted, Erased, DelayedIn, Arrived, TimeWas, TickWas>;
 
   void periodic_activations(std::vector<Activation>& out) const;
   void record(Entry e) {
@@ -196,13 +199,16 @@ class Environment {
   void adopt_initial(FactList& facts);
   // insert()'s part after the working memory's.
   void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record);
-  void delayed_in(Key key, std::span<const Value> fields, const FactHash* known = nullptr);
-  void delayed_out(Delayed::iterator it, bool keep);  // keep: its fields go on saved_
-  std::uint32_t save(std::span<const Value> fields);
+  // A fact onto the delayed list (its fields stored in the pool), an entry back onto it as it
+  // was, and an entry off it (its fields left where they are: the caller's to insert or release).
+  void delayed_in(Key key, std::span<const Value> fields);
+  void delayed_back(Key key, const Pending& p);
+  Pending delayed_out(Delayed::iterator it);
   void erase(FactId f, bool record);
-  // The undos of a recorded insert and erase.
+  // The undos of a recorded insert, erase and arrival.
   void undo(const Inserted& x);
   void undo(const Erased& x);
+  void undo(const Arrived& x);
 
   const CompiledRules& rs_;
   MatchKind kind_;
@@ -213,13 +219,11 @@ class Environment {
   std::unique_ptr<NaiveMatcher> naive_;
   Time now_;
   Delayed delayed_;
-  FieldPool delayed_fields_{Value::integer(0)};
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
   bool periodic_rules_ = false;  // some rule is unconditional
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike
   std::vector<Entry> trail_;
-  std::vector<Value> saved_;
   std::vector<Activation> periodic_;  // scratch for advance(), reused
   std::vector<std::uint64_t> periodic_tags_;  // the same's facts' tags, per activation per level
   FactCounter* tracker_ = nullptr;

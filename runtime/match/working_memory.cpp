@@ -75,8 +75,9 @@ WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::
   return add(fields, tag, known ? known->main : hash_of(fields), known, want, kPut);
 }
 
-WorkingMemory::Insert WorkingMemory::insert_adopted(std::uint32_t offset, std::uint16_t arity, const FactHash& known) {
-  return add(values_.get(offset, arity), 0, known.main, &known, FactId(), offset);
+WorkingMemory::Insert WorkingMemory::insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag,
+                                                   FactId id) {
+  return add(values_.get(offset, arity), tag, known.main, &known, id, offset);
 }
 
 WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known,
@@ -112,12 +113,12 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   return {id, true};
 }
 
-bool WorkingMemory::erase(FactId id) {
+bool WorkingMemory::erase(FactId id, bool keep_fields) {
   if (!alive(id)) return false;
   Record& r = facts_[id.index()];
   index_[r.slot] = kTombstone;
   r.alive = false;
-  values_.free(r.offset, r.arity);
+  if (!keep_fields) values_.free(r.offset, r.arity);
   free_ids_.push_back(id);
   --live_;
   return true;

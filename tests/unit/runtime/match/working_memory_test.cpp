@@ -69,7 +69,7 @@ TEST_CASE("facts adopted where they lie are the facts inserted by copy, a duplic
   adopted.adopt_fields(list.take_values());
   CHECK_FALSE(adopted.can_adopt());
   std::vector<bool> inserted;
-  for (auto [offset, arity] : places) inserted.push_back(adopted.insert_adopted(offset, arity, fact_hash(adopted.adopted(offset, arity))).inserted);
+  for (auto [offset, arity] : places) inserted.push_back(adopted.insert_stored(offset, arity, fact_hash(adopted.stored(offset, arity))).inserted);
   CHECK(inserted == std::vector<bool>{true, true, false, true});
   REQUIRE(adopted.size() == copied.size());
   for (FactId id : copied.by_tag()) {
@@ -85,4 +85,47 @@ TEST_CASE("facts adopted where they lie are the facts inserted by copy, a duplic
   auto seven = adopted.insert(std::vector<Value>{Value::integer(7)});
   CHECK(adopted.fields(seven.id)[0] == Value::integer(7));
   CHECK(adopted.find(std::vector<Value>{Value::integer(4), Value::integer(5), Value::integer(6)}).valid());
+}
+
+TEST_CASE("a fact erased with its fields kept comes back from where they lie, under its id and tag, nothing else there") {
+  // What a search's undo does: erase keeping the fields, other facts in and out meanwhile (one
+  // under the freed id), then insert_stored at the kept place.
+  WorkingMemory wm;
+  std::vector<Value> f{Value::integer(1), Value::symbol(SymbolId(3))};
+  auto a = wm.insert(f);
+  std::uint64_t tag = wm.tag(a.id);
+  FactHash h = wm.hashes(a.id);
+  std::uint32_t at = wm.offset(a.id);
+  CHECK(wm.erase(a.id, true));
+  CHECK_FALSE(wm.find(f).valid());
+  auto other = wm.insert(std::vector<Value>{Value::integer(7), Value::integer(8)});
+  CHECK(other.id == a.id);  // the freed id is taken: the kept place is not
+  CHECK(wm.offset(other.id) != at);
+  CHECK(wm.stored(at, 2)[0] == Value::integer(1));
+  wm.erase(other.id);
+  auto back = wm.insert_stored(at, 2, h, tag, a.id);
+  REQUIRE(back.inserted);
+  CHECK(back.id == a.id);
+  CHECK(wm.offset(back.id) == at);
+  CHECK(wm.tag(back.id) == tag);
+  CHECK(wm.find(f) == a.id);
+  CHECK(wm.size() == 1);
+}
+
+TEST_CASE("fields stored for a fact to come: inserted without a copy, or left to the caller when the fact is there already") {
+  WorkingMemory wm;
+  std::vector<Value> f{Value::integer(4), Value::integer(5)};
+  std::uint32_t at = wm.store(f);
+  auto in = wm.insert_stored(at, 2, fact_hash(f));
+  REQUIRE(in.inserted);
+  CHECK(wm.offset(in.id) == at);
+  CHECK(wm.tag(in.id) == 1);
+  std::uint32_t again = wm.store(f);
+  auto dup = wm.insert_stored(again, 2, fact_hash(f));
+  CHECK_FALSE(dup.inserted);
+  CHECK(dup.id == in.id);
+  wm.release(again, 2);
+  std::uint32_t reused = wm.store(std::vector<Value>{Value::integer(6), Value::integer(6)});
+  CHECK(reused == again);  // the released place is the next one stored
+  CHECK(wm.size() == 1);
 }
