@@ -15,6 +15,7 @@ namespace {
 struct Level {
   std::vector<Activation> acts;
   std::vector<std::pair<Time, std::size_t>> order;  // f of the child, index into acts
+  std::vector<EvaluatedFiring> evals;  // per child, its firing as evaluated for its f
   std::size_t next = 0;
   bool waited = false;     // the time update has been tried
   bool by_firing = false;  // entered by a firing (its step is on the path), not by waiting
@@ -36,21 +37,36 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   EvaluatedFiring e;
 
   // The enabled activations here and the f of the child each makes (from the estimator's
-  // counts, without firing it).
-  auto children = [&](std::vector<Activation>& acts, std::vector<std::pair<Time, std::size_t>>& order) {
+  // counts, without firing it: its firing evaluated into evals, which firing the child applies
+  // then). With the zero estimate a child's f is the time: nothing is evaluated before a firing.
+  const bool evaluate = !est.zero();
+  auto children = [&](std::vector<Activation>& acts, std::vector<std::pair<Time, std::size_t>>& order,
+                      std::vector<EvaluatedFiring>& evals) {
     env.activations(acts);
     order.clear();
+    if (evaluate && evals.size() < acts.size()) evals.resize(acts.size());
     for (std::size_t i = 0; i < acts.size(); ++i) {
-      evaluate_firing(rs, env.facts(), acts[i], e);
-      order.emplace_back(env.time() + est.after(env.facts(), e), i);
+      if (!evaluate) {
+        order.emplace_back(env.time(), i);
+        continue;
+      }
+      evaluate_firing(rs, env.facts(), acts[i], evals[i]);
+      order.emplace_back(env.time() + est.after(env.facts(), evals[i]), i);
     }
   };
-  // Fires `a` and puts its step on the path.
-  auto fire_onto_path = [&](const Activation& a) {
-    PlanStep step{env.time(), a.rule, {}, Time()};
-    env.fire(a, e);
-    step.actions = e.actions;
-    step.duration = e.delay;
+  // Fires child i of `acts` (in the environment its firing was evaluated in, if it was) and puts
+  // its step on the path.
+  auto fire_onto_path = [&](const std::vector<Activation>& acts, std::vector<EvaluatedFiring>& evals, std::size_t i) {
+    PlanStep step{env.time(), acts[i].rule, {}, Time()};
+    const EvaluatedFiring* done = &e;
+    if (evaluate) {
+      env.apply(acts[i], evals[i]);
+      done = &evals[i];
+    } else {
+      env.fire(acts[i], e);
+    }
+    step.actions = done->actions;
+    step.duration = done->delay;
     path.push_back(std::move(step));
   };
   // Enters the environment now current; false when it is a dead end already seen.
@@ -60,7 +76,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
     Level& l = stack.emplace_back();
     l.by_firing = by_firing;
     l.mark = mark;
-    children(l.acts, l.order);
+    children(l.acts, l.order, l.evals);
     std::stable_sort(l.order.begin(), l.order.end(), [](auto& a, auto& b) { return a.first < b.first; });
     return true;
   };
@@ -81,6 +97,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   std::mt19937_64 rng(0x5eed);
   std::vector<Activation> acts;
   std::vector<std::pair<Time, std::size_t>> order;
+  std::vector<EvaluatedFiring> evals;
   std::vector<std::size_t> ties;
   std::unordered_set<std::uint64_t> on_probe;
   // Each probe that reaches the goal sooner than the best so far replaces it; a probe stops
@@ -106,7 +123,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
       // same state later is never better.
       if (!on_probe.insert(env.relative_hash()).second) break;
       ++r.expanded;
-      children(acts, order);
+      children(acts, order, evals);
       if (acts.empty() || (o.wait && rng() % 4 == 0)) {
         if (!env.advance()) break;
         continue;
@@ -115,7 +132,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
       ties.clear();
       for (auto [f, i] : order)
         if (f == best || (probe > 0 && rng() % 8 == 0)) ties.push_back(i);
-      fire_onto_path(acts[ties[probe == 0 ? 0 : rng() % ties.size()]]);
+      fire_onto_path(acts, evals, ties[probe == 0 ? 0 : rng() % ties.size()]);
     }
     path.clear();
     env.undo(root);
@@ -143,7 +160,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
           cut = true;
           continue;
         }
-        fire_onto_path(l.acts[i]);
+        fire_onto_path(l.acts, l.evals, i);
         moved = by_firing = true;
       } else if (!l.waited && (l.acts.empty() || o.wait)) {
         l.waited = true;
