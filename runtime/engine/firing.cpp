@@ -35,17 +35,20 @@ Time first_tick_from(Time at, Time period, Time now) {
 
 namespace {
 
-// The right-hand side of `a`'s firing from the generated code, into `out`'s tuples (shaped for
-// the rule) and `delay`; false when an expression cannot be computed.
+// The right-hand side of `a`'s firing from the generated code, into `out`'s tuples and `delay`;
+// false when an expression cannot be computed.
 bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
                    Value& delay) {
-  boost::container::small_vector<Value, 16> values(rhs_fields(rule), Value::integer(0));
-  if (!m.evaluate(a, wm, {values.data(), values.size()}, delay)) return false;
-  const Value* v = values.data();
+  std::size_t n = 0;
+  for (const auto* ts : {&rule.adds, &rule.actions})
+    for (const Template& t : *ts) n += t.fields.size();
+  if (out.computed.size() < n) out.computed.resize(n, Value::integer(0));
+  if (!m.evaluate(a, wm, {out.computed.data(), n}, delay)) return false;
+  const Value* v = out.computed.data();
   for (auto [ts, into] : {std::pair{&rule.adds, &out.adds}, std::pair{&rule.actions, &out.actions}})
-    for (std::size_t i = 0; i < ts->size(); ++i) {
-      (*into)[i].assign(v, v + (*ts)[i].fields.size());
-      v += (*ts)[i].fields.size();
+    for (const Template& t : *ts) {
+      into->push_back({v, t.fields.size()});
+      v += t.fields.size();
     }
   return true;
 }
@@ -63,33 +66,17 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
                                  expr_text(rs.exprs, rs.symbols, e)));
     return r.value;
   };
-  // Each template's tuple, as many as the rule has (their storage reused from firing to firing).
-  auto shape = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into) {
-    while (into.size() > ts.size()) {
-      out.spare.push_back(std::move(into.back()));
-      into.pop_back();
-    }
-    while (into.size() < ts.size()) {
-      if (out.spare.empty()) {
-        into.emplace_back();
-      } else {
-        into.push_back(std::move(out.spare.back()));
-        out.spare.pop_back();
-      }
-    }
-    for (auto& t : into) t.clear();
-  };
-  shape(rule.adds, out.adds);
-  shape(rule.actions, out.actions);
+  out.adds.clear();
+  out.actions.clear();
   Value d = Value::integer(0);
   // With a native module the generated code computes the right-hand side; where it cannot (an
   // expression fails), the interpreter does it again and reports the failure as always.
   bool computed = rs.native && native_firing(*rs.native, rule, wm, a, out, d);
   if (!computed) {
-    auto tuples = [&](const std::vector<Template>& ts, std::vector<std::vector<Value>>& into, std::string_view what) {
-      for (std::size_t i = 0; i < ts.size(); ++i) {
-        into[i].clear();
-        for (ExprId e : ts[i].fields) into[i].push_back(value(e, what));
+    auto tuples = [&](const std::vector<Template>& ts, Tuples& into, std::string_view what) {
+      for (const Template& t : ts) {
+        std::span<Value> fields = into.add(t.fields.size());
+        for (std::size_t i = 0; i < fields.size(); ++i) fields[i] = value(t.fields[i], what);
       }
     };
     tuples(rule.adds, out.adds, "an added fact:");

@@ -9,17 +9,18 @@
 #include "detail/compiled_rules.h"
 #include "fas/time.h"
 #include "detail/working_memory.h"
+#include "engine/tuples.h"
 
 namespace fas {
 
+// Evaluating one firing after another into the same EvaluatedFiring allocates nothing once it
+// has grown.
 struct EvaluatedFiring {
-  std::vector<FactId> deletes;               // distinct, in the rule's order
-  std::vector<std::vector<Value>> adds;
-  std::vector<std::vector<Value>> actions;
+  std::vector<FactId> deletes;  // distinct, in the rule's order
+  Tuples adds;
+  Tuples actions;
   Time delay;
-  // Tuples no longer in use, kept with their capacity: evaluating one firing after another into
-  // the same EvaluatedFiring allocates nothing once it has grown.
-  std::vector<std::vector<Value>> spare;
+  std::vector<Value> computed;  // the generated code's values, adds' then actions' (scratch)
 };
 
 // A Fixed rule's planned delay and an unconditional rule's period, as exact times. The checker

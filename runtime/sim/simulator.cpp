@@ -146,7 +146,7 @@ class Simulator {
   }
 
   std::string text(const Value& v) const { return v.to_string(world_.symbols); }
-  std::string action_text(const std::vector<Value>& a) const {
+  std::string action_text(std::span<const Value> a) const {
     std::string s = "(";
     for (std::size_t i = 0; i < a.size(); ++i) s += (i ? " " : "") + text(a[i]);
     return s + ")";

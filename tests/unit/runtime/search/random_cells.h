@@ -194,7 +194,8 @@ inline std::optional<Time> uniform_cost(const CompiledRules& rs, std::size_t max
         auto fields = wm.fields(d);
         c.facts.erase(std::vector<Value>(fields.begin(), fields.end()));
       }
-      for (auto& f : e.adds) {
+      for (std::span<const Value> added : e.adds) {
+        std::vector<Value> f(added.begin(), added.end());
         if (e.delay == Time()) c.facts.insert(f);
         else c.delayed.insert({s.time + e.delay, f});
       }
