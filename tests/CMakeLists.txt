@@ -30,7 +30,6 @@ add_executable(fasc_unit_tests
   unit/format/format_test.cpp
   unit/runtime/artifact/fasb_test.cpp
   unit/runtime/engine/session_test.cpp
-  unit/runtime/engine/tuples_test.cpp
   unit/runtime/match/differential_test.cpp
   unit/runtime/match/join_index_test.cpp
   unit/runtime/search/estimator_test.cpp

@@ -1,8 +1,10 @@
-// A list of facts (a rule set's initial facts) as one array of values and where each fact ends:
-// a million facts loaded from a data file are two allocations, not a million, and they are read
-// in order, as the environment inserts them.
+// A list of facts (a rule set's initial facts, a firing's adds or actions) as one array of values
+// and where each fact ends: a million facts loaded from a data file are two allocations, not a
+// million, and they are read in order, as the environment inserts them; evaluating one firing
+// after another into the same lists allocates nothing once they have grown.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
 #include <iterator>
@@ -70,6 +72,18 @@ class FactList {
     ends_.push_back(values_.size());
   }
   void push_back(std::initializer_list<Value> fact) { push_back(std::span<const Value>(fact.begin(), fact.size())); }
+  // A fact of `n` fields at the end: its values, to be written (integer 0 until then).
+  std::span<Value> add(std::size_t n) {
+    std::size_t begin = values_.size();
+    values_.resize(begin + n, Value::integer(0));
+    ends_.push_back(values_.size());
+    return {values_.data() + begin, n};
+  }
+  // Empty, its room kept.
+  void clear() {
+    values_.clear();
+    ends_.clear();
+  }
   // Where fact i's values begin in values_.
   [[nodiscard]] std::size_t begin_of(std::size_t i) const { return i == 0 ? 0 : ends_[i - 1]; }
   [[nodiscard]] std::size_t end_of(std::size_t i) const { return ends_[i]; }
@@ -77,7 +91,22 @@ class FactList {
   // as its fields' pool: working_memory.h, adopt_fields).
   [[nodiscard]] std::vector<Value> take_values() { return std::exchange(values_, {}); }
 
+  // The facts as vectors: what a schedule step, a report or a firing record keeps of a firing's.
+  [[nodiscard]] std::vector<std::vector<Value>> vectors() const {
+    std::vector<std::vector<Value>> out;
+    out.reserve(size());
+    for (std::span<const Value> f : *this) out.emplace_back(f.begin(), f.end());
+    return out;
+  }
+  operator std::vector<std::vector<Value>>() const { return vectors(); }  // NOLINT: kept as vectors
+
   friend bool operator==(const FactList&, const FactList&) = default;
+  friend bool operator==(const FactList& a, const std::vector<std::vector<Value>>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!std::equal(a[i].begin(), a[i].end(), b[i].begin(), b[i].end())) return false;
+    return true;
+  }
 
  private:
   std::vector<Value> values_;

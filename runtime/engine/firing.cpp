@@ -73,7 +73,7 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
   // expression fails), the interpreter does it again and reports the failure as always.
   bool computed = rs.native && native_firing(*rs.native, rule, wm, a, out, d);
   if (!computed) {
-    auto tuples = [&](const std::vector<Template>& ts, Tuples& into, std::string_view what) {
+    auto tuples = [&](const std::vector<Template>& ts, FactList& into, std::string_view what) {
       for (const Template& t : ts) {
         std::span<Value> fields = into.add(t.fields.size());
         for (std::size_t i = 0; i < fields.size(); ++i) fields[i] = value(t.fields[i], what);

@@ -9,7 +9,7 @@
 #include "detail/compiled_rules.h"
 #include "fas/time.h"
 #include "detail/working_memory.h"
-#include "engine/tuples.h"
+#include "detail/fact_list.h"
 
 namespace fas {
 
@@ -17,8 +17,8 @@ namespace fas {
 // has grown.
 struct EvaluatedFiring {
   std::vector<FactId> deletes;  // distinct, in the rule's order
-  Tuples adds;
-  Tuples actions;
+  FactList adds;     // the facts it adds (detail/fact_list.h: one array of values)
+  FactList actions;  // the actions it emits, likewise
   Time delay;
   std::vector<Value> computed;  // the generated code's values, adds' then actions' (scratch)
 };
