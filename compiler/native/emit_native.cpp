@@ -676,8 +676,8 @@ class Generator {
     }
     // Tables, not code: the fields each index is keyed on; per alpha its indexes and the seeds a
     // fact of it starts (so a rule set's size adds data, and only its shapes add functions).
-    std::string fields, levels, specs, ix, pos, neg, alphas, ex, memo_ix, memos;
-    std::size_t nfields = 0, nix = 0, npos = 0, nneg = 0, nex = 0;
+    std::string fields, levels, specs, pos, neg, alphas, memo_ix, memos;
+    std::size_t nfields = 0, npos = 0, nneg = 0;
     std::vector<std::vector<std::uint32_t>> alpha_extremes(rs_.alphas.size());
     for (std::size_t i = 0; i < extremes_.size(); ++i) alpha_extremes[extremes_[i].first.index()].push_back(static_cast<std::uint32_t>(i));
     for (const IndexSpec& spec : indexes_) {
@@ -696,46 +696,66 @@ class Generator {
       for (std::uint32_t i : m) memo_ix += fmt::format("{}u, ", i), ++nmemo_ix;
       max_memo_keys_ = std::max(max_memo_keys_, m.size());
     }
+    // Per alpha, its memory's upkeep as straight-line code: the alpha, then each index with its
+    // key computed from the fact's fields inline, then each extreme; those a whole join reads
+    // first (all a recomputing matcher keeps), the others only when the matcher keeps its
+    // matches. The ids come from the alpha's table (kA_a), so alphas whose upkeep reads the same
+    // fields share one function (io_K): a rule set's size adds tables, its shapes functions.
+    std::map<std::string, std::uint32_t> io_shapes;
+    std::string io_texts, io_tables, io;
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
-      std::size_t ix0 = nix, pos0 = npos, neg0 = nneg, ex0 = nex;
-      // The indexes and extremes a whole join reads first: a recomputing matcher keeps those only.
+      std::size_t pos0 = npos, neg0 = nneg;
       std::stable_partition(alpha_indexes[a].begin(), alpha_indexes[a].end(), [&](std::uint32_t i) { return index_in_full_[i]; });
       std::stable_partition(alpha_extremes[a].begin(), alpha_extremes[a].end(), [&](std::uint32_t i) { return extremes_in_full_[i]; });
-      std::size_t ix_full = ix0, ex_full = ex0;
-      for (std::uint32_t i : alpha_indexes[a]) ix += fmt::format("{}u, ", i), ++nix, ix_full += index_in_full_[i];
-      for (std::uint32_t i : alpha_extremes[a]) ex += fmt::format("    {{{}u, {}u}},\n", i, extremes_[i].second), ++nex, ex_full += extremes_in_full_[i];
+      std::string table = fmt::format("{}u, ", a), in_full, in_more, out_full, out_more;
+      std::uint32_t k = 1;
+      for (std::uint32_t i : alpha_indexes[a]) {
+        std::string key = "0";
+        for (auto [l, f] : indexes_[i].fields) key = fmt::format("key({}, x[{}])", key, f);
+        (index_in_full_[i] ? in_full : in_more) += fmt::format("  m.index_add(p[{}], {}, f);\n", k, key);
+        (index_in_full_[i] ? out_full : out_more) += fmt::format("  m.index_erase(p[{}], {}, f);\n", k, key);
+        table += fmt::format("{}u, ", i), ++k;
+      }
+      for (std::uint32_t i : alpha_extremes[a]) {
+        (extremes_in_full_[i] ? in_full : in_more) += fmt::format("  m.extremes_add(p[{}], x[{}]);\n", k, extremes_[i].second);
+        (extremes_in_full_[i] ? out_full : out_more) += fmt::format("  m.extremes_remove(p[{}], x[{}]);\n", k, extremes_[i].second);
+        table += fmt::format("{}u, ", i), ++k;
+      }
+      auto body = [](const std::string& full, const std::string& more) {
+        return more.empty() ? full : full + "  if (m.recomputes()) return;\n" + more;
+      };
+      std::string text = "  m.alpha_add(p[0], f);\n" + body(in_full, in_more) + "}\nvoid io_out_@(fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x, [[maybe_unused]] const std::uint32_t* p) {\n" +
+                         body(out_full, out_more);
+      auto [it, added] = io_shapes.emplace(text, static_cast<std::uint32_t>(io_shapes.size()));
+      if (added) {
+        std::string named = text;
+        named.replace(named.find('@'), 1, std::to_string(it->second));
+        io_texts += fmt::format("void io_in_{}(fasc_native::Matcher& m, std::uint32_t f, [[maybe_unused]] const V* x, const std::uint32_t* p) {{\n{}}}\n",
+                                it->second, named);
+      }
+      io_tables += fmt::format("constexpr std::uint32_t kA_{}[] = {{{}}};\n", a, table);
+      io += fmt::format("    {{io_in_{0}, io_out_{0}, kA_{1}}},\n", it->second, a);
       for (const SeedCall& c : pos_[a]) pos += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++npos;
       for (const SeedCall& c : neg_[a]) neg += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++nneg;
-      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u, {}u}},\n", a, ix0, ix_full, nix, pos0, npos, neg0, nneg,
-                            ex0, ex_full, nex);
+      alphas += fmt::format("    {{test_{}, {}u, {}u, {}u, {}u}},\n", a, pos0, npos, neg0, nneg);
     }
     s += "struct Range {\n  std::uint32_t begin, end;\n};\n";
     s += fmt::format("const std::array<std::uint16_t, {}> kKeyFields = {{{}}};\n", nfields, fields);
     s += fmt::format("[[maybe_unused]] const std::array<std::uint16_t, {}> kKeyLevels = {{{}}};  // a memo index's\n", nfields, levels);
     s += fmt::format("const std::array<Range, {}> kIndexFields = {{{{\n{}}}}};\n", indexes_.size(), specs);
-    s += fmt::format("const std::array<std::uint32_t, {}> kAlphaIndexes = {{{}}};\n", nix, ix);
     s += "struct PosCall {\n  void (*fn)(fasc_native::Matcher&, std::uint32_t, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n"
          "struct NegCall {\n  void (*fn)(fasc_native::Matcher&, const V*, bool, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
     s += fmt::format("const std::array<PosCall, {}> kPos = {{{{\n{}}}}};\n", npos, pos);
     s += fmt::format("const std::array<NegCall, {}> kNeg = {{{{\n{}}}}};\n", nneg, neg);
-    s += "struct Extreme {\n  std::uint32_t id, field;\n};\n";
-    s += fmt::format("const std::array<Extreme, {}> kExtremes = {{{{\n{}}}}};\n", nex, ex);
-    s += "// ix_full, ex_full: the end of the indexes and extremes a recomputing matcher keeps.\n"
-         "struct AlphaCode {\n  bool (*test)(const V*);\n"
-         "  std::uint32_t ix_begin, ix_full, ix_end, pos_begin, pos_end, neg_begin, neg_end, ex_begin, ex_full, ex_end;\n};\n";
+    s += "// A fact of an alpha into its memory, indexes and extremes (io_in_K), and out of them\n"
+         "// (io_out_K; the memory itself left to alpha_remove_all), its ids from the alpha's kA_a.\n";
+    s += io_texts + io_tables;
+    s += "struct AlphaIO {\n  void (*in)(fasc_native::Matcher&, std::uint32_t, const V*, const std::uint32_t*);\n"
+         "  void (*out)(fasc_native::Matcher&, std::uint32_t, const V*, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
+    s += fmt::format("const std::array<AlphaIO, {}> kAlphaIO = {{{{\n{}}}}};\n", rs_.alphas.size(), io);
+    s += "struct AlphaCode {\n  bool (*test)(const V*);\n  std::uint32_t pos_begin, pos_end, neg_begin, neg_end;\n};\n";
     s += fmt::format("const std::array<AlphaCode, {}> kAlphas = {{{{\n{}}}}};\n\n", rs_.alphas.size(), alphas);
-    s += "std::uint64_t key_of(std::uint32_t index, const V* x) {\n  std::uint64_t h = 0;\n"
-         "  for (std::uint32_t k = kIndexFields[index].begin; k < kIndexFields[index].end; ++k) h = key(h, x[kKeyFields[k]]);\n"
-         "  return h;\n}\n"
-         "// A fact of alpha a in (its memory, its indexes), out, and the seeds it starts.\n"
-         "void alpha_in(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n  m.alpha_add(a, f);\n"
-         "  const AlphaCode& c = kAlphas[a];\n  const bool full = m.recomputes();\n"
-         "  for (std::uint32_t k = c.ix_begin, end = full ? c.ix_full : c.ix_end; k < end; ++k) m.index_add(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
-         "  for (std::uint32_t k = c.ex_begin, end = full ? c.ex_full : c.ex_end; k < end; ++k) m.extremes_add(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
-         "void alpha_out(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f, const V* x) {\n"
-         "  const AlphaCode& c = kAlphas[a];\n  const bool full = m.recomputes();\n"
-         "  for (std::uint32_t k = c.ix_begin, end = full ? c.ix_full : c.ix_end; k < end; ++k) m.index_erase(kAlphaIndexes[k], key_of(kAlphaIndexes[k], x), f);\n"
-         "  for (std::uint32_t k = c.ex_begin, end = full ? c.ex_full : c.ex_end; k < end; ++k) m.extremes_remove(kExtremes[k].id, x[kExtremes[k].field]);\n}\n"
+    s += "// A fact of alpha a: the seeds it starts.\n"
          "void alpha_pos(fasc_native::Matcher& m, std::uint32_t a, std::uint32_t f) {\n"
          "  for (std::uint32_t k = kAlphas[a].pos_begin; k < kAlphas[a].pos_end; ++k) kPos[k].fn(m, f, kPos[k].p);\n}\n"
          "void alpha_neg(fasc_native::Matcher& m, std::uint32_t a, const V* g, bool gain) {\n"
@@ -894,9 +914,9 @@ class Generator {
     // A fact into and out of its memories and indexes, without its matches: the part of a fact's
     // coming and going that undoing it repeats (the log puts the matches back).
     s += "void memories_in(fasc_native::Matcher& m, const std::uint32_t* acc, std::uint32_t n, std::uint32_t f, const V* x) {\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_in(m, acc[i], f, x);\n}\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) kAlphaIO[acc[i]].in(m, f, x, kAlphaIO[acc[i]].p);\n}\n"
          "void memories_out(fasc_native::Matcher& m, const std::uint32_t* acc, std::uint32_t n, std::uint32_t f, const V* x) {\n"
-         "  for (std::uint32_t i = 0; i < n; ++i) alpha_out(m, acc[i], f, x);\n"
+         "  for (std::uint32_t i = 0; i < n; ++i) kAlphaIO[acc[i]].out(m, f, x, kAlphaIO[acc[i]].p);\n"
          "  m.alpha_remove_all(f);\n}\n";
     s += "void insert(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {\n"
          "  if (arity > kStride) return;  // no condition has so many fields\n"
