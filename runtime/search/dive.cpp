@@ -30,7 +30,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   DiveResult r;
   Environment env(rs, o.match, Trail::On, o.start);
   Estimator est(rs);
-  env.track(est);
+  if (!est.zero()) env.track(est);  // the zero estimate counts nothing
   std::unordered_set<std::uint64_t> seen;
   std::vector<Level> stack;
   std::vector<PlanStep> path;

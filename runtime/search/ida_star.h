@@ -54,7 +54,7 @@ class IdaStar {
         budget_(o_, shared ? shared->start : std::chrono::steady_clock::now()),
         commute_(o.commute), shared_(shared) {
     if (o.symmetry) symmetry_.emplace(rs);
-    env_.track(estimator_);
+    if (!estimator_.zero()) env_.track(estimator_);  // the zero estimate counts nothing
     push_path(state());
   }
 
