@@ -201,9 +201,16 @@ class Matcher {
   }
   // Takes f out of every alpha memory it is in.
   [[gnu::noinline]] void alpha_remove_all(std::uint32_t f) {
+    alpha_remove_all(f, [](std::uint32_t) {});
+  }
+  // The same, calling before(alpha) for each (newest first) before f leaves it: one walk of
+  // f's memberships where alphas_of and then alpha_remove_all took two.
+  template <class Before>
+  void alpha_remove_all(std::uint32_t f, Before&& before) {
     std::uint32_t m = member_head_[f];
     while (m != kNone) {
       const Member mine = members_[m];
+      before(mine.alpha);
       auto& items = alpha_items_[mine.alpha];
       std::uint32_t moved = items.back();
       items[mine.pos] = moved;
