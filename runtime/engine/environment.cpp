@@ -374,9 +374,8 @@ void Environment::track(FactCounter& e) {
 
 void Environment::undo(Mark m) {
   while (trail_.size() > m) {
-    Entry e = std::move(trail_.back());
-    trail_.pop_back();
-    std::visit([&](auto& x) {
+    // Undone in place (an undo records nothing), then popped.
+    std::visit([&](const auto& x) {
       using T = std::decay_t<decltype(x)>;
       if constexpr (std::is_same_v<T, Inserted> || std::is_same_v<T, Erased> || std::is_same_v<T, Arrived>) {
         undo(x);
@@ -388,7 +387,8 @@ void Environment::undo(Mark m) {
       } else {
         ticks_[x.rule] = x.time;
       }
-    }, e);
+    }, trail_.back());
+    trail_.pop_back();
   }
 }
 
