@@ -700,7 +700,8 @@ class Generator {
     // key computed from the fact's fields inline, then each extreme; those a whole join reads
     // first (all a recomputing matcher keeps), the others only when the matcher keeps its
     // matches. The ids come from the alpha's table (kA_a), so alphas whose upkeep reads the same
-    // fields share one function (io_K): a rule set's size adds tables, its shapes functions.
+    // fields share one pair of functions (io_in_K, io_out_K): a rule set's size adds tables, its
+    // shapes functions.
     std::map<std::string, std::uint32_t> io_shapes;
     std::string io_texts, io_tables, io;
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
@@ -724,7 +725,10 @@ class Generator {
       auto body = [](const std::string& full, const std::string& more) {
         return more.empty() ? full : full + "  if (m.recomputes()) return;\n" + more;
       };
-      std::string text = "  m.alpha_add(p[0], f);\n" + body(in_full, in_more) + "}\nvoid io_out_@(fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x, [[maybe_unused]] const std::uint32_t* p) {\n" +
+      // The pair's text, io_out_K's name left as @ until the shape has its number.
+      std::string text = "  m.alpha_add(p[0], f);\n" + body(in_full, in_more) +
+                         "}\nvoid io_out_@(fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x,\n"
+                         "              [[maybe_unused]] const std::uint32_t* p) {\n" +
                          body(out_full, out_more);
       auto [it, added] = io_shapes.emplace(text, static_cast<std::uint32_t>(io_shapes.size()));
       if (added) {
