@@ -35,7 +35,7 @@ class WorkingMemory {
   void adopt_fields(std::vector<Value> values) { values_.adopt(std::move(values)); }
   // Fields kept in the pool for a fact not in the state (yet, or any more): the delayed list's,
   // and a search's erased facts, which its undo puts back where they lie. store() copies them in
-  // and gives their offset, release() frees the place.
+  // and gives their offset (fields not already in this pool), release() frees the place.
   std::uint32_t store(std::span<const Value> fields) { return values_.put(fields); }
   void release(std::uint32_t offset, std::uint16_t arity) { values_.free(offset, arity); }
   // The `arity` fields at `offset` in the pool (stored, adopted, or a fact's).
