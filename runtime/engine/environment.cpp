@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <iterator>
 #include <stdexcept>
 
 #include <boost/container/small_vector.hpp>
@@ -354,7 +355,9 @@ void Environment::delayed_in(Key key, std::span<const Value> fields) {
 void Environment::delayed_back(Key key, const Pending& p) {
   sums_.add_delayed(p.terms, 1);
   if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), 1);
-  delayed_.emplace(key, p);
+  auto at = delayed_.end();
+  while (at != delayed_.begin() && key < std::prev(at)->first) --at;
+  delayed_.emplace(at, key, p);
 }
 
 Environment::Pending Environment::delayed_out(Delayed::iterator it) {
@@ -380,7 +383,8 @@ void Environment::undo(Mark m) {
       if constexpr (std::is_same_v<T, Inserted> || std::is_same_v<T, Erased> || std::is_same_v<T, Arrived>) {
         undo(x);
       } else if constexpr (std::is_same_v<T, DelayedIn>) {
-        Pending p = delayed_out(delayed_.find(x.key));
+        auto at = std::lower_bound(delayed_.begin(), delayed_.end(), x.key, [](const auto& e, const Key& k) { return e.first < k; });
+        Pending p = delayed_out(at);
         wm_.release(p.offset, p.arity);
       } else if constexpr (std::is_same_v<T, TimeWas>) {
         now_ = x.time;

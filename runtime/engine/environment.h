@@ -15,7 +15,6 @@
 #include <variant>
 #include <vector>
 
-#include <boost/container/flat_map.hpp>
 
 #include "engine/firing.h"
 #include "detail/agenda.h"
@@ -84,7 +83,9 @@ class Environment {
     FactHash hash;  // fact_hash(fields)
     DelayedTerms terms;
   };
-  using Delayed = boost::container::flat_map<Key, Pending>;
+  // Sorted by key; an entry goes in at the place a scan from the end finds (a fact scheduled now
+  // is due after most of those in flight; one put back by an undo goes where it was).
+  using Delayed = std::vector<std::pair<Key, Pending>>;
   // The facts on the delayed list, in no particular order.
   struct PendingFacts {
     const Delayed& m;
