@@ -725,18 +725,14 @@ class Generator {
       auto body = [](const std::string& full, const std::string& more) {
         return more.empty() ? full : full + "  if (m.recomputes()) return;\n" + more;
       };
-      // The pair's text, io_out_K's name left as @ until the shape has its number.
-      std::string text = "  m.alpha_add(p[0], f);\n" + body(in_full, in_more) +
-                         "}\nvoid io_out_@(fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x,\n"
-                         "              [[maybe_unused]] const std::uint32_t* p) {\n" +
-                         body(out_full, out_more);
-      auto [it, added] = io_shapes.emplace(text, static_cast<std::uint32_t>(io_shapes.size()));
-      if (added) {
-        std::string named = text;
-        named.replace(named.find('@'), 1, std::to_string(it->second));
-        io_texts += fmt::format("void io_in_{}(fasc_native::Matcher& m, std::uint32_t f, [[maybe_unused]] const V* x, const std::uint32_t* p) {{\n{}}}\n",
-                                it->second, named);
-      }
+      std::string in = "  m.alpha_add(p[0], f);\n" + body(in_full, in_more), out = body(out_full, out_more);
+      auto [it, added] = io_shapes.emplace(in + '\0' + out, static_cast<std::uint32_t>(io_shapes.size()));
+      if (added)
+        io_texts += fmt::format(
+            "void io_in_{0}(fasc_native::Matcher& m, std::uint32_t f, [[maybe_unused]] const V* x, const std::uint32_t* p) {{\n{1}}}\n"
+            "void io_out_{0}(fasc_native::Matcher& m, [[maybe_unused]] std::uint32_t f, [[maybe_unused]] const V* x,\n"
+            "              [[maybe_unused]] const std::uint32_t* p) {{\n{2}}}\n",
+            it->second, in, out);
       io_tables += fmt::format("constexpr std::uint32_t kA_{}[] = {{{}}};\n", a, table);
       io += fmt::format("    {{io_in_{0}, io_out_{0}, kA_{1}}},\n", it->second, a);
       for (const SeedCall& c : pos_[a]) pos += fmt::format("    {{shape_{}, {}}},\n", c.shape, c.table), ++npos;

@@ -198,8 +198,10 @@ class Environment {
   void insert_ahead(std::size_t n, Fields fields_of, Insert insert_one);
   // The same for a list whose values the working memory takes as its own (Environment's `init`).
   void adopt_initial(FactList& facts);
-  // insert()'s part after the working memory's.
+  // insert()'s part after the working memory's, and its undo (the fact out of the working memory
+  // again, its fields freed or, keep_fields, left where they are).
   void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record);
+  void unadmit(FactId id, std::size_t log, bool keep_fields);
   // A fact onto the delayed list (its fields stored in the pool), an entry back onto it as it
   // was, and an entry off it (its fields left where they are: the caller's to insert or release).
   void delayed_in(Key key, std::span<const Value> fields);

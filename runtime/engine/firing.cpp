@@ -39,9 +39,7 @@ namespace {
 // false when an expression cannot be computed.
 bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
                    Value& delay) {
-  std::size_t n = 0;
-  for (const auto* ts : {&rule.adds, &rule.actions})
-    for (const Template& t : *ts) n += t.fields.size();
+  std::size_t n = rhs_fields(rule);
   if (out.computed.size() < n) out.computed.resize(n, Value::integer(0));
   if (!m.evaluate(a, wm, {out.computed.data(), n}, delay)) return false;
   const Value* v = out.computed.data();

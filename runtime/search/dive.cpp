@@ -32,48 +32,41 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   Estimator est(rs);
   if (!est.zero()) env.track(est);  // the zero estimate counts nothing
   std::unordered_set<std::uint64_t> seen;
-  std::vector<Level> stack;
+  // The dive's path of environments: levels[0, depth), each kept with its storage when the
+  // dive backs out of it, so entering a node allocates nothing once they have grown.
+  std::vector<Level> levels;
+  std::size_t depth = 0;
   std::vector<PlanStep> path;
-  EvaluatedFiring e;
 
   // The enabled activations here and the f of the child each makes (from the estimator's
   // counts, without firing it: its firing evaluated into evals, which firing the child applies
-  // then). With the zero estimate a child's f is the time: nothing is evaluated before a firing.
+  // then). With the zero estimate a child's f is the time: a firing is evaluated when it is done.
   const bool evaluate = !est.zero();
   auto children = [&](std::vector<Activation>& acts, std::vector<std::pair<Time, std::size_t>>& order,
                       std::vector<EvaluatedFiring>& evals) {
     env.activations(acts);
     order.clear();
-    if (evaluate && evals.size() < acts.size()) evals.resize(acts.size());
+    if (evals.size() < acts.size()) evals.resize(acts.size());
     for (std::size_t i = 0; i < acts.size(); ++i) {
-      if (!evaluate) {
-        order.emplace_back(env.time(), i);
-        continue;
-      }
-      evaluate_firing(rs, env.facts(), acts[i], evals[i]);
-      order.emplace_back(env.time() + est.after(env.facts(), evals[i]), i);
+      if (evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
+      order.emplace_back(env.time() + (evaluate ? est.after(env.facts(), evals[i]) : Time()), i);
     }
   };
-  // Fires child i of `acts` (in the environment its firing was evaluated in, if it was) and puts
-  // its step on the path.
+  // Fires child i of `acts` (in the environment its firing was evaluated in) and puts its step on
+  // the path.
   auto fire_onto_path = [&](const std::vector<Activation>& acts, std::vector<EvaluatedFiring>& evals, std::size_t i) {
-    PlanStep step{env.time(), acts[i].rule, {}, Time()};
-    const EvaluatedFiring* done = &e;
-    if (evaluate) {
-      env.apply(acts[i], evals[i]);
-      done = &evals[i];
-    } else {
-      env.fire(acts[i], e);
-    }
-    step.actions = done->actions;
-    step.duration = done->delay;
-    path.push_back(std::move(step));
+    if (!evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
+    path.push_back(PlanStep{env.time(), acts[i].rule, evals[i].actions, evals[i].delay});
+    env.apply(acts[i], evals[i]);
   };
   // Enters the environment now current; false when it is a dead end already seen.
   auto enter = [&](bool by_firing, Environment::Mark mark) {
     if (!seen.insert(env.hash()).second) return false;
     ++r.expanded;
-    Level& l = stack.emplace_back();
+    if (depth == levels.size()) levels.emplace_back();
+    Level& l = levels[depth++];
+    l.next = 0;
+    l.waited = false;
     l.by_firing = by_firing;
     l.mark = mark;
     children(l.acts, l.order, l.evals);
@@ -149,9 +142,9 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
     seen.clear();
     if (out_of_budget()) return r;
     enter(false, env.mark());
-    while (!stack.empty()) {
+    while (depth > 0) {
       if (out_of_budget()) return r;
-      Level& l = stack.back();
+      Level& l = levels[depth - 1];
       Environment::Mark m = env.mark();
       bool moved = false, by_firing = false;
       if (l.next < l.order.size()) {
@@ -174,7 +167,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
         // Every child tried: back to the parent.
         if (l.by_firing) path.pop_back();
         env.undo(l.mark);
-        stack.pop_back();
+        --depth;
         continue;
       }
       if (!moved) continue;
