@@ -93,11 +93,11 @@ struct Session::Impl {
     f.rule = rule.name;
     f.time = env.time();
     f.duration = scratch.delay;
-    f.actions = api::to_facts(scratch.actions, world.symbols);
+    f.actions = api::to_facts(scratch.actions.vectors(), world.symbols);
     if (scratch.delay > Time() && !scratch.adds.empty()) {
       Time end = arrival_time(rule, env.time(), scratch.delay);
       f.operation = next_op++;
-      ops.push_back(Op{f.operation, a.rule, env.time(), end, scratch.adds});
+      ops.push_back(Op{f.operation, a.rule, env.time(), end, scratch.adds.vectors()});
       scratch.adds.clear();
     }
     env.retire(h);

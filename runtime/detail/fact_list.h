@@ -91,14 +91,14 @@ class FactList {
   // as its fields' pool: working_memory.h, adopt_fields).
   [[nodiscard]] std::vector<Value> take_values() { return std::exchange(values_, {}); }
 
-  // The facts as vectors: what a schedule step, a report or a firing record keeps of a firing's.
+  // The facts as vectors (it allocates, so each use names it; no implicit conversion): what a
+  // schedule step, a report or a firing record keeps of a firing's.
   [[nodiscard]] std::vector<std::vector<Value>> vectors() const {
     std::vector<std::vector<Value>> out;
     out.reserve(size());
     for (std::span<const Value> f : *this) out.emplace_back(f.begin(), f.end());
     return out;
   }
-  operator std::vector<std::vector<Value>>() const { return vectors(); }  // NOLINT: kept as vectors
 
   friend bool operator==(const FactList&, const FactList&) = default;
   friend bool operator==(const FactList& a, const std::vector<std::vector<Value>>& b) {

@@ -339,7 +339,7 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
           for (FactId f : a.facts)
             p.matched.push_back(f.valid() ? std::vector<Value>(wm_.fields(f).begin(), wm_.fields(f).end()) : std::vector<Value>{});
           fire(a, e);
-          p.actions = e.actions;
+          p.actions = e.actions.vectors();
           p.delay = e.delay;
         }
       }

@@ -56,7 +56,7 @@ ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep
         chosen = &a;
         break;
       }
-      r.offered.push_back(scratch.actions);
+      r.offered.push_back(scratch.actions.vectors());
     }
     if (!chosen) {
       r.failure = any ? ReplayResult::Failure::NoSuchAction : ReplayResult::Failure::NotEnabled;
@@ -65,7 +65,7 @@ ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep
       return r;
     }
     env.fire(*chosen, scratch);
-    r.fired.push_back({env.time(), scratch.actions, scratch.delay});
+    r.fired.push_back({env.time(), scratch.actions.vectors(), scratch.delay});
   }
   r.offered.clear();
   // The last steps' facts arrive; the goal holds then, or never.

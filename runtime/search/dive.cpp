@@ -56,7 +56,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   // the path.
   auto fire_onto_path = [&](const std::vector<Activation>& acts, std::vector<EvaluatedFiring>& evals, std::size_t i) {
     if (!evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
-    path.push_back(PlanStep{env.time(), acts[i].rule, evals[i].actions, evals[i].delay});
+    path.push_back(PlanStep{env.time(), acts[i].rule, evals[i].actions.vectors(), evals[i].delay});
     env.apply(acts[i], evals[i]);
   };
   // Enters the environment now current; false when it is a dead end already seen.

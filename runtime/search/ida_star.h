@@ -300,7 +300,7 @@ class IdaStar {
   void record_path() {
     best_.clear();
     for (std::size_t d = 0; d < depth_; ++d)
-      if (const Frame& fr = *frames_[d]; fr.rule.valid()) best_.push_back(PlanStep{fr.time, fr.rule, fr.fired.actions, fr.fired.delay});
+      if (const Frame& fr = *frames_[d]; fr.rule.valid()) best_.push_back(PlanStep{fr.time, fr.rule, fr.fired.actions.vectors(), fr.fired.delay});
   }
 
   // Enters the node now current at depth_, whose state() is `key`: its value when it is a leaf

@@ -250,7 +250,7 @@ class Simulator {
     scratch_.delay = f.duration;
     if (!scratch_.actions.empty()) {
       f.action = action_text(scratch_.actions[0]);
-      f.actions = scratch_.actions;
+      f.actions = scratch_.actions.vectors();
       f.productive = std::find(productive_.begin(), productive_.end(), scratch_.actions[0][0]) != productive_.end();
     }
     for (FactId d : scratch_.deletes) {
@@ -261,7 +261,7 @@ class Simulator {
           report_.units[it->second].finished = env.time();
     }
     if (f.duration > Time() && !scratch_.adds.empty())
-      running_.push_back(InProgress{f.start + f.planned, arrival_time(rule, f.start, f.duration), scratch_.adds});
+      running_.push_back(InProgress{f.start + f.planned, arrival_time(rule, f.start, f.duration), scratch_.adds.vectors()});
     env.retire(h);
     env.apply(a, scratch_);
     std::erase_if(running_, [&](const InProgress& p) { return p.actual_end <= env.time(); });

@@ -53,7 +53,7 @@ TEST_CASE("a firing's facts written in place read back as written, the list reus
   CHECK(t[0][1] == Value::integer(2));
   CHECK(t[1][0] == Value::integer(3));
   CHECK(t[2].empty());
-  std::vector<std::vector<Value>> kept = t;
+  std::vector<std::vector<Value>> kept = t.vectors();
   CHECK(kept == std::vector<std::vector<Value>>{{Value::integer(1), Value::integer(2)}, {Value::integer(3)}, {}});
   CHECK(t == kept);
   std::size_t n = 0;
