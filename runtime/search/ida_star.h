@@ -282,7 +282,14 @@ class IdaStar {
     Environment::Mark mark = 0;  // the environment before the child now searched
   };
 
+  // (The frames there inline, their growth out of line: a node asks for frames five times, and
+  // the loop in each call was 2% of a native node.)
   Frame& frame_at(std::size_t d) {
+    if (d < frames_.size()) [[likely]]
+      return *frames_[d];
+    return grow_frames(d);
+  }
+  [[gnu::noinline]] Frame& grow_frames(std::size_t d) {
     while (d >= frames_.size()) frames_.push_back(std::make_unique<Frame>());
     return *frames_[d];
   }
