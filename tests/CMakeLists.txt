@@ -21,6 +21,7 @@ add_executable(fasc_unit_tests
   unit/parse/parse_test.cpp
   unit/runtime/base/distribution_test.cpp
   unit/runtime/base/fact_list_test.cpp
+  unit/runtime/base/hash_test.cpp
   unit/runtime/base/time_test.cpp
   unit/runtime/base/value_test.cpp
   unit/rete/build_network_test.cpp
