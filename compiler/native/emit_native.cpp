@@ -82,10 +82,10 @@ class Generator {
       }
       // Its whole join (for a recomputing matcher; a terminal of `not`s alone: its match at creation).
       in_full_ = true;
-      full_.push_back(seed_function(t, kNoSeed));
+      full_.push_back({seed_function(t, kNoSeed), guards(term)});
       in_full_ = false;
       if (std::none_of(term.levels.begin(), term.levels.end(), [](const Level& lv) { return !lv.negated; }))
-        inits_.push_back(full_.back());
+        inits_.push_back(full_.back().call);
     }
     std::string out = header();
     // A namespace of its own around the anonymous one: several generated sources can be compiled
@@ -153,7 +153,7 @@ class Generator {
   // a rule's author for the same order (what changes most goes last), and keeps the partial
   // matches before it in its beta memories; the memo keeps those before the run.
   void choose_memos() {
-    std::map<Head, std::size_t> changed_by;
+    std::map<Head, std::size_t>& changed_by = changed_by_;
     for (std::size_t k = 0; k < rs_.rules.size(); ++k) {
       const Rule& rule = rs_.rules[k];
       std::set<Head> heads;
@@ -494,6 +494,22 @@ class Generator {
     std::uint32_t shape;
     std::string table;
   };
+
+  // A terminal's whole join, and the memories that, empty, leave it no match: the alphas of its
+  // positive levels that some rule changes, each once (the others' facts are there from the start).
+  struct WholeJoin {
+    SeedCall call;
+    std::vector<AlphaId> guards;
+  };
+  std::vector<AlphaId> guards(const Terminal& t) const {
+    std::vector<AlphaId> out;
+    for (const Level& lv : t.levels) {
+      std::optional<Head> h = head(lv.alpha);
+      bool changed = !h || changed_by_.count(*h);
+      if (!lv.negated && changed && std::find(out.begin(), out.end(), lv.alpha) == out.end()) out.push_back(lv.alpha);
+    }
+    return out;
+  }
 
   // The function is one of shape_texts_ (generated when its shape is new).
   SeedCall seed_function(std::size_t ti, std::uint16_t seed) {
@@ -893,15 +909,29 @@ class Generator {
     s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
     // Per terminal its whole join, for a recomputing matcher: the ordinary rules', the
     // unconditional rules', the goal's.
-    std::string ordinary, periodic, goal;
+    // Each with its guards (WholeJoin), which whole_join() looks at first.
+    std::string ordinary, periodic, goal, guards;
     std::size_t nordinary = 0, nperiodic = 0;
     for (std::size_t t = 0; t < terminals_.size(); ++t) {
-      std::string call = fmt::format("    {{shape_{}, {}}},\n", full_[t].shape, full_[t].table);
-      if (!terminals_[t].rule) goal = fmt::format("  shape_{}(m, {});\n", full_[t].shape, full_[t].table);
-      else if (rs_.rules[*terminals_[t].rule].unconditional) periodic += call, ++nperiodic;
-      else ordinary += call, ++nordinary;
+      const WholeJoin& w = full_[t];
+      std::string list;
+      for (AlphaId a : w.guards) list += fmt::format("{}u, ", a.value);
+      if (!w.guards.empty()) guards += fmt::format("constexpr std::uint32_t kG_{}[] = {{{}}};  // {}\n", t, list, terminals_[t].label);
+      std::string full = fmt::format("{{shape_{}, {}, {}, {}u}}", w.call.shape, w.call.table,
+                                     w.guards.empty() ? std::string("nullptr") : fmt::format("kG_{}", t), w.guards.size());
+      if (!terminals_[t].rule) goal = fmt::format("  whole_join(m, Full{});\n", full);
+      else if (rs_.rules[*terminals_[t].rule].unconditional) periodic += "    " + full + ",\n", ++nperiodic;
+      else ordinary += "    " + full + ",\n", ++nordinary;
     }
-    s += "struct Full {\n  void (*fn)(fasc_native::Matcher&, const std::uint32_t*);\n  const std::uint32_t* p;\n};\n";
+    s += "struct Full {\n  void (*fn)(fasc_native::Matcher&, const std::uint32_t*);\n  const std::uint32_t* p;\n"
+         "  const std::uint32_t* guards;  // alphas: one empty, the join has no match\n  std::uint32_t nguards;\n};\n";
+    s += guards;
+    s += "// A terminal's whole join, unless one of its guards' memories is empty (then it has no match,\n"
+         "// and a join would find that out only after looping over the levels before).\n"
+         "void whole_join(fasc_native::Matcher& m, const Full& f) {\n"
+         "  for (std::uint32_t i = 0; i < f.nguards; ++i)\n"
+         "    if (m.items(f.guards[i]).empty()) return;\n"
+         "  f.fn(m, f.p);\n}\n";
     s += fmt::format("const std::array<Full, {}> kFull = {{{{\n{}}}}};\n", nordinary, ordinary);
     s += fmt::format("const std::array<Full, {}> kFullPeriodic = {{{{\n{}}}}};\n\n", nperiodic, periodic);
     s += "void* create(const fasc_native_host* host, std::uint32_t flags) {\n";
@@ -970,7 +1000,7 @@ class Generator {
          "  if (!m.recomputes()) return m.goal_matches();\n  m.collect();\n" + goal + "  return m.goal_matches();\n}\n";
     s += "const std::uint32_t* matches(void* p, int periodic, std::uint64_t* words) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n  m.collect();\n"
-         "  for (const Full& f : periodic ? std::span<const Full>(kFullPeriodic) : std::span<const Full>(kFull)) f.fn(m, f.p);\n"
+         "  for (const Full& f : periodic ? std::span<const Full>(kFullPeriodic) : std::span<const Full>(kFull)) whole_join(m, f);\n"
          "  *words = m.collected().size();\n  return m.collected().data();\n}\n";
     s += "int evaluate(std::uint32_t rule, const fasc_value* const* rows, fasc_value* out, fasc_value* delay) {\n"
          "  const Fire& f = kFire[rule];\n"
@@ -1015,7 +1045,8 @@ class Generator {
   std::string params_;                            // the parameter tables
   std::vector<std::vector<SeedCall>> pos_, neg_;  // per alpha: the seeds a fact of it starts
   std::vector<SeedCall> inits_;
-  std::vector<SeedCall> full_;  // per terminal: its whole join
+  std::vector<WholeJoin> full_;  // per terminal: its whole join
+  std::map<Head, std::size_t> changed_by_;  // per predicate: the rules that add or delete it
   // Generating a whole join; the indexes and extremes one reads (a recomputing matcher keeps
   // only those).
   bool in_full_ = false;
