@@ -70,7 +70,9 @@ void NativeMatcher::activations(bool periodic, std::vector<Activation>& out) con
 
 void NativeMatcher::keep_log() { api_.keep_log(matcher_); }
 
-std::size_t NativeMatcher::log_mark() const { return api_.log_mark(matcher_); }
+// A recomputing module keeps no matches, so nothing to log (its log stays empty): the mark is 0,
+// without the call (four and a half a search node).
+std::size_t NativeMatcher::log_mark() const { return recompute_ ? 0 : api_.log_mark(matcher_); }
 
 void NativeMatcher::undo_insert(FactId f, std::size_t mark) { api_.uninsert(matcher_, f.value, mark); }
 
