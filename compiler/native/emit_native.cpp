@@ -935,7 +935,7 @@ class Generator {
     s += fmt::format("const std::array<Full, {}> kFull = {{{{\n{}}}}};\n", nordinary, ordinary);
     s += fmt::format("const std::array<Full, {}> kFullPeriodic = {{{{\n{}}}}};\n\n", nperiodic, periodic);
     s += "void* create(const fasc_native_host* host, std::uint32_t flags) {\n";
-    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, kStride, {}u, {}u, {}u, {}u, {}u, kMemoKeys);\n", levels, rs_.alphas.size(),
+    s += fmt::format("  auto* m = new fasc_native::Matcher(*host, {}u, {}u, {}u, {}u, {}u, kMemoKeys);\n", levels, rs_.alphas.size(),
                      indexes_.size(), extremes_.size(), memo_terminal_.size());
     s += "  if (flags & FASC_NATIVE_RECOMPUTE) {\n    m->recompute();\n    return m;\n  }\n";
     for (const SeedCall& c : inits_) s += fmt::format("  shape_{}(*m, {});\n", c.shape, c.table);
@@ -952,11 +952,11 @@ class Generator {
          "// alphas it was in are not needed after).\n"
          "void memories_out_all(fasc_native::Matcher& m, std::uint32_t f, const V* x) {\n"
          "  m.alpha_remove_all(f, [&](std::uint32_t a) { kAlphaIO[a].out(m, f, x, kAlphaIO[a].p); });\n}\n";
-    s += "void insert(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {\n"
+    s += "void insert(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
          "  if (arity > kStride) return;  // no condition has so many fields\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
-         "  const V* x = m.store(f, fields, arity);\n"
+         "  const V* x = m.store(f, offset);\n"
          "  std::uint32_t n = accept(x, arity, acc.data());\n"
          "  if (m.recomputes()) return memories_in(m, acc.data(), n, f, x);\n"
          "  // The matches f blocks go first, found in the memories without it; then f goes in, and\n"
@@ -988,11 +988,11 @@ class Generator {
          "  if (!m.present(f)) return;\n"
          "  memories_out_all(m, f, m.row(f));\n"
          "  m.forget(f);\n}\n"
-         "void unerase(void* p, std::uint32_t f, const fasc_value* fields, std::uint32_t arity, std::uint64_t mark) {\n"
+         "void unerase(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity, std::uint64_t mark) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (arity <= kStride) {\n"
          "    std::array<std::uint32_t, kMaxAccept> acc;\n"
-         "    const V* x = m.store(f, fields, arity);\n"
+         "    const V* x = m.store(f, offset);\n"
          "    memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
          "  }\n"
          "  m.rewind(mark);\n}\n";

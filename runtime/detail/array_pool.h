@@ -55,6 +55,8 @@ class ArrayPool {
   // Room for `more` items beyond those taken, without growing.
   void reserve(std::size_t more) { items_.reserve(items_.size() + more); }
   [[nodiscard]] std::span<const T> get(std::uint32_t offset, std::size_t length) const { return {items_.data() + offset, length}; }
+  // Where the items start (until the pool grows or adopts).
+  [[nodiscard]] const T* data() const { return items_.data(); }
   [[nodiscard]] const T& operator[](std::size_t i) const { return items_[i]; }
   T& operator[](std::size_t i) { return items_[i]; }
 

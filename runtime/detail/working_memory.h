@@ -68,8 +68,10 @@ class WorkingMemory {
     return values_.get(r.offset, r.arity);
   }
   [[nodiscard]] std::uint64_t tag(FactId id) const { return facts_[id.index()].tag; }
-  // Where the fact's fields are in the pool.
+  // Where the fact's fields are in the pool, and where the pool starts (until it grows: a store
+  // or insert may move it).
   [[nodiscard]] std::uint32_t offset(FactId id) const { return facts_[id.index()].offset; }
+  [[nodiscard]] const Value* pool() const { return values_.data(); }
   // fact_hash(fields(id)), kept since the fact came in.
   [[nodiscard]] FactHash hashes(FactId id) const { return {facts_[id.index()].hash, facts_[id.index()].alt}; }
   [[nodiscard]] std::size_t size() const { return live_; }

@@ -13,7 +13,7 @@ extern "C" {
 #endif
 
 /* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
-#define FASC_NATIVE_ABI 4
+#define FASC_NATIVE_ABI 5
 /* A level of a match with no fact (a `not`). */
 #define FASC_NO_FACT 0xFFFFFFFFu
 /* The rule index the goal's matches are reported under (it has no activation). */
@@ -30,13 +30,18 @@ typedef struct fasc_value {
   uint8_t kind;
 } fasc_value;
 
-/* What the module calls: a new match of rule `rule` (its facts per level, FASC_NO_FACT at a
+/* The host keeps every fact's fields, and the module reads them where they are: `*fields` is
+ * the start of the host's pool of fields (fasc_value each), and a fact's are at the offset
+ * insert() and unerase() gave, there while the fact is. The pool may move between calls; the
+ * host keeps *fields current before each call into the module, which reads it afresh in each.
+ * What the module calls: a new match of rule `rule` (its facts per level, FASC_NO_FACT at a
  * `not`) gives an activation handle; a match that goes takes its handle back. The goal's matches
  * are counted in the module and never reported. With its undo log kept (keep_log), a match that
  * goes suspends its activation instead (out of the agenda, its handle still its own), and an
  * undo brings it back (resume) or removes it. */
 typedef struct fasc_native_host {
   void* ctx;
+  const fasc_value* const* fields;
   uint32_t (*add)(void* ctx, uint32_t rule, const uint32_t* facts);
   void (*remove)(void* ctx, uint32_t handle);
   void (*suspend)(void* ctx, uint32_t handle);
@@ -54,8 +59,9 @@ typedef struct fasc_native_module {
   /* One matcher: its memories start empty (no facts); `flags`: FASC_NATIVE_RECOMPUTE or 0. */
   void* (*create)(const fasc_native_host* host, uint32_t flags);
   void (*destroy)(void* matcher);
-  /* A fact entered the state list (`fields`, `arity` of them), or is about to leave it. */
-  void (*insert)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity);
+  /* A fact entered the state list (its `arity` fields at `offset` in the host's pool), or is
+   * about to leave it. */
+  void (*insert)(void* matcher, uint32_t fact, uint32_t offset, uint32_t arity);
   void (*erase)(void* matcher, uint32_t fact);
   /* From now on, log every change for the undos below (a search's backtracking). */
   void (*keep_log)(void* matcher);
@@ -64,8 +70,8 @@ typedef struct fasc_native_module {
   /* Undo insert(fact) (the newest change not undone, logged from `mark`): the matches it made go,
    * the ones it blocked come back, without matching. */
   void (*uninsert)(void* matcher, uint32_t fact, uint64_t mark);
-  /* Undo erase(fact) likewise: the fact is back, under the same id, with these fields. */
-  void (*unerase)(void* matcher, uint32_t fact, const fasc_value* fields, uint32_t arity, uint64_t mark);
+  /* Undo erase(fact) likewise: the fact is back, under the same id, its fields at `offset`. */
+  void (*unerase)(void* matcher, uint32_t fact, uint32_t offset, uint32_t arity, uint64_t mark);
   /* The matches of the goal's conditions that hold now. */
   uint64_t (*goal_matches)(void* matcher);
   /* A recomputing matcher's matches now, of the unconditional rules (periodic 1) or of the others

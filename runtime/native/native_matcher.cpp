@@ -8,7 +8,8 @@
 namespace fas {
 
 NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda, bool recompute)
-    : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), host_{this, &NativeMatcher::add, &NativeMatcher::remove, &NativeMatcher::suspend, &NativeMatcher::resume},
+    : rs_(rs), wm_(wm), agenda_(agenda), api_(rs.native->api()), fields_(reinterpret_cast<const fasc_value*>(wm.pool())),
+      host_{this, &fields_, &NativeMatcher::add, &NativeMatcher::remove, &NativeMatcher::suspend, &NativeMatcher::resume},
       recompute_(recompute), matcher_(api_.create(&host_, recompute ? FASC_NATIVE_RECOMPUTE : 0u)) {}
 
 NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
@@ -39,23 +40,27 @@ void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<Nativ
 void NativeMatcher::suspend(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.suspend(handle); }
 void NativeMatcher::resume(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.resume(handle); }
 
-std::pair<const fasc_value*, std::uint32_t> NativeMatcher::row(FactId f) const {
-  std::span<const Value> fields = wm_.fields(f);
-  // The layouts are asserted equal (native_module.h); the module copies the fields into its own rows.
-  return {reinterpret_cast<const fasc_value*>(fields.data()), static_cast<std::uint32_t>(fields.size())};
-}
+// The layouts are asserted equal (native_module.h).
+void NativeMatcher::sync() const { fields_ = reinterpret_cast<const fasc_value*>(wm_.pool()); }
 
 void NativeMatcher::on_insert(FactId f) {
-  auto [fields, arity] = row(f);
-  api_.insert(matcher_, f.value, fields, arity);
+  sync();
+  api_.insert(matcher_, f.value, wm_.offset(f), arity(f));
 }
 
-void NativeMatcher::on_erase(FactId f) { api_.erase(matcher_, f.value); }
+void NativeMatcher::on_erase(FactId f) {
+  sync();
+  api_.erase(matcher_, f.value);
+}
 
-std::size_t NativeMatcher::goal_matches() const { return api_.goal_matches(matcher_); }
+std::size_t NativeMatcher::goal_matches() const {
+  sync();
+  return api_.goal_matches(matcher_);
+}
 
 void NativeMatcher::activations(bool periodic, std::vector<Activation>& out) const {
   std::uint64_t words = 0;
+  sync();
   const std::uint32_t* m = api_.matches(matcher_, periodic ? 1 : 0, &words);
   out.clear();
   for (const std::uint32_t* end = m + words; m < end;) {
@@ -74,11 +79,14 @@ void NativeMatcher::keep_log() { api_.keep_log(matcher_); }
 // without the call (four and a half a search node).
 std::size_t NativeMatcher::log_mark() const { return recompute_ ? 0 : api_.log_mark(matcher_); }
 
-void NativeMatcher::undo_insert(FactId f, std::size_t mark) { api_.uninsert(matcher_, f.value, mark); }
+void NativeMatcher::undo_insert(FactId f, std::size_t mark) {
+  sync();
+  api_.uninsert(matcher_, f.value, mark);
+}
 
 void NativeMatcher::undo_erase(FactId f, std::size_t mark) {
-  auto [fields, arity] = row(f);
-  api_.unerase(matcher_, f.value, fields, arity, mark);
+  sync();
+  api_.unerase(matcher_, f.value, wm_.offset(f), arity(f), mark);
 }
 
 }  // namespace fas

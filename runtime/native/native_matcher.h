@@ -4,8 +4,6 @@
 // exactly as the RETE interpreter does (match/rete_matcher.h).
 #pragma once
 
-#include <utility>
-
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
 #include "detail/working_memory.h"
@@ -36,13 +34,16 @@ class NativeMatcher final : public DeltaMatcher {
   static void remove(void* self, std::uint32_t handle);
   static void suspend(void* self, std::uint32_t handle);
   static void resume(void* self, std::uint32_t handle);
-  // A fact's fields as the module reads them, and how many.
-  [[nodiscard]] std::pair<const fasc_value*, std::uint32_t> row(FactId f) const;
+  // The module reads the facts' fields in the working memory's pool: where it starts now, for
+  // the module's next call (fasc_native_host::fields points here).
+  void sync() const;
+  [[nodiscard]] std::uint32_t arity(FactId f) const { return static_cast<std::uint32_t>(wm_.fields(f).size()); }
 
   const CompiledRules& rs_;
   const WorkingMemory& wm_;
   Agenda& agenda_;
   const fasc_native_module& api_;
+  mutable const fasc_value* fields_;
   fasc_native_host host_;
   bool recompute_;
   void* matcher_;

@@ -137,10 +137,9 @@ class Matcher {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
   // `memo_keys`: the most indexes any memo has.
-  Matcher(const fasc_native_host& host, std::uint32_t stride, std::uint32_t levels, std::uint32_t alphas,
-          std::uint32_t indexes, std::uint32_t extremes, std::uint32_t memos, std::uint32_t memo_keys)
+  Matcher(const fasc_native_host& host, std::uint32_t levels, std::uint32_t alphas, std::uint32_t indexes,
+          std::uint32_t extremes, std::uint32_t memos, std::uint32_t memo_keys)
       : host_(host),
-        stride_(stride),
         levels_(levels),
         memo_keys_(memo_keys),
         alpha_items_(alphas),
@@ -148,13 +147,14 @@ class Matcher {
         extremes_(extremes),
         memo_items_(memos) {}
 
-  [[nodiscard]] const V* row(std::uint32_t f) const { return rows_.data() + static_cast<std::size_t>(f) * stride_; }
+  // A fact's fields, where the host keeps them (fasc_native_host::fields).
+  [[nodiscard]] const V* row(std::uint32_t f) const { return reinterpret_cast<const V*>(*host_.fields) + offsets_[f]; }
   [[nodiscard]] bool present(std::uint32_t f) const { return f < present_.size() && present_[f]; }
   [[nodiscard]] const std::vector<std::uint32_t>& items(std::uint32_t alpha) const { return alpha_items_[alpha]; }
   [[nodiscard]] std::uint64_t goal_matches() const { return goal_; }
 
-  // The fact's row, kept until it is erased (its first `arity` fields; arity <= stride).
-  [[gnu::noinline]] const V* store(std::uint32_t f, const fasc_value* fields, std::uint32_t arity) {
+  // The fact is present, its fields at `offset` in the host's pool until it is erased.
+  [[gnu::noinline]] const V* store(std::uint32_t f, std::uint32_t offset) {
     if (f >= present_.size()) {
       // Ids come in order as a data file loads: room made by doubling, not one id at a time, and
       // filled a chunk of ids at a time, so that the room not yet used is memory not yet touched
@@ -167,12 +167,12 @@ class Matcher {
         per_fact.resize(n * width, fill);
       };
       fit(present_, 1, std::uint8_t{0});
-      fit(rows_, stride_, V{});
+      fit(offsets_, 1, std::uint32_t{0});
       fit(member_head_, 1, kNone);
       fit(fact_head_, 1, kNone);
       fit(links_, 1, std::uint32_t{0});
     }
-    std::memcpy(static_cast<void*>(rows_.data() + static_cast<std::size_t>(f) * stride_), fields, arity * sizeof(V));
+    offsets_[f] = offset;
     present_[f] = 1;
     return row(f);
   }
@@ -505,8 +505,8 @@ class Matcher {
   }
 
   fasc_native_host host_;
-  std::uint32_t stride_, levels_, memo_keys_;
-  std::vector<V> rows_;
+  std::uint32_t levels_, memo_keys_;
+  std::vector<std::uint32_t> offsets_;  // per fact: its fields' in the host's pool
   std::vector<std::uint8_t> present_;
   std::vector<std::vector<std::uint32_t>> alpha_items_;
   // Per fact, the alpha memories it is in: a list of members (its alpha and its position there)
