@@ -1,7 +1,7 @@
 // The matcher seam's native side: one session's instance of a rule set's generated matcher
-// (native/native_module.h). The module keeps its own rows and memories; this class hands it
-// each fact coming and going and turns the matches it reports into the agenda's activations,
-// exactly as the RETE interpreter does (match/rete_matcher.h).
+// (native/native_module.h). The module keeps its memories and reads the facts in the working
+// memory; this class hands it each fact coming and going and turns the matches it reports into
+// the agenda's activations, exactly as the RETE interpreter does (match/rete_matcher.h).
 #pragma once
 
 #include "detail/agenda.h"
