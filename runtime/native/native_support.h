@@ -153,25 +153,11 @@ class Matcher {
   [[nodiscard]] const std::vector<std::uint32_t>& items(std::uint32_t alpha) const { return alpha_items_[alpha]; }
   [[nodiscard]] std::uint64_t goal_matches() const { return goal_; }
 
-  // The fact is present, its fields at `offset` in the host's pool until it is erased.
-  [[gnu::noinline]] const V* store(std::uint32_t f, std::uint32_t offset) {
-    if (f >= present_.size()) {
-      // Ids come in order as a data file loads: room made by doubling, not one id at a time, and
-      // filled a chunk of ids at a time, so that the room not yet used is memory not yet touched
-      // (a page's first touch is the kernel zeroing it: 23% of cell.clp 1M's time).
-      constexpr std::size_t kChunk = 1024;
-      std::size_t n = std::max<std::size_t>(f + 1, present_.size() + kChunk);
-      std::size_t room = n > present_.capacity() ? std::max<std::size_t>(n, present_.capacity() * 2) : 0;
-      auto fit = [&](auto& per_fact, std::size_t width, auto fill) {  // width entries a fact
-        if (room) per_fact.reserve(room * width);
-        per_fact.resize(n * width, fill);
-      };
-      fit(present_, 1, std::uint8_t{0});
-      fit(offsets_, 1, std::uint32_t{0});
-      fit(member_head_, 1, kNone);
-      fit(fact_head_, 1, kNone);
-      fit(links_, 1, std::uint32_t{0});
-    }
+  // The fact is present, its fields at `offset` in the host's pool until it is erased. (Inline,
+  // the room for new ids out of line: a search stores a fact three times a node.)
+  const V* store(std::uint32_t f, std::uint32_t offset) {
+    if (f >= present_.size()) [[unlikely]]
+      room_for(f);
     offsets_[f] = offset;
     present_[f] = 1;
     return row(f);
@@ -232,7 +218,10 @@ class Matcher {
   // goes for good, a record gone comes back as it was. The facts of every record coming back are
   // present again under the same ids (the caller undoes the facts' comings and goings in the
   // reverse order), so each is linked and filed again as it was, without a join.
-  [[gnu::noinline]] void rewind(std::uint64_t mark) {
+  void rewind(std::uint64_t mark) {
+    if (log_.size() > mark) rewind_to(mark);  // (nothing logged, a recomputing matcher's case: no call)
+  }
+  [[gnu::noinline]] void rewind_to(std::uint64_t mark) {
     while (log_.size() > mark) {
       std::uint32_t e = log_.back();
       log_.pop_back();
@@ -502,6 +491,25 @@ class Matcher {
       else if (keep) host_.suspend(host_.ctx, act.handle);
       else host_.remove(host_.ctx, act.handle);
     }
+  }
+
+  // Room in the per-fact tables for id f. Ids come in order as a data file loads: room made by
+  // doubling, not one id at a time, and filled a chunk of ids at a time, so that the room not yet
+  // used is memory not yet touched (a page's first touch is the kernel zeroing it: 23% of cell.clp
+  // 1M's time).
+  [[gnu::noinline]] void room_for(std::uint32_t f) {
+    constexpr std::size_t kChunk = 1024;
+    std::size_t n = std::max<std::size_t>(f + 1, present_.size() + kChunk);
+    std::size_t room = n > present_.capacity() ? std::max<std::size_t>(n, present_.capacity() * 2) : 0;
+    auto fit = [&](auto& per_fact, auto fill) {
+      if (room) per_fact.reserve(room);
+      per_fact.resize(n, fill);
+    };
+    fit(present_, std::uint8_t{0});
+    fit(offsets_, std::uint32_t{0});
+    fit(member_head_, kNone);
+    fit(fact_head_, kNone);
+    fit(links_, std::uint32_t{0});
   }
 
   fasc_native_host host_;
