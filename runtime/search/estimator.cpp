@@ -57,14 +57,19 @@ void Estimator::count(std::span<const Value> fields, int delta) {
 
 Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
   if (zero()) return Time();
-  saved_.clear();
-  for (FactId d : firing.deletes) add(counts_, wm.fields(d), -1, &saved_);
-  for (const auto& fields : firing.adds) add(counts_, fields, 1, &saved_);
+  journal_.saved.clear();
+  journal_.changes.clear();
+  for (FactId d : firing.deletes) add(counts_, wm.fields(d), -1, &journal_);
+  for (const auto& fields : firing.adds) add(counts_, fields, 1, &journal_);
   Time h = combine(counts_);
-  for (const auto& fields : firing.adds) add(counts_, fields, -1);
-  for (FactId d : firing.deletes) add(counts_, wm.fields(d), 1);
-  // The counts are back as they were, and so are the caches of the products they changed.
-  for (const Saved& s : saved_) {
+  // The counts back as they were (from the journal: the facts are not tested again), and the
+  // caches of the products they changed.
+  for (auto c = journal_.changes.rbegin(); c != journal_.changes.rend(); ++c) {
+    Product& p = counts_[c->product];
+    if (c->node < 0) p.registered -= c->delta;
+    else count_node(p, static_cast<std::size_t>(c->node), -c->delta);
+  }
+  for (const Saved& s : journal_.saved) {
     const Product& p = counts_[s.product];
     p.fresh = s.fresh;
     p.work = s.work;
@@ -90,21 +95,21 @@ bool passes(const AlphaNode& a, std::span<const Value> fields) {
 }
 }  // namespace
 
-void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const {
+void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int delta, Journal* journal) const {
   const Heuristic& h = rs_.heuristic;
+  auto at = [&](const Product& p) { return static_cast<std::uint32_t>(&p - counts.data()); };
   auto changing = [&](Product& p) {
-    if (saved) {
-      auto at = static_cast<std::size_t>(&p - counts.data());
-      if (std::none_of(saved->begin(), saved->end(), [&](const Saved& s) { return s.product == at; }))
-        saved->push_back({at, p.fresh, p.work, p.path});
-    }
+    if (journal && std::none_of(journal->saved.begin(), journal->saved.end(), [&](const Saved& s) { return s.product == at(p); }))
+      journal->saved.push_back({at(p), p.fresh, p.work, p.path});
     p.fresh = false;
   };
   if (h.units && passes(*h.units, fields)) {
     const Value& g = fields[h.units_graph];
     if (g.kind() == ValueKind::Symbol && g.as_symbol().index() < graph_by_name_.size())
       if (std::int32_t gi = graph_by_name_[g.as_symbol().index()]; gi >= 0) {
-        product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi)).registered += delta;  // not in its cost
+        Product& p = product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi));
+        p.registered += delta;  // not in its cost
+        if (journal) journal->changes.push_back({at(p), -1, delta});
       }
   }
   if (!passes(h.held, fields)) return;
@@ -116,10 +121,8 @@ void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int d
   for (auto [g, n] : nodes_by_name_[sym]) {
     Product* p = unit ? &product(counts, fields[*unit], g) : &counts[g];
     changing(*p);
-    bool was = p->counts[n] > 0;
-    p->counts[n] += delta;
-    p->total += delta;
-    if (n < 64 && was != (p->counts[n] > 0)) p->held ^= std::uint64_t{1} << n;
+    count_node(*p, n, delta);
+    if (journal) journal->changes.push_back({at(*p), static_cast<std::int32_t>(n), delta});
   }
 }
 

@@ -75,11 +75,22 @@ class Estimator final : public FactCounter {
     std::uint64_t held = 0;
   };
   using Counts = std::vector<Product>;
-  // A product's cache as it was before after() changed its counts, to put back with them.
+  // What after() changed, to put back: each product's cache as it was before its counts changed,
+  // and each count's change (node -1: the product's `units` facts), undone newest first without
+  // testing the facts again.
   struct Saved {
     std::size_t product;
     bool fresh;
     Time work, path;
+  };
+  struct Change {
+    std::uint32_t product;
+    std::int32_t node;
+    int delta;
+  };
+  struct Journal {
+    std::vector<Saved> saved;
+    std::vector<Change> changes;
   };
   void reset(Counts& counts) const;
   Product& product(Counts& counts, const Value& unit, std::uint32_t graph) const;
@@ -99,14 +110,21 @@ class Estimator final : public FactCounter {
     mutable std::vector<RootCost> root_costs;  // kRootCosts, or none (a larger graph)
   };
   static constexpr std::size_t kRootCosts = 1024;
-  // `saved`: each product changed is saved there first (once). Most facts are neither `held`
-  // nor `units` facts, and most of the calls (every fact in and out, four a child in Sort) are
-  // told so by the arity and first constant of each, inline (a fifth of the calls got past them
-  // on the two-robot cell).
-  void add(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved = nullptr) const {
-    if (heads_[0].may_pass(fields) || heads_[1].may_pass(fields)) add_counted(counts, fields, delta, saved);
+  // `journal`: each product changed is saved there first (once), and each change of a count
+  // noted. Most facts are neither `held` nor `units` facts, and most of the calls (every fact in
+  // and out, two a child in Sort) are told so by the arity and first constant of each, inline (a
+  // fifth of the calls got past them on the two-robot cell).
+  void add(Counts& counts, std::span<const Value> fields, int delta, Journal* journal = nullptr) const {
+    if (heads_[0].may_pass(fields) || heads_[1].may_pass(fields)) add_counted(counts, fields, delta, journal);
   }
-  void add_counted(Counts& counts, std::span<const Value> fields, int delta, std::vector<Saved>* saved) const;
+  void add_counted(Counts& counts, std::span<const Value> fields, int delta, Journal* journal) const;
+  // A held count of node n of product p changed by delta, and the set of nodes held with it.
+  static void count_node(Product& p, std::size_t n, int delta) {
+    bool was = p.counts[n] > 0;
+    p.counts[n] += delta;
+    p.total += delta;
+    if (n < 64 && was != (p.counts[n] > 0)) p.held ^= std::uint64_t{1} << n;
+  }
   // What an alpha test needs first: its arity, and one of its constants (field -1: none).
   struct Head {
     std::uint16_t arity = 0;
@@ -131,7 +149,7 @@ class Estimator final : public FactCounter {
   Counts counts_;
   mutable Counts scratch_;
   mutable std::vector<Time> work_, path_;  // scratch for combine(), reused
-  std::vector<Saved> saved_;               // scratch for after(), reused
+  Journal journal_;                        // scratch for after(), reused
 };
 
 }  // namespace fas::search
