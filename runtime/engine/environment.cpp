@@ -302,6 +302,7 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
     if (trail_on_) trail_.push_back(Arrived{key, p, r.inserted ? r.id : FactId(), log});
     else if (!r.inserted) wm_.release(p.offset, p.arity);
   }
+  if (!periodic_rules_) return true;  // (a search advances at every other node)
   // Then the unconditional rules due now fire, each match that holds now (the facts due at this
   // instant included, as in a chain run), in agenda order.
   periodic_activations(periodic_);
