@@ -153,7 +153,6 @@ class Generator {
   // a rule's author for the same order (what changes most goes last), and keeps the partial
   // matches before it in its beta memories; the memo keeps those before the run.
   void choose_memos() {
-    std::map<Head, std::size_t>& changed_by = changed_by_;
     for (std::size_t k = 0; k < rs_.rules.size(); ++k) {
       const Rule& rule = rs_.rules[k];
       std::set<Head> heads;
@@ -162,7 +161,7 @@ class Generator {
       for (const Template& t : rule.adds)
         if (!t.fields.empty() && rs_.expr(t.fields[0]).op == ExprOp::Const)
           heads.insert(head_of(static_cast<std::uint16_t>(t.fields.size()), rs_.expr(t.fields[0]).value));
-      for (const Head& h : heads) ++changed_by[h];
+      for (const Head& h : heads) ++changed_by_[h];
     }
     for (Terminal& t : terminals_) {
       auto L = static_cast<std::uint16_t>(t.levels.size());
@@ -170,8 +169,8 @@ class Generator {
       auto often = [&](std::uint16_t l) {
         std::optional<Head> h = head(t.levels[l].alpha);
         if (!h) return true;
-        auto it = changed_by.find(*h);
-        return it != changed_by.end() && 2 * it->second >= rs_.rules.size();
+        auto it = changed_by_.find(*h);
+        return it != changed_by_.end() && 2 * it->second >= rs_.rules.size();
       };
       // The positive levels before the trailing run of often-changed ones.
       std::uint16_t end = L;

@@ -1,9 +1,10 @@
 // The support code of a generated native matcher (compiler/native/emit_native.cpp writes the
-// rest): its fact rows, alpha memories, join indexes and activation records. Copied beside the
+// rest): its facts' places, alpha memories, join indexes and activation records. Copied beside the
 // generated sources (as fasc_native_support.h, with fasc_join_index.h, fasc_value_ops.h and
 // fasc_native_abi.h), so a module compiles with the standard library alone.
 //
-// The matcher keeps each fact's row, the facts of each alpha memory, hash indexes on the fields
+// The matcher keeps where each fact's fields are in the host's pool (it reads them there, and
+// copies none), the facts of each alpha memory, hash indexes on the fields
 // each join probes, and the matches that made activations, linked from each of their facts so
 // that a fact's going takes its matches with it without a search. Of beta memories it keeps one
 // kind (docs/architecture.md, "Two back ends, one seam"): a rule's memo, the matches of its stable
