@@ -192,7 +192,7 @@ WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::ui
 
 void Environment::admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record) {
   sums_.fact(wm_.hashes(r.id), 1);
-  if (tracker_) tracker_->count(fields, 1);
+  if (tracker_) tracker_->count(fields, wm_.hashes(r.id), 1);
   std::size_t log = delta_ ? delta_->log_mark() : 0;
   if (delta_) delta_->on_insert(r.id);
   if (record) this->record(Inserted{r.id, log});
@@ -206,7 +206,7 @@ void Environment::erase(FactId f, bool record) {
   if (keep)
     trail_.push_back(Erased{wm_.offset(f), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h, f, delta_ ? delta_->log_mark() : 0});
   sums_.fact(h, -1);
-  if (tracker_) tracker_->count(fields, -1);
+  if (tracker_) tracker_->count(fields, h, -1);
   if (delta_) delta_->on_erase(f);
   wm_.erase(f, keep);
 }
@@ -214,7 +214,7 @@ void Environment::erase(FactId f, bool record) {
 // (Inlined into both undos: a call at each was 0.4% of a native search node.)
 [[gnu::always_inline]] inline void Environment::unadmit(FactId id, std::size_t log, bool keep_fields) {
   sums_.fact(wm_.hashes(id), -1);
-  if (tracker_) tracker_->count(wm_.fields(id), -1);
+  if (tracker_) tracker_->count(wm_.fields(id), wm_.hashes(id), -1);
   if (delta_) delta_->undo_insert(id, log);
   wm_.erase(id, keep_fields);
 }
@@ -228,7 +228,7 @@ void Environment::undo(const Erased& x) {
   auto r = wm_.insert_stored(x.offset, x.arity, x.hash, x.tag, x.id);
   if (!r.inserted) throw std::logic_error("environment: an undone erase finds its fact there");
   sums_.fact(x.hash, 1);
-  if (tracker_) tracker_->count(wm_.fields(r.id), 1);
+  if (tracker_) tracker_->count(wm_.fields(r.id), x.hash, 1);
   if (delta_) delta_->undo_erase(x.id, x.log);
 }
 
@@ -357,7 +357,7 @@ void Environment::delayed_in(Key key, std::span<const Value> fields) {
 
 void Environment::delayed_back(Key key, const Pending& p) {
   sums_.add_delayed(p.terms, 1);
-  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), 1);
+  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, 1);
   auto at = delayed_.end();
   while (at != delayed_.begin() && key < std::prev(at)->first) --at;
   delayed_.emplace(at, key, p);
@@ -366,7 +366,7 @@ void Environment::delayed_back(Key key, const Pending& p) {
 Environment::Pending Environment::delayed_out(Delayed::iterator it) {
   Pending p = it->second;
   sums_.add_delayed(p.terms, -1);
-  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), -1);
+  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, -1);
   delayed_.erase(it);
   return p;
 }
@@ -374,8 +374,8 @@ Environment::Pending Environment::delayed_out(Delayed::iterator it) {
 void Environment::track(FactCounter& e) {
   tracker_ = &e;
   for (std::size_t id = 0; id < wm_.id_bound(); ++id)
-    if (wm_.alive(FactId::from_index(id))) e.count(wm_.fields(FactId::from_index(id)), 1);
-  for (const auto& [key, p] : delayed_) e.count(wm_.stored(p.offset, p.arity), 1);
+    if (FactId f = FactId::from_index(id); wm_.alive(f)) e.count(wm_.fields(f), wm_.hashes(f), 1);
+  for (const auto& [key, p] : delayed_) e.count(wm_.stored(p.offset, p.arity), p.hash, 1);
 }
 
 void Environment::undo(Mark m) {

@@ -31,10 +31,11 @@ namespace fas {
 enum class Trail { On, Off };
 
 // Told of every fact entering (+1) and leaving (-1) the state and delayed lists (the search's
-// estimator, which follows the environment so).
+// estimator, which follows the environment so), with its hashes (fact_hash(fields)), by which a
+// counter can know a fact it has met before.
 class FactCounter {
  public:
-  virtual void count(std::span<const Value> fields, int delta) = 0;
+  virtual void count(std::span<const Value> fields, const FactHash& hash, int delta) = 0;
 
  protected:
   ~FactCounter() = default;

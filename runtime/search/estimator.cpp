@@ -40,6 +40,7 @@ Estimator::Estimator(const CompiledRules& rs)
   }
   reset(counts_);
   scratch_ = counts_;
+  if (!zero()) memo_.resize(kMemo);
   fetch_ = Time::from_units(rs.heuristic.fetch).value_or(Time());
 }
 
@@ -51,8 +52,28 @@ void Estimator::reset(Counts& counts) const {
                              std::vector<int>(rs_.graphs[gi].nodes.size(), 0), false, Time(), Time(), 0});
 }
 
-void Estimator::count(std::span<const Value> fields, int delta) {
-  if (!zero()) add(counts_, fields, delta);
+void Estimator::count(std::span<const Value> fields, const FactHash& hash, int delta) {
+  if (zero() || !(heads_[0].may_pass(fields) || heads_[1].may_pass(fields))) return;
+  Memo& m = memo_[hash.main & (kMemo - 1)];
+  if (m.known && m.main == hash.main && m.alt == hash.alt) {
+    for (std::uint32_t i = 0; i < m.n; ++i) {
+      auto [product, node] = m.at[i];
+      Product& p = counts_[product];
+      if (node < 0) {
+        p.registered += delta;  // not in its cost
+      } else {
+        p.fresh = false;
+        count_node(p, static_cast<std::size_t>(node), delta);
+      }
+    }
+    return;
+  }
+  journal_.saved.clear();
+  journal_.changes.clear();
+  add_counted(counts_, fields, delta, &journal_);
+  if (journal_.changes.size() > m.at.size()) return;
+  m = Memo{hash.main, hash.alt, true, static_cast<std::uint32_t>(journal_.changes.size()), {}};
+  for (std::size_t i = 0; i < journal_.changes.size(); ++i) m.at[i] = {journal_.changes[i].product, journal_.changes[i].node};
 }
 
 Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {

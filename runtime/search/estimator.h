@@ -38,7 +38,8 @@ class Estimator final : public FactCounter {
 
   // Kept incrementally: the search's environment reports each fact entering or leaving the
   // state list or the delayed list (delta +1 or -1), and `current()` is h of what it holds.
-  void count(std::span<const Value> fields, int delta) override;
+  // What a fact counts is remembered by its hashes (Memo).
+  void count(std::span<const Value> fields, const FactHash& hash, int delta) override;
   [[nodiscard]] Time current() const { return zero() ? Time() : combine(counts_); }
   // h once a firing is done, without doing it: its deletes leave, its adds (at once or on
   // their way) come. What Sort needs to order children, at the cost of the counts alone.
@@ -149,7 +150,20 @@ class Estimator final : public FactCounter {
   Counts counts_;
   mutable Counts scratch_;
   mutable std::vector<Time> work_, path_;  // scratch for combine(), reused
-  Journal journal_;                        // scratch for after(), reused
+  Journal journal_;                        // scratch for after() and count(), reused
+  // What a fact counts (the counts it changes: product, node, -1 for a `units` fact), by its
+  // hashes: a search meets the same few facts again and again, each going in and out at every
+  // node (pump-gearbox: a `Has` fact's count, tested and looked up each time, was 5% of a native
+  // node). Direct-mapped, as the transposition table is, and allocated once. A fact that changes
+  // more counts than an entry holds is counted afresh each time.
+  struct Memo {
+    std::uint64_t main = 0, alt = 0;
+    bool known = false;   // the entry holds a fact (none of whose changes may be)
+    std::uint32_t n = 0;  // its changes
+    std::array<std::pair<std::uint32_t, std::int32_t>, 4> at;
+  };
+  static constexpr std::size_t kMemo = 1024;
+  std::vector<Memo> memo_;
 };
 
 }  // namespace fas::search
