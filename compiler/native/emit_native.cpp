@@ -811,7 +811,7 @@ class Generator {
       }
       by_head[n.arity].push_back({{static_cast<int>(head->value.kind()), value_bits(head->value)}, static_cast<std::uint32_t>(a)});
     }
-    stride_ = max_arity;
+    max_arity_ = max_arity;
     std::set<std::uint16_t> arities;
     for (auto& [ar, v] : by_head) {
       std::sort(v.begin(), v.end());
@@ -905,7 +905,7 @@ class Generator {
   std::string entry() {
     std::string s;
     std::size_t levels = max_levels();
-    s += fmt::format("constexpr std::uint32_t kStride = {}, kMaxAccept = {};\n\n", stride_, max_accept_);
+    s += fmt::format("constexpr std::uint32_t kMaxArity = {}, kMaxAccept = {};\n\n", max_arity_, max_accept_);
     // Per terminal its whole join, for a recomputing matcher: the ordinary rules', the
     // unconditional rules', the goal's.
     // Each with its guards (WholeJoin), which whole_join() looks at first.
@@ -952,7 +952,7 @@ class Generator {
          "void memories_out_all(fasc_native::Matcher& m, std::uint32_t f, const V* x) {\n"
          "  m.alpha_remove_all(f, [&](std::uint32_t a) { kAlphaIO[a].out(m, f, x, kAlphaIO[a].p); });\n}\n";
     s += "void insert(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
-         "  if (arity > kStride) return;  // no condition has so many fields\n"
+         "  if (arity > kMaxArity) return;  // no condition has so many fields\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
          "  const V* x = m.store(f, offset);\n"
@@ -989,7 +989,7 @@ class Generator {
          "  m.forget(f);\n}\n"
          "void unerase(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity, std::uint64_t mark) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
-         "  if (arity <= kStride) {\n"
+         "  if (arity <= kMaxArity) {\n"
          "    std::array<std::uint32_t, kMaxAccept> acc;\n"
          "    const V* x = m.store(f, offset);\n"
          "    memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
@@ -1050,7 +1050,7 @@ class Generator {
   // only those).
   bool in_full_ = false;
   std::vector<bool> index_in_full_, extremes_in_full_;
-  std::size_t stride_ = 1, max_accept_ = 1;
+  std::size_t max_arity_ = 1, max_accept_ = 1;  // of the alphas; of the alphas of one arity
   std::vector<std::uint32_t> memo_terminal_;  // per memo: its terminal
   std::size_t max_memo_keys_ = 0;
 };

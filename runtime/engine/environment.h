@@ -15,7 +15,6 @@
 #include <variant>
 #include <vector>
 
-
 #include "engine/firing.h"
 #include "detail/agenda.h"
 #include "detail/environment_state.h"

@@ -34,6 +34,7 @@ typedef struct fasc_value {
  * the start of the host's pool of fields (fasc_value each), and a fact's are at the offset
  * insert() and unerase() gave, there while the fact is. The pool may move between calls; the
  * host keeps *fields current before each call into the module, which reads it afresh in each.
+ *
  * What the module calls: a new match of rule `rule` (its facts per level, FASC_NO_FACT at a
  * `not`) gives an activation handle; a match that goes takes its handle back. The goal's matches
  * are counted in the module and never reported. With its undo log kept (keep_log), a match that

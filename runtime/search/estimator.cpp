@@ -53,19 +53,10 @@ void Estimator::reset(Counts& counts) const {
 }
 
 void Estimator::count(std::span<const Value> fields, const FactHash& hash, int delta) {
-  if (zero() || !(heads_[0].may_pass(fields) || heads_[1].may_pass(fields))) return;
+  if (zero() || !may_count(fields)) return;
   Memo& m = memo_[hash.main & (kMemo - 1)];
   if (m.known && m.main == hash.main && m.alt == hash.alt) {
-    for (std::uint32_t i = 0; i < m.n; ++i) {
-      auto [product, node] = m.at[i];
-      Product& p = counts_[product];
-      if (node < 0) {
-        p.registered += delta;  // not in its cost
-      } else {
-        p.fresh = false;
-        count_node(p, static_cast<std::size_t>(node), delta);
-      }
-    }
+    for (std::uint32_t i = 0; i < m.n; ++i) change(counts_[m.at[i].first], m.at[i].second, delta);
     return;
   }
   journal_.saved.clear();
@@ -85,11 +76,7 @@ Time Estimator::after(const WorkingMemory& wm, const EvaluatedFiring& firing) {
   Time h = combine(counts_);
   // The counts back as they were (from the journal: the facts are not tested again), and the
   // caches of the products they changed.
-  for (auto c = journal_.changes.rbegin(); c != journal_.changes.rend(); ++c) {
-    Product& p = counts_[c->product];
-    if (c->node < 0) p.registered -= c->delta;
-    else count_node(p, static_cast<std::size_t>(c->node), -c->delta);
-  }
+  for (auto c = journal_.changes.rbegin(); c != journal_.changes.rend(); ++c) change(counts_[c->product], c->node, -c->delta);
   for (const Saved& s : journal_.saved) {
     const Product& p = counts_[s.product];
     p.fresh = s.fresh;
@@ -129,7 +116,7 @@ void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int d
     if (g.kind() == ValueKind::Symbol && g.as_symbol().index() < graph_by_name_.size())
       if (std::int32_t gi = graph_by_name_[g.as_symbol().index()]; gi >= 0) {
         Product& p = product(counts, fields[h.units_unit], static_cast<std::uint32_t>(gi));
-        p.registered += delta;  // not in its cost
+        change(p, -1, delta);
         if (journal) journal->changes.push_back({at(p), -1, delta});
       }
   }
@@ -142,7 +129,7 @@ void Estimator::add_counted(Counts& counts, std::span<const Value> fields, int d
   for (auto [g, n] : nodes_by_name_[sym]) {
     Product* p = unit ? &product(counts, fields[*unit], g) : &counts[g];
     changing(*p);
-    count_node(*p, n, delta);
+    change(*p, static_cast<std::int32_t>(n), delta);
     if (journal) journal->changes.push_back({at(*p), static_cast<std::int32_t>(n), delta});
   }
 }

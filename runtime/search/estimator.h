@@ -116,11 +116,20 @@ class Estimator final : public FactCounter {
   // and out, two a child in Sort) are told so by the arity and first constant of each, inline (a
   // fifth of the calls got past them on the two-robot cell).
   void add(Counts& counts, std::span<const Value> fields, int delta, Journal* journal = nullptr) const {
-    if (heads_[0].may_pass(fields) || heads_[1].may_pass(fields)) add_counted(counts, fields, delta, journal);
+    if (may_count(fields)) add_counted(counts, fields, delta, journal);
   }
+  [[nodiscard]] bool may_count(std::span<const Value> fields) const { return heads_[0].may_pass(fields) || heads_[1].may_pass(fields); }
   void add_counted(Counts& counts, std::span<const Value> fields, int delta, Journal* journal) const;
-  // A held count of node n of product p changed by delta, and the set of nodes held with it.
-  static void count_node(Product& p, std::size_t n, int delta) {
+  // One count of product p changed by delta: its `units` facts' (node < 0, not in its cost), or
+  // the held count of a node, and the set of nodes held with it (its cost no longer fresh). What
+  // add_counted does for each change it makes, after() to undo one, and count() to replay one.
+  static void change(Product& p, std::int32_t node, int delta) {
+    if (node < 0) {
+      p.registered += delta;
+      return;
+    }
+    auto n = static_cast<std::size_t>(node);
+    p.fresh = false;
     bool was = p.counts[n] > 0;
     p.counts[n] += delta;
     p.total += delta;
