@@ -22,7 +22,19 @@ class WorkingMemory {
   struct Insert {
     FactId id;
     bool inserted;  // false: the fact was already there
+    // It was held (erase's Keep::Entry): it is back under its id, its fields where they were (an
+    // insert_stored's offset is left to the caller, as for a fact already there).
+    bool revived = false;
   };
+
+  // What erase() keeps of the fact. Nothing: its id and the place of its fields are free.
+  // Fields: its fields stay where they are (offset(id) says where), the caller's to
+  // insert_stored again or release. Entry: the fact is held: out of the state (not alive, not
+  // found), its id, its fields and its index entry kept, so that an insert of the same fields
+  // (or the undo's insert_stored) revives it under the same id, its fields where they lie. What
+  // a search erases: the undo, or a later firing that adds the fact again, brings it back, and a
+  // matcher may keep it in its memories meanwhile (NativeMatcher). A held fact is revived only.
+  enum class Keep : std::uint8_t { Nothing, Fields, Entry };
 
   // Adds the fact `fields` (at least one field). `tag` restores a fact's former time tag when
   // a search undoes its retraction; 0 takes the next tag. `known`: the fact's hashes, when the
@@ -46,10 +58,11 @@ class WorkingMemory {
   Insert insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag = 0, FactId id = {});
   // Whether adopt_fields would take a pool (nothing stored yet).
   [[nodiscard]] bool can_adopt() const { return values_.empty(); }
-  // Removes a fact that is there; returns false (and changes nothing) for one that is not.
-  // `keep_fields`: its fields stay where they are (offset(id) says where), the caller's to
-  // insert_stored again or release.
-  bool erase(FactId id, bool keep_fields = false);
+  // A held fact back under its id and `tag` (an undone erase); false when `id` is not held.
+  bool revive(FactId id, std::uint64_t tag);
+  // Removes a fact that is there, keeping what `keep` says; returns false (and changes nothing)
+  // for one that is not.
+  bool erase(FactId id, Keep keep = Keep::Nothing);
 
   // Room for `facts` facts of `values` fields in all without growing (a data file's facts).
   void reserve(std::size_t facts, std::size_t values);
@@ -88,6 +101,7 @@ class WorkingMemory {
     std::uint64_t hash = 0, alt = 0;
     std::uint16_t arity = 0;
     bool alive = false;
+    bool held = false;  // erased with Keep::Entry: its id, fields and index entry its own still
   };
 
   static std::uint64_t hash_of(std::span<const Value> fields);
@@ -103,10 +117,11 @@ class WorkingMemory {
   FieldPool values_{Value::integer(0)};
   std::vector<FactId> free_ids_;
   // Open addressing with linear probing, at most 3/4 full with tombstones: hash high half |
-  // fact id + 1 (0 empty)
+  // fact id + 1 (0 empty); a held fact's entry stays
   std::vector<std::uint64_t> index_;
   std::size_t index_used_ = 0;        // live entries and tombstones
   std::size_t live_ = 0;
+  std::size_t held_ = 0;
   std::uint64_t next_tag_ = 1;
 };
 

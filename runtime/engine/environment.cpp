@@ -195,47 +195,53 @@ void Environment::admitted(WorkingMemory::Insert r, std::span<const Value> field
   if (tracker_) tracker_->count(fields, wm_.hashes(r.id), 1);
   std::size_t log = delta_ ? delta_->log_mark() : 0;
   if (delta_) delta_->on_insert(r.id);
-  if (record) this->record(Inserted{r.id, log});
+  if (record) this->record(Inserted{r.id, r.revived, log});
 }
 
 void Environment::erase(FactId f, bool record) {
   if (!wm_.alive(f)) return;
   auto fields = wm_.fields(f);
   FactHash h = wm_.hashes(f);
-  bool keep = record && trail_on_;  // its fields stay in the pool for the undo
-  if (keep)
-    trail_.push_back(Erased{wm_.offset(f), static_cast<std::uint16_t>(fields.size()), wm_.tag(f), h, f, delta_ ? delta_->log_mark() : 0});
+  bool hold = record && trail_on_;  // held for the undo (or an add of the same fields)
+  if (hold) trail_.push_back(Erased{wm_.tag(f), f, delta_ ? delta_->log_mark() : 0});
   sums_.fact(h, -1);
   if (tracker_) tracker_->count(fields, h, -1);
-  if (delta_) delta_->on_erase(f);
-  wm_.erase(f, keep);
+  if (delta_) {
+    if (hold) delta_->on_hold(f);
+    else delta_->on_erase(f);
+  }
+  wm_.erase(f, hold ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Nothing);
 }
 
 // (Inlined into both undos: a call at each was 0.4% of a native search node.)
-[[gnu::always_inline]] inline void Environment::unadmit(FactId id, std::size_t log, bool keep_fields) {
+[[gnu::always_inline]] inline void Environment::unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep) {
   sums_.fact(wm_.hashes(id), -1);
   if (tracker_) tracker_->count(wm_.fields(id), wm_.hashes(id), -1);
-  if (delta_) delta_->undo_insert(id, log);
-  wm_.erase(id, keep_fields);
+  if (delta_) {
+    if (keep == WorkingMemory::Keep::Entry) delta_->undo_insert_held(id, log);
+    else delta_->undo_insert(id, log);
+  }
+  wm_.erase(id, keep);
 }
 
 void Environment::undo(const Inserted& x) {
   if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone insert finds its fact gone");
-  unadmit(x.id, x.log, false);
+  unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Nothing);
 }
 
 void Environment::undo(const Erased& x) {
-  auto r = wm_.insert_stored(x.offset, x.arity, x.hash, x.tag, x.id);
-  if (!r.inserted) throw std::logic_error("environment: an undone erase finds its fact there");
-  sums_.fact(x.hash, 1);
-  if (tracker_) tracker_->count(wm_.fields(r.id), x.hash, 1);
+  if (!wm_.revive(x.id, x.tag)) throw std::logic_error("environment: an undone erase finds its fact not held");
+  FactHash h = wm_.hashes(x.id);
+  sums_.fact(h, 1);
+  if (tracker_) tracker_->count(wm_.fields(x.id), h, 1);
   if (delta_) delta_->undo_erase(x.id, x.log);
 }
 
 void Environment::undo(const Arrived& x) {
   if (x.id.valid()) {
     if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone arrival finds its fact gone");
-    unadmit(x.id, x.log, true);  // its fields are the delayed entry's again
+    // Held again, or out with its fields left: they are the delayed entry's again.
+    unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Fields);
   }
   delayed_back(x.key, x.pending);
 }
@@ -299,7 +305,7 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
     std::size_t log = delta_ ? delta_->log_mark() : 0;
     auto r = wm_.insert_stored(p.offset, p.arity, p.hash);
     if (r.inserted) admitted(r, wm_.fields(r.id), false);
-    if (trail_on_) trail_.push_back(Arrived{key, p, r.inserted ? r.id : FactId(), log});
+    if (trail_on_) trail_.push_back(Arrived{key, p, r.inserted ? r.id : FactId(), r.revived, log});
     else if (!r.inserted) wm_.release(p.offset, p.arity);
   }
   if (!periodic_rules_) return true;  // (a search advances at every other node)

@@ -170,15 +170,18 @@ class Environment {
 
  private:
   // A fact's fields stay where they are in the working memory's pool while the trail can bring
-  // them back: an erased fact's (Erased: its offset, arity, tag and hashes), and a delayed fact's
-  // from its firing on (DelayedIn), through its arrival (Arrived: its entry as it was, and the id
-  // it took, none when the state had it already), which the undo puts back on the list as it was.
-  // Nothing is copied or hashed again. A fact's coming or going keeps the matcher's log mark from
-  // before it (DeltaMatcher::log_mark), and a going the fact's id, which the undo gives it back.
-  struct Inserted { FactId id; std::size_t log; };
-  struct Erased { std::uint32_t offset; std::uint16_t arity; std::uint64_t tag; FactHash hash; FactId id; std::size_t log; };
+  // them back: an erased fact is held (WorkingMemory::Keep::Entry: its id, fields and index entry
+  // kept; Erased: its tag), and a delayed fact's fields are kept from its firing on (DelayedIn),
+  // through its arrival (Arrived: its entry as it was, and the id it took, none when the state
+  // had it already), which the undo puts back on the list as it was. Nothing is copied or hashed
+  // again. A fact's coming or going keeps the matcher's log mark from before it
+  // (DeltaMatcher::log_mark). An insert or arrival that revived a held fact (the same fields
+  // added again on the way down, a firing's `delete` then `add` of `(Controller Free)`) holds it
+  // again when undone, for the erase's undo further up.
+  struct Inserted { FactId id; bool revived; std::size_t log; };
+  struct Erased { std::uint64_t tag; FactId id; std::size_t log; };
   struct DelayedIn { Key key; };
-  struct Arrived { Key key; Pending pending; FactId id; std::size_t log; };
+  struct Arrived { Key key; Pending pending; FactId id; bool revived; std::size_t log; };
   struct TimeWas { Time time; };
   struct TickWas { std::size_t rule; Time time; };
   using Entry = std::variant<Inserted, Erased, DelayedIn, Arrived, TimeWas, TickWas>;
@@ -199,9 +202,9 @@ class Environment {
   // The same for a list whose values the working memory takes as its own (Environment's `init`).
   void adopt_initial(FactList& facts);
   // insert()'s part after the working memory's, and its undo (the fact out of the working memory
-  // again, its fields freed or, keep_fields, left where they are).
+  // again, keeping what `keep` says: held again when the insert revived it).
   void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record);
-  void unadmit(FactId id, std::size_t log, bool keep_fields);
+  void unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep);
   // A fact onto the delayed list (its fields stored in the pool), an entry back onto it as it
   // was, and an entry off it (its fields left where they are: the caller's to insert or release).
   void delayed_in(Key key, std::span<const Value> fields);

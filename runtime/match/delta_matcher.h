@@ -23,6 +23,10 @@ class DeltaMatcher {
   virtual void on_insert(FactId f) = 0;
   // Call before wm.erase(f): the fact's fields are read while its matches are undone.
   virtual void on_erase(FactId f) = 0;
+  // Call before wm.erase(f, Keep::Entry): the fact goes as on_erase, and is held (its id and
+  // fields its own until it is revived). A matcher may keep it in its memories, out of every
+  // match, for the revival (an on_insert or undo_erase of f with its fields where they were).
+  virtual void on_hold(FactId f) { on_erase(f); }
   // The matches of the goal's conditions that hold now.
   [[nodiscard]] virtual std::size_t goal_matches() const = 0;
 
@@ -35,7 +39,9 @@ class DeltaMatcher {
   [[nodiscard]] virtual std::size_t log_mark() const { return 0; }
   // Undoes on_insert(f); f is still in the working memory, and leaves it after.
   virtual void undo_insert(FactId f, [[maybe_unused]] std::size_t mark) { on_erase(f); }
-  // Undoes on_erase(f); f is back in the working memory, under the same id.
+  // Undoes on_insert(f) of a revived f (it leaves the working memory held, as on_hold).
+  virtual void undo_insert_held(FactId f, std::size_t mark) { undo_insert(f, mark); }
+  // Undoes on_erase(f) or on_hold(f); f is back in the working memory, under the same id.
   virtual void undo_erase(FactId f, [[maybe_unused]] std::size_t mark) { on_insert(f); }
 
   // A matcher may keep no agenda (recomputes()): it follows the facts into its memories and

@@ -47,7 +47,7 @@ void WorkingMemory::grow_index(std::size_t live) {
   index_.assign(size, 0);
   index_used_ = 0;
   for (std::size_t id = 0; id < facts_.size(); ++id) {
-    if (!facts_[id].alive) continue;
+    if (!facts_[id].alive && !facts_[id].held) continue;
     std::size_t mask = size - 1;
     std::size_t i = facts_[id].hash & mask;
     while (index_[i] != 0) i = (i + 1) & mask;
@@ -60,14 +60,14 @@ void WorkingMemory::grow_index(std::size_t live) {
 void WorkingMemory::reserve(std::size_t facts, std::size_t values) {
   facts_.reserve(facts_.size() + facts);
   values_.reserve(values);
-  if ((live_ + facts) * 2 + 2 > index_.size()) grow_index(live_ + facts);
+  if ((live_ + held_ + facts) * 2 + 2 > index_.size()) grow_index(live_ + held_ + facts);
 }
 
 FactId WorkingMemory::find(std::span<const Value> fields) const {
   if (index_.empty()) return {};
   std::size_t slot = probe(fields, hash_of(fields));
   std::uint32_t e = id_of(index_[slot]);
-  return e == 0 || e == kTombstone ? FactId() : FactId(e - 1);
+  return e == 0 || e == kTombstone || !facts_[e - 1].alive ? FactId() : FactId(e - 1);
 }
 
 WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
@@ -82,9 +82,22 @@ WorkingMemory::Insert WorkingMemory::insert_stored(std::uint32_t offset, std::ui
 
 WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known,
                                          FactId want, std::uint32_t offset) {
-  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_);
+  if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_ + held_);
   std::size_t slot = probe(fields, h);
-  if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) return {FactId(e - 1), false};
+  if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) {
+    Record& r = facts_[e - 1];
+    if (r.alive) return {FactId(e - 1), false};
+    // Held: the same fields come back under the same id, where they lie.
+    if (want.valid() && want.value != e - 1) throw std::logic_error("working memory: a held fact comes back under another id");
+    if (tag == 0) tag = next_tag_++;
+    else next_tag_ = std::max(next_tag_, tag + 1);
+    r.tag = tag;
+    r.alive = true;
+    r.held = false;
+    --held_;
+    ++live_;
+    return {FactId(e - 1), true, true};
+  }
 
   FactId id;
   if (want.valid()) {
@@ -113,14 +126,31 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   return {id, true};
 }
 
-bool WorkingMemory::erase(FactId id, bool keep_fields) {
+bool WorkingMemory::revive(FactId id, std::uint64_t tag) {
+  if (id.index() >= facts_.size() || !facts_[id.index()].held) return false;
+  Record& r = facts_[id.index()];
+  r.tag = tag;
+  next_tag_ = std::max(next_tag_, tag + 1);
+  r.alive = true;
+  r.held = false;
+  --held_;
+  ++live_;
+  return true;
+}
+
+bool WorkingMemory::erase(FactId id, Keep keep) {
   if (!alive(id)) return false;
   Record& r = facts_[id.index()];
-  index_[r.slot] = kTombstone;
   r.alive = false;
-  if (!keep_fields) values_.free(r.offset, r.arity);
-  free_ids_.push_back(id);
   --live_;
+  if (keep == Keep::Entry) {
+    r.held = true;
+    ++held_;
+    return true;
+  }
+  index_[r.slot] = kTombstone;
+  if (keep == Keep::Nothing) values_.free(r.offset, r.arity);
+  free_ids_.push_back(id);
   return true;
 }
 

@@ -96,7 +96,7 @@ TEST_CASE("a fact erased with its fields kept comes back from where they lie, un
   std::uint64_t tag = wm.tag(a.id);
   FactHash h = wm.hashes(a.id);
   std::uint32_t at = wm.offset(a.id);
-  CHECK(wm.erase(a.id, true));
+  CHECK(wm.erase(a.id, WorkingMemory::Keep::Fields));
   CHECK_FALSE(wm.find(f).valid());
   auto other = wm.insert(std::vector<Value>{Value::integer(7), Value::integer(8)});
   CHECK(other.id == a.id);  // the freed id is taken: the kept place is not
@@ -110,6 +110,49 @@ TEST_CASE("a fact erased with its fields kept comes back from where they lie, un
   CHECK(wm.tag(back.id) == tag);
   CHECK(wm.find(f) == a.id);
   CHECK(wm.size() == 1);
+}
+
+TEST_CASE("a held fact is out of the state, keeps its id, and comes back under it: by its undo or an insert of the same fields") {
+  // What a search's erase does: the fact held; other facts meanwhile take other ids; an add of
+  // the same fields revives it in place (a new tag), and an undo (revive) gives the old tag back.
+  WorkingMemory wm;
+  std::vector<Value> f{Value::integer(1), Value::symbol(SymbolId(3))};
+  auto a = wm.insert(f);
+  std::uint64_t tag = wm.tag(a.id);
+  std::uint32_t at = wm.offset(a.id);
+  CHECK(wm.erase(a.id, WorkingMemory::Keep::Entry));
+  CHECK_FALSE(wm.alive(a.id));
+  CHECK_FALSE(wm.find(f).valid());
+  CHECK(wm.size() == 0);
+  CHECK_FALSE(wm.erase(a.id));  // not there
+  auto other = wm.insert(std::vector<Value>{Value::integer(7), Value::integer(8)});
+  CHECK(other.id != a.id);  // a held id is not free
+  CHECK_FALSE(other.revived);
+  auto again = wm.insert(f);
+  REQUIRE(again.inserted);
+  CHECK(again.revived);
+  CHECK(again.id == a.id);
+  CHECK(wm.offset(a.id) == at);
+  CHECK(wm.tag(a.id) > tag);
+  CHECK(wm.find(f) == a.id);
+  // Held again and revived by the undo, with its first tag.
+  CHECK(wm.erase(a.id, WorkingMemory::Keep::Entry));
+  CHECK_FALSE(wm.revive(other.id, 1));  // alive, not held
+  CHECK(wm.revive(a.id, tag));
+  CHECK(wm.tag(a.id) == tag);
+  CHECK(wm.size() == 2);
+  CHECK_FALSE(wm.revive(a.id, tag));
+  // A held fact survives the index's growth, and insert_stored of its fields revives it too.
+  CHECK(wm.erase(a.id, WorkingMemory::Keep::Entry));
+  for (int i = 0; i < 200; ++i) wm.insert(std::vector<Value>{Value::integer(100 + i)});
+  CHECK_FALSE(wm.find(f).valid());
+  std::uint32_t elsewhere = wm.store(f);
+  auto stored = wm.insert_stored(elsewhere, 2, fact_hash(f));
+  CHECK(stored.revived);
+  CHECK(stored.id == a.id);
+  CHECK(wm.offset(a.id) == at);  // the caller's place is left to it
+  CHECK(wm.erase(a.id, WorkingMemory::Keep::Entry));
+  CHECK_THROWS_AS(wm.insert_stored(elsewhere, 2, fact_hash(f), 0, other.id), std::logic_error);  // held under another id
 }
 
 TEST_CASE("fields stored for a fact to come: inserted without a copy, or left to the caller when the fact is there already") {
