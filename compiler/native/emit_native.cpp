@@ -359,6 +359,15 @@ class Generator {
     return it->second;
   }
 
+  // In a whole join (what a recomputing matcher runs), a candidate from an index may be a held
+  // fact, dead (Matcher::hold): skipped. (A scan of the alpha memory itself sees its live facts
+  // only.) Any fact may be held, not only those of the predicates rules change: a host's
+  // retraction under the trail holds its fact too (Environment::retract_fact).
+  std::string dead_skip(const std::string& var, const std::string& indent) const {
+    if (!in_full_) return {};
+    return fmt::format("{}if (!m.live({})) continue;\n", indent, var);
+  }
+
   // Inline: whether a fact in the memories matches `not` n given the match in r (r[n] is
   // borrowed for the candidate and given back); on a hit, `fail`.
   std::string blocked_code(const Terminal& t, std::uint16_t n, const std::string& indent, const char* fail) {
@@ -376,10 +385,10 @@ class Generator {
     std::string loop = candidates(t, n, bound, "c", in, "m");
     bool two = loop.find("\n") != loop.size() - 1;
     std::string body = in + (two ? "    " : "  ");
-    return fmt::format("{0}{{  // the `not` at level {2}\n{1}const V* const was = r[{2}];\n{1}bool hit = false;\n{3}"
+    return fmt::format("{0}{{  // the `not` at level {2}\n{1}const V* const was = r[{2}];\n{1}bool hit = false;\n{3}{8}"
                        "{4}r[{2}] = m.row(c);\n{4}if ({5}) {{\n{4}  hit = true;\n{4}  break;\n{4}}}\n{6}}}\n"
                        "{1}r[{2}] = was;\n{1}if (hit) {7};\n{0}}}\n",
-                       indent, in, n, loop, body, tests, in + (two ? "  " : ""), fail);
+                       indent, in, n, loop, body, tests, in + (two ? "  " : ""), fail, two ? dead_skip("c", body) : std::string());
   }
 
   // Inline: g joins `not` n too (an earlier one than the seed's), so this match is found there.
@@ -622,6 +631,7 @@ class Generator {
       bool skip = !neg_seed && seed != kNoSeed && l < seed;
       if (memo && seed_in_memo && !t.in_memo[l]) skip = false;
       if (skip) s += fmt::format("{}if ({} == seed) continue;\n", in, var);
+      if (two) s += dead_skip(var, in);
       s += fmt::format("{0}r[{1}] = m.row({2});\n{0}F[{1}] = {2};\n", in, l, var);
       bound.insert(l);
       s += ready(t, cs, bound, in, "continue", memo_filed);
@@ -732,6 +742,10 @@ class Generator {
         (index_in_full_[i] ? out_full : out_more) += fmt::format("  m.index_erase(p[{}], {}, f);\n", k, key);
         table += fmt::format("{}u, ", i), ++k;
       }
+      // A recomputing matcher's extremes would read a dead fact's value: a fact of this alpha is
+      // pinned, never held dead (Matcher::pin).
+      if (std::any_of(alpha_extremes[a].begin(), alpha_extremes[a].end(), [&](std::uint32_t i) { return extremes_in_full_[i]; }))
+        in_full += "  m.pin(f);\n";
       for (std::uint32_t i : alpha_extremes[a]) {
         (extremes_in_full_[i] ? in_full : in_more) += fmt::format("  m.extremes_add(p[{}], x[{}]);\n", k, extremes_[i].second);
         (extremes_in_full_[i] ? out_full : out_more) += fmt::format("  m.extremes_remove(p[{}], x[{}]);\n", k, extremes_[i].second);
@@ -951,26 +965,37 @@ class Generator {
          "// alphas it was in are not needed after).\n"
          "void memories_out_all(fasc_native::Matcher& m, std::uint32_t f, const V* x) {\n"
          "  m.alpha_remove_all(f, [&](std::uint32_t a) { kAlphaIO[a].out(m, f, x, kAlphaIO[a].p); });\n}\n";
+    s += "// A recomputing matcher's fact coming (or coming back): a held one, dead in its memories, is\n"
+         "// live again; else it goes into them.\n"
+         "void come(fasc_native::Matcher& m, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
+         "  if (m.dead(f)) {\n"
+         "    if (m.revive(f, offset)) return;\n"
+         "    memories_out_all(m, f, m.row(f));\n"
+         "  }\n"
+         "  std::array<std::uint32_t, kMaxAccept> acc;\n"
+         "  const V* x = m.store(f, offset);\n"
+         "  memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n}\n";
     s += "void insert(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
          "  if (arity > kMaxArity) return;  // no condition has so many fields\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
+         "  if (m.recomputes()) return come(m, f, offset, arity);\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
          "  const V* x = m.store(f, offset);\n"
          "  std::uint32_t n = accept(x, arity, acc.data());\n"
-         "  if (m.recomputes()) return memories_in(m, acc.data(), n, f, x);\n"
          "  // The matches f blocks go first, found in the memories without it; then f goes in, and\n"
          "  // the matches it makes come.\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_neg(m, acc[i], x, false);\n"
          "  memories_in(m, acc.data(), n, f, x);\n"
          "  for (std::uint32_t i = 0; i < n; ++i) alpha_pos(m, acc[i], f);\n}\n";
-    s += "void erase(void* p, std::uint32_t f) {\n"
+    s += "void erase(void* p, std::uint32_t f, int hold) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (!m.present(f)) return;\n"
-         "  const V* x = m.row(f);\n"
          "  if (m.recomputes()) {\n"
-         "    memories_out_all(m, f, x);\n"
+         "    if (hold && m.holds(f)) return m.hold(f);\n"
+         "    memories_out_all(m, f, m.row(f));\n"
          "    return m.forget(f);\n"
          "  }\n"
+         "  const V* x = m.row(f);\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
          "  std::uint32_t n = m.alphas_of(f, acc.data());\n"
          "  // f's matches go, then f; then the matches it blocked come, found in the memories without it.\n"
@@ -981,18 +1006,23 @@ class Generator {
     s += "void keep_log(void* p) { static_cast<fasc_native::Matcher*>(p)->keep_log(); }\n"
          "std::uint64_t log_mark(const void* p) { return static_cast<const fasc_native::Matcher*>(p)->log_mark(); }\n"
          "// The undos: the log puts the matches back; f goes out of, or back into, its memories and indexes.\n"
-         "void uninsert(void* p, std::uint32_t f, std::uint64_t mark) {\n"
+         "void uninsert(void* p, std::uint32_t f, std::uint64_t mark, int hold) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  m.rewind(mark);\n"
          "  if (!m.present(f)) return;\n"
+         "  if (hold && m.holds(f)) return m.hold(f);\n"
          "  memories_out_all(m, f, m.row(f));\n"
          "  m.forget(f);\n}\n"
          "void unerase(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity, std::uint64_t mark) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (arity <= kMaxArity) {\n"
-         "    std::array<std::uint32_t, kMaxAccept> acc;\n"
-         "    const V* x = m.store(f, offset);\n"
-         "    memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
+         "    if (m.recomputes()) {\n"
+         "      come(m, f, offset, arity);\n"
+         "    } else {\n"
+         "      std::array<std::uint32_t, kMaxAccept> acc;\n"
+         "      const V* x = m.store(f, offset);\n"
+         "      memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n"
+         "    }\n"
          "  }\n"
          "  m.rewind(mark);\n}\n";
     s += "std::uint64_t goal_matches(void* p) {\n  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"

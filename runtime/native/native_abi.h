@@ -13,7 +13,7 @@ extern "C" {
 #endif
 
 /* Raised whenever any struct here, the value layout or the callbacks' meaning changes. */
-#define FASC_NATIVE_ABI 5
+#define FASC_NATIVE_ABI 6
 /* A level of a match with no fact (a `not`). */
 #define FASC_NO_FACT 0xFFFFFFFFu
 /* The rule index the goal's matches are reported under (it has no activation). */
@@ -61,16 +61,20 @@ typedef struct fasc_native_module {
   void* (*create)(const fasc_native_host* host, uint32_t flags);
   void (*destroy)(void* matcher);
   /* A fact entered the state list (its `arity` fields at `offset` in the host's pool), or is
-   * about to leave it. */
+   * about to leave it. `hold` nonzero: the host holds the fact that leaves (its id and its
+   * fields at the same offset stay its own until it comes back: a search's erase). A recomputing
+   * matcher may then keep it in its memories, dead (its joins skip it), and make it live again
+   * when it comes back, by insert or unerase, under that id at that offset. */
   void (*insert)(void* matcher, uint32_t fact, uint32_t offset, uint32_t arity);
-  void (*erase)(void* matcher, uint32_t fact);
+  void (*erase)(void* matcher, uint32_t fact, int hold);
   /* From now on, log every change for the undos below (a search's backtracking). */
   void (*keep_log)(void* matcher);
   /* The log's size: taken before an insert or erase, it is what undoing that change goes back to. */
   uint64_t (*log_mark)(const void* matcher);
   /* Undo insert(fact) (the newest change not undone, logged from `mark`): the matches it made go,
-   * the ones it blocked come back, without matching. */
-  void (*uninsert)(void* matcher, uint32_t fact, uint64_t mark);
+   * the ones it blocked come back, without matching; `hold` as erase's (an insert that brought
+   * a held fact back, undone: it is held again). */
+  void (*uninsert)(void* matcher, uint32_t fact, uint64_t mark, int hold);
   /* Undo erase(fact) likewise: the fact is back, under the same id, its fields at `offset`. */
   void (*unerase)(void* matcher, uint32_t fact, uint32_t offset, uint32_t arity, uint64_t mark);
   /* The matches of the goal's conditions that hold now. */

@@ -50,7 +50,12 @@ void NativeMatcher::on_insert(FactId f) {
 
 void NativeMatcher::on_erase(FactId f) {
   sync();
-  api_.erase(matcher_, f.value);
+  api_.erase(matcher_, f.value, 0);
+}
+
+void NativeMatcher::on_hold(FactId f) {
+  sync();
+  api_.erase(matcher_, f.value, 1);
 }
 
 std::size_t NativeMatcher::goal_matches() const {
@@ -81,7 +86,12 @@ std::size_t NativeMatcher::log_mark() const { return recompute_ ? 0 : api_.log_m
 
 void NativeMatcher::undo_insert(FactId f, std::size_t mark) {
   sync();
-  api_.uninsert(matcher_, f.value, mark);
+  api_.uninsert(matcher_, f.value, mark, 0);
+}
+
+void NativeMatcher::undo_insert_held(FactId f, std::size_t mark) {
+  sync();
+  api_.uninsert(matcher_, f.value, mark, 1);
 }
 
 void NativeMatcher::undo_erase(FactId f, std::size_t mark) {

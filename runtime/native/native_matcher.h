@@ -21,10 +21,12 @@ class NativeMatcher final : public DeltaMatcher {
 
   void on_insert(FactId f) override;
   void on_erase(FactId f) override;
+  void on_hold(FactId f) override;
   [[nodiscard]] std::size_t goal_matches() const override;
   void keep_log() override;
   [[nodiscard]] std::size_t log_mark() const override;
   void undo_insert(FactId f, std::size_t mark) override;
+  void undo_insert_held(FactId f, std::size_t mark) override;
   void undo_erase(FactId f, std::size_t mark) override;
   [[nodiscard]] bool recomputes() const override { return recompute_; }
   void activations(bool periodic, std::vector<Activation>& out) const override;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <cstring>
 #include <set>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -144,6 +145,7 @@ class Matcher {
         levels_(levels),
         memo_keys_(memo_keys),
         alpha_items_(alphas),
+        live_items_(alphas, 0),
         indexes_(indexes),
         extremes_(extremes),
         memo_items_(memos) {}
@@ -151,7 +153,8 @@ class Matcher {
   // A fact's fields, where the host keeps them (fasc_native_host::fields).
   [[nodiscard]] const V* row(std::uint32_t f) const { return reinterpret_cast<const V*>(*host_.fields) + offsets_[f]; }
   [[nodiscard]] bool present(std::uint32_t f) const { return f < present_.size() && present_[f]; }
-  [[nodiscard]] const std::vector<std::uint32_t>& items(std::uint32_t alpha) const { return alpha_items_[alpha]; }
+  // An alpha memory's live facts (a held fact's dead entry is after them, Matcher::hold).
+  [[nodiscard]] std::span<const std::uint32_t> items(std::uint32_t alpha) const { return {alpha_items_[alpha].data(), live_items_[alpha]}; }
   [[nodiscard]] std::uint64_t goal_matches() const { return goal_; }
 
   // The fact is present, its fields at `offset` in the host's pool until it is erased. (Inline,
@@ -165,6 +168,32 @@ class Matcher {
   }
   void forget(std::uint32_t f) { present_[f] = 0; }
 
+  // Holding (a recomputing matcher, the host holding the fact that goes: erase's `hold`): the
+  // fact stays in its indexes, dead, and its alpha memories keep it after their live facts (so
+  // a scan of a memory, items(), never meets it, and a probe of an index skips it: live()); when
+  // it comes back under its id, its fields where they were (the host holds both), it is live
+  // again, moved back among the live, its index entries as they were. A search erases a fact and
+  // adds it back again and again (a firing's `delete` then `add` of `(Controller Free)`), and each
+  // time it went out of every memory and index and back in. A fact in an alpha memory with
+  // extremes is pinned (pin()) and goes out for good instead: the extremes would read its value.
+  [[nodiscard]] bool live(std::uint32_t f) const { return present_[f] != 0; }
+  void pin(std::uint32_t f) { present_[f] |= kPinned; }
+  [[nodiscard]] bool holds(std::uint32_t f) const { return recompute_ && !(present_[f] & kPinned); }
+  [[gnu::noinline]] void hold(std::uint32_t f) {
+    present_[f] = 0;
+    for (std::uint32_t m = member_head_[f]; m != kNone; m = members_[m].next) move_item(f, members_[m], --live_items_[members_[m].alpha]);
+  }
+  // f is held, dead in its memories (its id out of the state, its entries kept).
+  [[nodiscard]] bool dead(std::uint32_t f) const { return f < present_.size() && !present_[f] && member_head_[f] != kNone; }
+  // A dead f back at `offset`: live again, true; false when its fields are elsewhere (not what the
+  // host does: the caller then takes it out of its memories and files it anew).
+  [[gnu::noinline]] bool revive(std::uint32_t f, std::uint32_t offset) {
+    if (offsets_[f] != offset) return false;
+    present_[f] = 1;
+    for (std::uint32_t m = member_head_[f]; m != kNone; m = members_[m].next) move_item(f, members_[m], live_items_[members_[m].alpha]++);
+    return true;
+  }
+
   [[gnu::noinline]] void alpha_add(std::uint32_t alpha, std::uint32_t f) {
     auto& items = alpha_items_[alpha];
     std::uint32_t m;
@@ -175,9 +204,18 @@ class Matcher {
       m = static_cast<std::uint32_t>(members_.size());
       members_.emplace_back();
     }
-    members_[m] = Member{alpha, static_cast<std::uint32_t>(items.size()), member_head_[f]};
+    // At the end of the live facts: the first dead one, if any, to the end of all.
+    std::uint32_t pos = live_items_[alpha]++;
+    if (pos < items.size()) {
+      std::uint32_t d = items[pos];
+      items.push_back(d);
+      set_pos(d, alpha, pos, static_cast<std::uint32_t>(items.size() - 1));
+      items[pos] = f;
+    } else {
+      items.push_back(f);
+    }
+    members_[m] = Member{alpha, pos, member_head_[f]};
     member_head_[f] = m;
-    items.push_back(f);
   }
   // The alphas f is in, into out, in the order it joined them; how many.
   std::uint32_t alphas_of(std::uint32_t f, std::uint32_t* out) const {
@@ -196,18 +234,19 @@ class Matcher {
   void alpha_remove_all(std::uint32_t f, Before&& before) {
     std::uint32_t m = member_head_[f];
     while (m != kNone) {
-      const Member mine = members_[m];
-      before(mine.alpha);
-      auto& items = alpha_items_[mine.alpha];
-      std::uint32_t moved = items.back();
-      items[mine.pos] = moved;
+      before(members_[m].alpha);
+      const std::uint32_t alpha = members_[m].alpha, next = members_[m].next;
+      // A live f first to the end of the live (the last live fact taking its place), then the
+      // last item of all to its place.
+      if (members_[m].pos < live_items_[alpha]) move_item(f, members_[m], --live_items_[alpha]);
+      auto& items = alpha_items_[alpha];
+      const std::uint32_t pos = members_[m].pos, moved = items.back();
+      items[pos] = moved;
       items.pop_back();
-      if (moved != f)
-        for (std::uint32_t k = member_head_[moved]; k != kNone; k = members_[k].next)
-          if (members_[k].alpha == mine.alpha) members_[k].pos = mine.pos;
+      if (moved != f) set_pos(moved, alpha, static_cast<std::uint32_t>(items.size()), pos);
       members_[m].next = free_member_;
       free_member_ = m;
-      m = mine.next;
+      m = next;
     }
     member_head_[f] = kNone;
   }
@@ -348,8 +387,34 @@ class Matcher {
     bool filed = false;
   };
 
+  // Per fact, the alpha memories it is in: a list of members (its alpha and its position there)
+  // in one pool, newest first, so a fact's first membership allocates nothing.
+  struct Member {
+    std::uint32_t alpha = 0, pos = 0, next = kNone;
+  };
+  // f's item in its membership `mine` to place `to` of the memory, the item there to f's place.
+  void move_item(std::uint32_t f, Member& mine, std::uint32_t to) {
+    if (mine.pos == to) return;
+    auto& items = alpha_items_[mine.alpha];
+    const std::uint32_t other = items[to];
+    items[mine.pos] = other;
+    set_pos(other, mine.alpha, to, mine.pos);
+    items[to] = f;
+    mine.pos = to;
+  }
+  // The membership of f in `alpha`, at place `from`, is at `to` now.
+  void set_pos(std::uint32_t f, std::uint32_t alpha, std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t k = member_head_[f]; k != kNone; k = members_[k].next)
+      if (members_[k].alpha == alpha && members_[k].pos == from) {
+        members_[k].pos = to;
+        return;
+      }
+  }
+
   // A loss that walks this far files its rule's matches from then on.
   static constexpr std::uint32_t kLongWalk = 64;
+  // present_: 1 present, | kPinned in an alpha memory with extremes, 0 gone or dead.
+  static constexpr std::uint8_t kPinned = 2;
   // Whether rule's matches are filed; file() says from now on.
   static std::size_t filing_slot(std::uint32_t rule) { return rule == FASC_GOAL_RULE ? 0 : std::size_t{rule} + 1; }
   [[nodiscard]] bool files(std::uint32_t rule) const {
@@ -518,11 +583,7 @@ class Matcher {
   std::vector<std::uint32_t> offsets_;  // per fact: its fields' in the host's pool
   std::vector<std::uint8_t> present_;
   std::vector<std::vector<std::uint32_t>> alpha_items_;
-  // Per fact, the alpha memories it is in: a list of members (its alpha and its position there)
-  // in one pool, newest first, so a fact's first membership allocates nothing.
-  struct Member {
-    std::uint32_t alpha = 0, pos = 0, next = kNone;
-  };
+  std::vector<std::uint32_t> live_items_;  // per alpha: its live facts, first in alpha_items_
   std::vector<Member> members_;
   std::vector<std::uint32_t> member_head_;  // per fact
   std::uint32_t free_member_ = kNone;
