@@ -1,7 +1,7 @@
 // The state list of seed 000: a set of ground facts. Each distinct tuple is one fact (asserting
 // it again changes nothing); each fact has a time tag, the order in which facts entered, which
 // the agenda uses for recency. Ids and storage of removed facts are reused, so memory stays flat
-// under churn.
+// under churn; a held fact's (a search's erase, Keep::Entry) are its own until it is revived.
 #pragma once
 
 #include <cstdint>
@@ -31,17 +31,16 @@ class WorkingMemory {
   // Fields: its fields stay where they are (offset(id) says where), the caller's to
   // insert_stored again or release. Entry: the fact is held: out of the state (not alive, not
   // found), its id, its fields and its index entry kept, so that an insert of the same fields
-  // (or the undo's insert_stored) revives it under the same id, its fields where they lie. What
-  // a search erases: the undo, or a later firing that adds the fact again, brings it back, and a
-  // matcher may keep it in its memories meanwhile (NativeMatcher). A held fact is revived only.
+  // (insert or insert_stored) or the undo (revive) brings it back under the same id, its fields
+  // where they lie. What a search erases: the undo, or a later firing that adds the fact again,
+  // brings it back, and a matcher may keep it in its memories meanwhile (NativeMatcher). A held
+  // fact is revived only.
   enum class Keep : std::uint8_t { Nothing, Fields, Entry };
 
-  // Adds the fact `fields` (at least one field). `tag` restores a fact's former time tag when
-  // a search undoes its retraction; 0 takes the next tag. `known`: the fact's hashes, when the
-  // caller has them (fact_hash(fields)); else they are computed. `id`, when valid, restores the
-  // fact's former id too: an id erase() freed and no insert has taken since (what undoing the
-  // changes since then, newest first, leaves), which a matcher's undo log refers to it by.
-  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr, FactId id = {});
+  // Adds the fact `fields` (at least one field), or revives the held fact with these fields. `tag`
+  // gives it a time tag of the caller's; 0 takes the next tag. `known`: the fact's hashes, when
+  // the caller has them (fact_hash(fields)); else they are computed.
+  Insert insert(std::span<const Value> fields, std::uint64_t tag = 0, const FactHash* known = nullptr);
   // An empty working memory takes `values` as its fields' pool, facts laid out in it (a data
   // file's, FactList::take_values), to be inserted by insert_stored without a copy.
   void adopt_fields(std::vector<Value> values) { values_.adopt(std::move(values)); }
@@ -55,7 +54,7 @@ class WorkingMemory {
   // insert() of the `arity` fields at `offset` in the pool (their hashes `known`), without a
   // copy: an inserted fact takes the place as its own; a fact already there leaves it to the
   // caller.
-  Insert insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag = 0, FactId id = {});
+  Insert insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag = 0);
   // Whether adopt_fields would take a pool (nothing stored yet).
   [[nodiscard]] bool can_adopt() const { return values_.empty(); }
   // A held fact back under its id and `tag` (an undone erase); false when `id` is not held.
@@ -108,9 +107,10 @@ class WorkingMemory {
   // insert()'s work for fields whose main hash is `h` (both hashes `known`, when given): stored
   // at `offset` in the pool, or copied there (kPut).
   static constexpr std::uint32_t kPut = 0xFFFFFFFFu;
-  Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known, FactId want,
-             std::uint32_t offset);
+  Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known, std::uint32_t offset);
   std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
+  // A fact's time tag: `tag`, or the next one when 0 (the next after the largest given).
+  std::uint64_t stamp(std::uint64_t tag);
   void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full
 
   std::vector<Record> facts_;

@@ -70,28 +70,24 @@ FactId WorkingMemory::find(std::span<const Value> fields) const {
   return e == 0 || e == kTombstone || !facts_[e - 1].alive ? FactId() : FactId(e - 1);
 }
 
-WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known, FactId want) {
+WorkingMemory::Insert WorkingMemory::insert(std::span<const Value> fields, std::uint64_t tag, const FactHash* known) {
   assert(!fields.empty());
-  return add(fields, tag, known ? known->main : hash_of(fields), known, want, kPut);
+  return add(fields, tag, known ? known->main : hash_of(fields), known, kPut);
 }
 
-WorkingMemory::Insert WorkingMemory::insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag,
-                                                   FactId id) {
-  return add(values_.get(offset, arity), tag, known.main, &known, id, offset);
+WorkingMemory::Insert WorkingMemory::insert_stored(std::uint32_t offset, std::uint16_t arity, const FactHash& known, std::uint64_t tag) {
+  return add(values_.get(offset, arity), tag, known.main, &known, offset);
 }
 
 WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known,
-                                         FactId want, std::uint32_t offset) {
+                                         std::uint32_t offset) {
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_ + held_);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) {
     Record& r = facts_[e - 1];
     if (r.alive) return {FactId(e - 1), false};
     // Held: the same fields come back under the same id, where they lie.
-    if (want.valid() && want.value != e - 1) throw std::logic_error("working memory: a held fact comes back under another id");
-    if (tag == 0) tag = next_tag_++;
-    else next_tag_ = std::max(next_tag_, tag + 1);
-    r.tag = tag;
+    r.tag = stamp(tag);
     r.alive = true;
     r.held = false;
     --held_;
@@ -100,13 +96,7 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   }
 
   FactId id;
-  if (want.valid()) {
-    // Undoing in order gives the newest free id back first: a search on the other way round.
-    auto it = std::find(free_ids_.rbegin(), free_ids_.rend(), want);
-    if (it == free_ids_.rend()) throw std::logic_error("working memory: a fact's former id is not free");
-    free_ids_.erase(std::next(it).base());
-    id = want;
-  } else if (!free_ids_.empty()) {
+  if (!free_ids_.empty()) {
     id = free_ids_.back();
     free_ids_.pop_back();
   } else {
@@ -117,20 +107,23 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   std::uint64_t alt = known ? known->alt : hash_fields_alt(fields);  // computed only for a fact that is new
   if (offset == kPut) offset = values_.put(fields);
 
-  if (tag == 0) tag = next_tag_++;
-  else next_tag_ = std::max(next_tag_, tag + 1);
-  facts_[id.index()] = Record{offset, static_cast<std::uint32_t>(slot), tag, h, alt, arity, true};
+  facts_[id.index()] = Record{offset, static_cast<std::uint32_t>(slot), stamp(tag), h, alt, arity, true};
   if (index_[slot] == 0) ++index_used_;
   index_[slot] = entry(id.value + 1, h);
   ++live_;
   return {id, true};
 }
 
+std::uint64_t WorkingMemory::stamp(std::uint64_t tag) {
+  if (tag == 0) return next_tag_++;
+  next_tag_ = std::max(next_tag_, tag + 1);
+  return tag;
+}
+
 bool WorkingMemory::revive(FactId id, std::uint64_t tag) {
   if (id.index() >= facts_.size() || !facts_[id.index()].held) return false;
   Record& r = facts_[id.index()];
-  r.tag = tag;
-  next_tag_ = std::max(next_tag_, tag + 1);
+  r.tag = stamp(tag);
   r.alive = true;
   r.held = false;
   --held_;

@@ -87,9 +87,10 @@ TEST_CASE("facts adopted where they lie are the facts inserted by copy, a duplic
   CHECK(adopted.find(std::vector<Value>{Value::integer(4), Value::integer(5), Value::integer(6)}).valid());
 }
 
-TEST_CASE("a fact erased with its fields kept comes back from where they lie, under its id and tag, nothing else there") {
-  // What a search's undo does: erase keeping the fields, other facts in and out meanwhile (one
-  // under the freed id), then insert_stored at the kept place.
+TEST_CASE("a fact erased with its fields kept comes back from where they lie, with its tag, nothing else there") {
+  // What undoing a delayed fact's arrival does: erase keeping the fields (the delayed entry's
+  // again), other facts in and out meanwhile (one under the freed id), then insert_stored at the
+  // kept place.
   WorkingMemory wm;
   std::vector<Value> f{Value::integer(1), Value::symbol(SymbolId(3))};
   auto a = wm.insert(f);
@@ -103,12 +104,12 @@ TEST_CASE("a fact erased with its fields kept comes back from where they lie, un
   CHECK(wm.offset(other.id) != at);
   CHECK(wm.stored(at, 2)[0] == Value::integer(1));
   wm.erase(other.id);
-  auto back = wm.insert_stored(at, 2, h, tag, a.id);
+  auto back = wm.insert_stored(at, 2, h, tag);
   REQUIRE(back.inserted);
-  CHECK(back.id == a.id);
+  CHECK_FALSE(back.revived);
   CHECK(wm.offset(back.id) == at);
   CHECK(wm.tag(back.id) == tag);
-  CHECK(wm.find(f) == a.id);
+  CHECK(wm.find(f) == back.id);
   CHECK(wm.size() == 1);
 }
 
@@ -151,8 +152,6 @@ TEST_CASE("a held fact is out of the state, keeps its id, and comes back under i
   CHECK(stored.revived);
   CHECK(stored.id == a.id);
   CHECK(wm.offset(a.id) == at);  // the caller's place is left to it
-  CHECK(wm.erase(a.id, WorkingMemory::Keep::Entry));
-  CHECK_THROWS_AS(wm.insert_stored(elsewhere, 2, fact_hash(f), 0, other.id), std::logic_error);  // held under another id
 }
 
 TEST_CASE("fields stored for a fact to come: inserted without a copy, or left to the caller when the fact is there already") {
