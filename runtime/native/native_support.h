@@ -236,14 +236,20 @@ class Matcher {
     while (m != kNone) {
       before(members_[m].alpha);
       const std::uint32_t alpha = members_[m].alpha, next = members_[m].next;
-      // A live f first to the end of the live (the last live fact taking its place), then the
-      // last item of all to its place.
-      if (members_[m].pos < live_items_[alpha]) move_item(f, members_[m], --live_items_[alpha]);
+      // The last item takes f's place; but a live f with dead facts after the live goes first to
+      // the end of the live (the last live fact taking its place), so that a dead one takes the
+      // place it leaves there.
       auto& items = alpha_items_[alpha];
-      const std::uint32_t pos = members_[m].pos, moved = items.back();
+      std::uint32_t pos = members_[m].pos;
+      const auto last = static_cast<std::uint32_t>(items.size() - 1);
+      if (pos < live_items_[alpha] && --live_items_[alpha] != last) {
+        move_item(f, members_[m], live_items_[alpha]);
+        pos = members_[m].pos;
+      }
+      const std::uint32_t moved = items[last];
       items[pos] = moved;
       items.pop_back();
-      if (moved != f) set_pos(moved, alpha, static_cast<std::uint32_t>(items.size()), pos);
+      if (moved != f) set_pos(moved, alpha, last, pos);
       members_[m].next = free_member_;
       free_member_ = m;
       m = next;
