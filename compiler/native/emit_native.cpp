@@ -980,7 +980,7 @@ class Generator {
          "// A recomputing matcher's fact coming (or coming back): a held one, dead in its memories, is\n"
          "// live again; else it goes into them.\n"
          "void come(fasc_native::Matcher& m, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
-         "  if (m.dead(f) && m.revive(f, offset)) return;\n"
+         "  if (m.held_at(f, offset)) return m.live_again(f);\n"
          "  come_new(m, f, offset, arity);\n}\n";
     s += "[[gnu::noinline]] void insert_kept(fasc_native::Matcher& m, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"

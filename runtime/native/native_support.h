@@ -185,13 +185,13 @@ class Matcher {
   }
   // f is held, dead in its memories (its id out of the state, its entries kept).
   [[nodiscard]] bool dead(std::uint32_t f) const { return f < present_.size() && !present_[f] && member_head_[f] != kNone; }
-  // A dead f back at `offset`: live again, true; false when its fields are elsewhere (not what the
-  // host does: the caller then takes it out of its memories and files it anew).
-  [[gnu::noinline]] bool revive(std::uint32_t f, std::uint32_t offset) {
-    if (offsets_[f] != offset) return false;
+  // f is dead, its fields at `offset`: what live_again() takes (a dead f with its fields elsewhere is
+  // not what the host does; the caller takes it out of its memories and files it anew).
+  [[nodiscard]] bool held_at(std::uint32_t f, std::uint32_t offset) const { return dead(f) && offsets_[f] == offset; }
+  // A dead f live again.
+  [[gnu::noinline]] void live_again(std::uint32_t f) {
     present_[f] = 1;
     for (std::uint32_t m = member_head_[f]; m != kNone; m = members_[m].next) move_item(f, members_[m], live_items_[members_[m].alpha]++);
-    return true;
   }
 
   [[gnu::noinline]] void alpha_add(std::uint32_t alpha, std::uint32_t f) {
