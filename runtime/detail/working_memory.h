@@ -109,6 +109,9 @@ class WorkingMemory {
   static constexpr std::uint32_t kPut = 0xFFFFFFFFu;
   Insert add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known, std::uint32_t offset);
   std::size_t probe(std::span<const Value> fields, std::uint64_t h) const;
+  // erase()'s work for a fact not held: its index entry a tombstone, its id (and, Keep::Nothing,
+  // its fields' place) free.
+  [[gnu::noinline]] void let_go(FactId id, Keep keep);
   // A fact's time tag: `tag`, or the next one when 0 (the next after the largest given).
   std::uint64_t stamp(std::uint64_t tag);
   void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full

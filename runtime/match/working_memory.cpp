@@ -141,10 +141,16 @@ bool WorkingMemory::erase(FactId id, Keep keep) {
     ++held_;
     return true;
   }
+  let_go(id, keep);
+  return true;
+}
+
+// (Out of line: a search's erase holds, and the rest of this cost its register saves at each.)
+void WorkingMemory::let_go(FactId id, Keep keep) {
+  const Record& r = facts_[id.index()];
   index_[r.slot] = kTombstone;
   if (keep == Keep::Nothing) values_.free(r.offset, r.arity);
   free_ids_.push_back(id);
-  return true;
 }
 
 std::vector<FactId> WorkingMemory::by_tag() const {
