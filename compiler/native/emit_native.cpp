@@ -978,7 +978,8 @@ class Generator {
     // Each entry point's common case (a search's held fact going or coming back) inline, its
     // other work in a function of its own: a fast path sharing a function with the slow one
     // pays the slow one's register saves at every call (14 instructions of a 30-instruction hold).
-    s += "// The work of a fact coming or going that a held fact's is not (out of line: see above).\n"
+    s += "// The work of a fact coming or going that a held fact's is not (out of line: see above); a\n"
+         "// matcher that keeps its matches takes it for an undone erase's memories too.\n"
          "[[gnu::noinline]] void come_new(fasc_native::Matcher& m, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
          "  if (m.dead(f)) memories_out_all(m, f, m.row(f));  // back elsewhere (not what the host does)\n"
          "  std::array<std::uint32_t, kMaxAccept> acc;\n"
@@ -1030,15 +1031,11 @@ class Generator {
          "  if (!m.present(f)) return;\n"
          "  if (hold && m.holds(f)) return m.hold(f);\n"
          "  go_out(m, f);\n}\n"
-         "[[gnu::noinline]] void unerase_kept(fasc_native::Matcher& m, std::uint32_t f, std::uint32_t offset, std::uint32_t arity) {\n"
-         "  std::array<std::uint32_t, kMaxAccept> acc;\n"
-         "  const V* x = m.store(f, offset);\n"
-         "  memories_in(m, acc.data(), accept(x, arity, acc.data()), f, x);\n}\n"
          "void unerase(void* p, std::uint32_t f, std::uint32_t offset, std::uint32_t arity, std::uint64_t mark) {\n"
          "  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
          "  if (arity <= kMaxArity) {\n"
          "    if (m.recomputes()) come(m, f, offset, arity);\n"
-         "    else unerase_kept(m, f, offset, arity);\n"
+         "    else come_new(m, f, offset, arity);  // (never dead: the log brings its matches back)\n"
          "  }\n"
          "  m.rewind(mark);\n}\n";
     s += "std::uint64_t goal_matches(void* p) {\n  auto& m = *static_cast<fasc_native::Matcher*>(p);\n"
