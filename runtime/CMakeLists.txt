@@ -1,6 +1,9 @@
 # The native back end's support headers, embedded in the runtime (native/native_module.h): the
 # compiler writes them beside a module's generated sources, and the runtime checks a module's
-# hash of them. Each as a raw string; the configure step reruns when one changes.
+# hash of them. Each as a raw string; the configure step reruns when one changes. Copied too,
+# under the names a module includes them by, into FASC_NATIVE_SUPPORT_INCLUDE (what a test of the
+# support code itself compiles against).
+set(FASC_NATIVE_SUPPORT_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/native_support CACHE INTERNAL "")
 set(FASC_EMBEDDED_TEXTS "")
 set(FASC_EMBEDDED_TABLE "")
 set(_embed_index 0)
@@ -10,6 +13,7 @@ foreach(_pair "native/native_abi.h=fasc_native_abi.h" "native/native_support.h=f
   list(GET _pair 0 _src)
   list(GET _pair 1 _name)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${_src} _text)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${_src} ${FASC_NATIVE_SUPPORT_INCLUDE}/${_name} COPYONLY)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
   string(APPEND FASC_EMBEDDED_TEXTS "constexpr char kText${_embed_index}[] = R\"fasc_embedded(${_text})fasc_embedded\";\n")
   string(APPEND FASC_EMBEDDED_TABLE "    {\"${_name}\", {kText${_embed_index}, sizeof kText${_embed_index} - 1}},\n")

@@ -48,18 +48,11 @@ target_include_directories(fasc_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/u
 # Batches of test files compiled as one (FASC_UNITY, CMakeLists.txt); doctest's main apart.
 fasc_unity(fasc_unit_tests)
 set_source_files_properties(unit/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-# The native support headers under the names a module's sources include them by (a copy of the
-# runtime's join index among them: apart from the files that include the runtime's own).
-set(FASC_SUPPORT_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/native_support)
-foreach(_pair "native/native_abi.h=fasc_native_abi.h" "native/native_support.h=fasc_native_support.h"
-              "match/join_index.h=fasc_join_index.h" "match/value_ops.h=fasc_value_ops.h")
-  string(REPLACE "=" ";" _pair "${_pair}")
-  list(GET _pair 0 _src)
-  list(GET _pair 1 _name)
-  configure_file(${PROJECT_SOURCE_DIR}/runtime/${_src} ${FASC_SUPPORT_INCLUDE}/${_name} COPYONLY)
-endforeach()
+# The native support headers under the names a module's sources include them by (runtime/'s
+# copies; a copy of the runtime's join index among them: apart from the files that include the
+# runtime's own).
 set_source_files_properties(unit/runtime/native/native_support_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
-                            INCLUDE_DIRECTORIES ${FASC_SUPPORT_INCLUDE})
+                            INCLUDE_DIRECTORIES ${FASC_NATIVE_SUPPORT_INCLUDE})
 target_compile_definitions(fasc_unit_tests PRIVATE
   FASC_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   FASC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

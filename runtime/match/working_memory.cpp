@@ -84,14 +84,9 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_ + held_);
   std::size_t slot = probe(fields, h);
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) {
-    Record& r = facts_[e - 1];
-    if (r.alive) return {FactId(e - 1), false};
+    if (facts_[e - 1].alive) return {FactId(e - 1), false};
     // Held: the same fields come back under the same id, where they lie.
-    r.tag = stamp(tag);
-    r.alive = true;
-    r.held = false;
-    --held_;
-    ++live_;
+    revive(FactId(e - 1), tag);
     return {FactId(e - 1), true, true};
   }
 
