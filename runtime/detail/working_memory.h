@@ -112,6 +112,7 @@ class WorkingMemory {
   // erase()'s work for a fact not held: its index entry a tombstone, its id (and, Keep::Nothing,
   // its fields' place) free.
   [[gnu::noinline]] void let_go(FactId id, Keep keep);
+  void unhold(Record& r, std::uint64_t tag);
   // A fact's time tag: `tag`, or the next one when 0 (the next after the largest given).
   std::uint64_t stamp(std::uint64_t tag);
   void grow_index(std::size_t live);  // rebuilt for `live` facts at most half full

@@ -79,6 +79,16 @@ WorkingMemory::Insert WorkingMemory::insert_stored(std::uint32_t offset, std::ui
   return add(values_.get(offset, arity), tag, known.main, &known, offset);
 }
 
+// A held fact's record alive again, with `tag` (stamp()): both revivals, an undo's and an add's.
+// (Inline in each: a call from add() was 0.5% of a native search node.)
+inline void WorkingMemory::unhold(Record& r, std::uint64_t tag) {
+  r.tag = stamp(tag);
+  r.alive = true;
+  r.held = false;
+  --held_;
+  ++live_;
+}
+
 WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uint64_t tag, std::uint64_t h, const FactHash* known,
                                          std::uint32_t offset) {
   if ((index_used_ + 1) * 4 > index_.size() * 3) grow_index(live_ + held_);
@@ -86,7 +96,7 @@ WorkingMemory::Insert WorkingMemory::add(std::span<const Value> fields, std::uin
   if (std::uint32_t e = id_of(index_[slot]); e != 0 && e != kTombstone) {
     if (facts_[e - 1].alive) return {FactId(e - 1), false};
     // Held: the same fields come back under the same id, where they lie.
-    revive(FactId(e - 1), tag);
+    unhold(facts_[e - 1], tag);
     return {FactId(e - 1), true, true};
   }
 
@@ -117,12 +127,7 @@ std::uint64_t WorkingMemory::stamp(std::uint64_t tag) {
 
 bool WorkingMemory::revive(FactId id, std::uint64_t tag) {
   if (id.index() >= facts_.size() || !facts_[id.index()].held) return false;
-  Record& r = facts_[id.index()];
-  r.tag = stamp(tag);
-  r.alive = true;
-  r.held = false;
-  --held_;
-  ++live_;
+  unhold(facts_[id.index()], tag);
   return true;
 }
 
