@@ -190,9 +190,9 @@ WorkingMemory::Insert Environment::insert(std::span<const Value> fields, std::ui
   return r;
 }
 
-void Environment::admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record) {
+void Environment::admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record, bool tell) {
   sums_.fact(wm_.hashes(r.id), 1);
-  if (tracker_) tracker_->count(fields, wm_.hashes(r.id), 1);
+  if (tracker_ && tell) tracker_->count(fields, wm_.hashes(r.id), 1);
   std::size_t log = delta_ ? delta_->log_mark() : 0;
   if (delta_) delta_->on_insert(r.id);
   if (record) this->record(Inserted{r.id, r.revived, log});
@@ -214,9 +214,9 @@ void Environment::erase(FactId f, bool record) {
 }
 
 // (Inlined into both undos: a call at each was 0.4% of a native search node.)
-[[gnu::always_inline]] inline void Environment::unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep) {
+[[gnu::always_inline]] inline void Environment::unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep, bool tell) {
   sums_.fact(wm_.hashes(id), -1);
-  if (tracker_) tracker_->count(wm_.fields(id), wm_.hashes(id), -1);
+  if (tracker_ && tell) tracker_->count(wm_.fields(id), wm_.hashes(id), -1);
   if (delta_) {
     if (keep == WorkingMemory::Keep::Entry) delta_->undo_insert_held(id, log);
     else delta_->undo_insert(id, log);
@@ -226,7 +226,7 @@ void Environment::erase(FactId f, bool record) {
 
 void Environment::undo(const Inserted& x) {
   if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone insert finds its fact gone");
-  unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Nothing);
+  unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Nothing, true);
 }
 
 void Environment::undo(const Erased& x) {
@@ -238,12 +238,14 @@ void Environment::undo(const Erased& x) {
 }
 
 void Environment::undo(const Arrived& x) {
+  // The tracker is told only of a fact that had arrived as a duplicate (it comes back): one that
+  // came in goes back to the delayed list, which is no change to it.
   if (x.id.valid()) {
     if (!wm_.alive(x.id)) throw std::logic_error("environment: an undone arrival finds its fact gone");
     // Held again, or out with its fields left: they are the delayed entry's again.
-    unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Fields);
+    unadmit(x.id, x.log, x.revived ? WorkingMemory::Keep::Entry : WorkingMemory::Keep::Fields, false);
   }
-  delayed_back(x.key, x.pending);
+  delayed_back(x.key, x.pending, !x.id.valid());
 }
 
 void Environment::fire(const Activation& a, EvaluatedFiring& out) {
@@ -262,13 +264,14 @@ void Environment::apply(const Activation& a, const EvaluatedFiring& out) {
       wm_.prefetch(hashes.back().main);
     }
   for (FactId d : out.deletes) erase(d, true);
-  for (std::size_t i = 0; i < out.adds.size(); ++i) {
-    const auto& fields = out.adds[i];
-    if (out.delay == Time()) {
-      insert(fields, 0, true, &hashes[i]);
-      continue;
-    }
-    auto key = std::pair(arrival_time(rs_.rule(a.rule), now_, out.delay), seq_++);
+  if (out.delay == Time()) {
+    for (std::size_t i = 0; i < out.adds.size(); ++i) insert(out.adds[i], 0, true, &hashes[i]);
+    return;
+  }
+  if (out.adds.empty()) return;
+  const Time due = arrival_time(rs_.rule(a.rule), now_, out.delay);  // one for all the adds
+  for (const auto& fields : out.adds) {
+    auto key = std::pair(due, seq_++);
     delayed_in(key, fields);
     record(DelayedIn{key});
   }
@@ -300,11 +303,14 @@ bool Environment::advance(std::vector<PeriodicFiring>* periodic) {
   while (!delayed_.empty() && delayed_.begin()->first.first <= now_) {
     auto it = delayed_.begin();
     Key key = it->first;
-    Pending p = delayed_out(it);
-    // The fact takes its fields where they lie; under the trail, the arrival is one entry.
+    // The fact takes its fields where they lie; under the trail, the arrival is one entry. The
+    // tracker counts the state and the delayed list together: a fact that comes in is no change
+    // to it, one that is already there (a duplicate, dropped) leaves.
+    Pending p = delayed_out(it, false);
     std::size_t log = delta_ ? delta_->log_mark() : 0;
     auto r = wm_.insert_stored(p.offset, p.arity, p.hash);
-    if (r.inserted) admitted(r, wm_.fields(r.id), false);
+    if (r.inserted) admitted(r, wm_.fields(r.id), false, false);
+    else if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, -1);
     if (trail_on_) trail_.push_back(Arrived{key, p, r.inserted ? r.id : FactId(), r.revived, log});
     else if (!r.inserted) wm_.release(p.offset, p.arity);
   }
@@ -361,18 +367,18 @@ void Environment::delayed_in(Key key, std::span<const Value> fields) {
   delayed_back(key, Pending{wm_.store(fields), static_cast<std::uint16_t>(fields.size()), h, HashSums::delayed_terms(key.first, h)});
 }
 
-void Environment::delayed_back(Key key, const Pending& p) {
+void Environment::delayed_back(Key key, const Pending& p, bool tell) {
   sums_.add_delayed(p.terms, 1);
-  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, 1);
+  if (tracker_ && tell) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, 1);
   auto at = delayed_.end();
   while (at != delayed_.begin() && key < std::prev(at)->first) --at;
   delayed_.emplace(at, key, p);
 }
 
-Environment::Pending Environment::delayed_out(Delayed::iterator it) {
+Environment::Pending Environment::delayed_out(Delayed::iterator it, bool tell) {
   Pending p = it->second;
   sums_.add_delayed(p.terms, -1);
-  if (tracker_) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, -1);
+  if (tracker_ && tell) tracker_->count(wm_.stored(p.offset, p.arity), p.hash, -1);
   delayed_.erase(it);
   return p;
 }

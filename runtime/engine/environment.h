@@ -29,9 +29,11 @@ namespace fas {
 
 enum class Trail { On, Off };
 
-// Told of every fact entering (+1) and leaving (-1) the state and delayed lists (the search's
-// estimator, which follows the environment so), with its hashes (fact_hash(fields)), by which a
-// counter can know a fact it has met before.
+// Told of every fact entering (+1) and leaving (-1) the state and the delayed list taken together
+// (the search's estimator, which follows the environment so), with its hashes (fact_hash(fields)),
+// by which a counter can know a fact it has met before. A delayed fact that arrives is not a
+// change to them (nor is its arrival undone); one that arrives where the same fact already is
+// leaves (-1), and comes back when that is undone.
 class FactCounter {
  public:
   virtual void count(std::span<const Value> fields, const FactHash& hash, int delta) = 0;
@@ -202,14 +204,15 @@ class Environment {
   // The same for a list whose values the working memory takes as its own (Environment's `init`).
   void adopt_initial(FactList& facts);
   // insert()'s part after the working memory's, and its undo (the fact out of the working memory
-  // again, keeping what `keep` says: held again when the insert revived it).
-  void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record);
-  void unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep);
+  // again, keeping what `keep` says: held again when the insert revived it). `tell`: the tracker
+  // is told (not when the fact moves between the state and the delayed list).
+  void admitted(WorkingMemory::Insert r, std::span<const Value> fields, bool record, bool tell = true);
+  void unadmit(FactId id, std::size_t log, WorkingMemory::Keep keep, bool tell);
   // A fact onto the delayed list (its fields stored in the pool), an entry back onto it as it
   // was, and an entry off it (its fields left where they are: the caller's to insert or release).
   void delayed_in(Key key, std::span<const Value> fields);
-  void delayed_back(Key key, const Pending& p);
-  Pending delayed_out(Delayed::iterator it);
+  void delayed_back(Key key, const Pending& p, bool tell = true);
+  Pending delayed_out(Delayed::iterator it, bool tell = true);
   void erase(FactId f, bool record);
   // The undos of a recorded insert, erase and arrival.
   void undo(const Inserted& x);
