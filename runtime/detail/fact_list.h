@@ -79,6 +79,12 @@ class FactList {
     ends_.push_back(values_.size());
     return {values_.data() + begin, n};
   }
+  // The first n facts kept, the others gone (their room kept).
+  void truncate(std::size_t n) {
+    if (n >= ends_.size()) return;
+    values_.erase(values_.begin() + static_cast<std::ptrdiff_t>(begin_of(n)), values_.end());
+    ends_.resize(n);
+  }
   // Empty, its room kept.
   void clear() {
     values_.clear();

@@ -4,6 +4,7 @@
 #include <random>
 #include <unordered_set>
 
+#include "detail/fact_list.h"
 #include "engine/environment.h"
 #include "search/estimator.h"
 
@@ -24,6 +25,46 @@ struct Level {
 
 constexpr int kProbes = 2000;
 
+// The dive's path as it goes: per step its time, rule and delay, with the actions of every step in
+// one list, so that a step put on and taken off at each node allocates nothing (a PlanStep's
+// vectors did, 0.7% of a workstation search); the steps become PlanSteps only as a schedule.
+class Path {
+ public:
+  void push(Time at, RuleId rule, const EvaluatedFiring& e) {
+    steps_.push_back(Step{at, rule, e.delay, actions_.size()});
+    for (std::span<const Value> a : e.actions) actions_.push_back(a);
+  }
+  void pop() {
+    actions_.truncate(steps_.back().first_action);
+    steps_.pop_back();
+  }
+  void clear() {
+    steps_.clear();
+    actions_.clear();
+  }
+  [[nodiscard]] std::vector<PlanStep> schedule() const {
+    std::vector<PlanStep> out;
+    out.reserve(steps_.size());
+    for (std::size_t s = 0; s < steps_.size(); ++s) {
+      std::size_t end = s + 1 < steps_.size() ? steps_[s + 1].first_action : actions_.size();
+      std::vector<std::vector<Value>> actions;
+      for (std::size_t a = steps_[s].first_action; a < end; ++a) actions.emplace_back(actions_[a].begin(), actions_[a].end());
+      out.push_back(PlanStep{steps_[s].time, steps_[s].rule, std::move(actions), steps_[s].delay});
+    }
+    return out;
+  }
+
+ private:
+  struct Step {
+    Time time;
+    RuleId rule;
+    Time delay;
+    std::size_t first_action;  // its actions: actions_[first_action, the next step's)
+  };
+  std::vector<Step> steps_;
+  FactList actions_;
+};
+
 }  // namespace
 
 DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget, std::uint64_t max_nodes, double max_seconds) {
@@ -36,7 +77,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   // dive backs out of it, so entering a node allocates nothing once they have grown.
   std::vector<Level> levels;
   std::size_t depth = 0;
-  std::vector<PlanStep> path;
+  Path path;
 
   // The enabled activations here and the f of the child each makes (from the estimator's
   // counts, without firing it: its firing evaluated into evals, which firing the child applies
@@ -56,7 +97,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
   // the path.
   auto fire_onto_path = [&](const std::vector<Activation>& acts, std::vector<EvaluatedFiring>& evals, std::size_t i) {
     if (!evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
-    path.push_back(PlanStep{env.time(), acts[i].rule, evals[i].actions.vectors(), evals[i].delay});
+    path.push(env.time(), acts[i].rule, evals[i]);
     env.apply(acts[i], evals[i]);
   };
   // Enters the environment now current; false when it is a dead end already seen.
@@ -108,7 +149,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
       if (env.goal_holds()) {
         r.found = true;
         r.makespan = env.time();
-        r.schedule = path;
+        r.schedule = path.schedule();
         break;
       }
       // A state seen before on this probe, the clock aside, is a loop (a part buffered and
@@ -165,7 +206,7 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
         }
       } else {
         // Every child tried: back to the parent.
-        if (l.by_firing) path.pop_back();
+        if (l.by_firing) path.pop();
         env.undo(l.mark);
         --depth;
         continue;
@@ -174,11 +215,11 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
       if (env.goal_holds()) {
         r.found = true;
         r.makespan = env.time();
-        r.schedule = std::move(path);
+        r.schedule = path.schedule();
         return r;
       }
       if (out_of_budget() || !enter(by_firing, m)) {
-        if (by_firing) path.pop_back();
+        if (by_firing) path.pop();
         env.undo(m);
       }
     }
