@@ -31,6 +31,7 @@ add_executable(fasc_unit_tests
   unit/runtime/explain/explain_test.cpp
   unit/format/format_test.cpp
   unit/runtime/artifact/fasb_test.cpp
+  unit/runtime/engine/fact_counter_test.cpp
   unit/runtime/engine/session_test.cpp
   unit/runtime/match/differential_test.cpp
   unit/runtime/match/join_index_test.cpp
