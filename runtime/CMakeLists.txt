@@ -51,6 +51,7 @@ add_library(fas_runtime STATIC
   match/rete_matcher.cpp
   match/working_memory.cpp
   native/native_matcher.cpp
+  native/module_file.cpp
   native/native_module.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/native_embedded.cpp
   network/network_dump.cpp

@@ -11,6 +11,7 @@
 #include "detail/hash.h"
 #include "fas/error.h"
 #include "fas/version.h"
+#include "native/module_file.h"
 
 namespace fas {
 
@@ -134,6 +135,8 @@ std::shared_ptr<const NativeModule> NativeModule::checked(const fasc_native_modu
 std::shared_ptr<const NativeModule> NativeModule::load(const std::string& path) {
   // dlopen reads a name without a slash from the library path, not the working folder.
   std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  if (std::optional<std::string> problem = module_file_problem(file))
+    throw load_error(fmt::format("cannot load this native module: {}", *problem));
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();

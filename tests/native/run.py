@@ -251,6 +251,45 @@ def foreign_and_broken_modules_are_refused(d):
 
 
 @case
+def modules_cut_short_or_for_another_machine_are_refused(d):
+    # A module file cut short crashed the loader with SIGBUS; one for another machine failed inside
+    # it. Both are read from the ELF headers first (native/module_file.h).
+    import struct
+    module = os.path.join(d, "whole.so")
+    rc, out, err = fasc("compile", CELL, "--native", "-o", module)
+    clean_exit(rc, err, 0)
+    with open(module, "rb") as f:
+        whole = f.read()
+
+    def refused(name, data, words):
+        path = write(d, name, data)
+        rc, out, err = fasc("run", path)
+        clean_exit(rc, err, 1)
+        check(err.startswith(path + ": error: cannot load this native module: ") and words in err and out == "", f"{name}: {err}")
+
+    for n in (10, 64, 200, 3000, len(whole) // 2, len(whole) - 1):
+        refused(f"cut{n}.so", whole[:n], "cut short")
+    # Without its section headers (which lie at the end, and are what a cut reaches first), a cut
+    # is found at the segments.
+    ident = whole[:16]
+    check(ident[4] == 2 and ident[5] == 1, "the tests read a 64-bit little-endian ELF file")
+    bare = bytearray(whole)
+    struct.pack_into("<Q", bare, 40, 0)
+    struct.pack_into("<HHH", bare, 58, 0, 0, 0)
+    refused("bare.so", bytes(bare[: len(whole) // 2]), "segments")
+    machine = struct.unpack_from("<H", whole, 18)[0]
+    other = bytearray(whole)
+    struct.pack_into("<H", other, 18, 183 if machine != 183 else 62)  # aarch64, or x86-64 on one
+    refused("other-cpu.so", bytes(other), "another processor")
+    narrow = bytearray(whole)
+    narrow[4] = 1  # ELFCLASS32
+    refused("32bit.so", bytes(narrow), "another kind of machine")
+    # The whole file still loads.
+    rc, out, err = fasc("run", module, "--threads", "1")
+    clean_exit(rc, err, 0)
+
+
+@case
 def stale_modules_are_refused(d):
     src = os.path.join(d, "src")
     rc, out, err = fasc("compile", CELL, "--emit", "native", src)
