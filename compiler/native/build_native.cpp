@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "detail/artifact.h"
+#include "native/module_file.h"
 
 extern char** environ;
 
@@ -139,7 +140,10 @@ NativeBuild build_native(const NativeSources& sources, const std::string& opt) {
   bool caching = !cache.empty() && (fs::create_directories(cache, ec), fs::is_directory(cache, ec));
   if (!caching) cache = fs::temp_directory_path(ec);
   fs::path module = cache / fmt::format("fasc-native-{:016x}.so", h);
-  if (caching && fs::is_regular_file(module, ec)) {
+  // A cached module is whole unless something outside fasc cut it (builds are moved into place
+  // whole): one that is not is built again, not loaded.
+  auto whole = [&] { return fs::is_regular_file(module, ec) && !module_file_problem(module.string()); };
+  if (caching && whole()) {
     out.module = module.string();
     out.cached = true;
     return out;
@@ -147,7 +151,7 @@ NativeBuild build_native(const NativeSources& sources, const std::string& opt) {
   std::optional<CacheLock> lock;
   if (caching) {
     lock.emplace(cache / fmt::format("fasc-native-{:016x}.lock", h));
-    if (fs::is_regular_file(module, ec)) {  // built by another process while this one waited
+    if (whole()) {  // built by another process while this one waited
       out.module = module.string();
       out.cached = true;
       return out;

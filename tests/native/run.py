@@ -155,6 +155,14 @@ def a_second_build_of_the_same_rules_is_a_cache_hit(d):
     clean_exit(rc, err, 0)
     check(glob.glob(os.path.join(cache, "*.so")) == built and os.stat(built[0]).st_mtime_ns == stamp, "built again")
     check(same_bytes(os.path.join(d, "a.so"), os.path.join(d, "b.so")), "the two modules differ")
+    # A cached module cut short (by something outside fasc) is built again, not loaded.
+    with open(built[0], "r+b") as f:
+        f.truncate(4096)
+    rc, out, err = fasc("compile", CELL, "--native", "-o", os.path.join(d, "c.so"), env=env)
+    clean_exit(rc, err, 0)
+    check(os.path.getsize(built[0]) > 4096 and same_bytes(built[0], os.path.join(d, "c.so")), "the cut module was not built again")
+    rc, out, err = fasc("run", os.path.join(d, "c.so"), "--threads", "1")
+    clean_exit(rc, err, 0)
 
 
 @case
