@@ -19,6 +19,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <set>
@@ -93,9 +94,12 @@ constexpr std::uint64_t mix(std::uint64_t x) {
   x *= 0xC4CEB9FE1A85EC53ull;
   return x ^ (x >> 33);
 }
-// A join key: the hash of the probed fields, in order (equal fields, equal keys).
+// A join key: the hash of the probed fields, in order (equal fields, equal keys). One avalanche a
+// field, of the key so far and the field: two (the field's own, then the key's) were 40% of a
+// whole join's instructions. A multiply and a rotation alone were fewer still, but the cell's
+// indexes of ids in sequence then clustered (cell.clp 100k facts: +19%).
 inline std::uint64_t key(std::uint64_t h, const V& v) {
-  return mix(h ^ mix(static_cast<std::uint64_t>(v.bits) + 0x9E3779B97F4A7C15ull * (v.kind + 1u)));
+  return mix(h ^ (static_cast<std::uint64_t>(v.bits) + 0x9E3779B97F4A7C15ull * (v.kind + 1u)));
 }
 
 // The numbers in one field of an alpha memory's facts, ordered (integers and decimals apart, as
