@@ -18,6 +18,27 @@
 
 namespace fas {
 
+// MurmurHash3's finalizer (detail/hash.h's avalanche(), for the code that reads this header alone:
+// the native back end's, which copies it beside its sources as fasc_join_index.h).
+constexpr std::uint64_t join_mix(std::uint64_t x) {
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ull;
+  return x ^ (x >> 33);
+}
+
+// A join key: the hash of the probed fields, in order from 0 (equal fields, equal keys), each
+// field as its 64 bits and its kind. One avalanche a field, of the key so far and the field: one
+// definition for the interpreter's joins (match/rete_matcher.cpp) and the generated code's. Two
+// avalanches a field (the field's own, then the key's) were 40% of a generated whole join's
+// instructions, and four (hash_value's) were the interpreter's. A multiply and a rotation alone
+// were fewer still, but the cell's indexes of ids in sequence then clustered (cell.clp at 100k
+// facts, native: +19%).
+constexpr std::uint64_t join_key(std::uint64_t h, std::uint64_t bits, std::uint64_t kind) {
+  return join_mix(h ^ (bits + 0x9E3779B97F4A7C15ull * (kind + 1)));
+}
+
 // The items under one key: two inline, more in an array of their own. 16 bytes (a
 // small_vector of the same inline size is 32), so an index slot is 24. Free (capacity 0, in a
 // slot with no key) until claimed.

@@ -11,6 +11,8 @@ namespace fas {
 namespace {
 
 std::uint64_t head_key(std::size_t arity, const Value& v) { return hash_value(arity, v); }
+// A join key's step for one field (match/join_index.h).
+std::uint64_t key_step(std::uint64_t h, const Value& v) { return join_key(h, value_bits(v), static_cast<std::uint64_t>(v.kind())); }
 
 // A group is split when it has at least this many alphas, on a field at least half test.
 constexpr std::size_t kSplitAt = 8;
@@ -111,14 +113,14 @@ void ReteMatcher::for_each_alpha(FactId f, auto&& fn) const {
 
 std::uint64_t ReteMatcher::left_key(const BetaNode& n, TokenId t) const {
   std::uint64_t h = 0;
-  for (const JoinTest& jt : n.tests) h = hash_value(h, wm_.fields(fact_at(t, jt.left.level))[jt.left.field]);
+  for (const JoinTest& jt : n.tests) h = key_step(h, wm_.fields(fact_at(t, jt.left.level))[jt.left.field]);
   return h;
 }
 
 std::uint64_t ReteMatcher::right_key(const BetaNode& n, FactId f) const {
   std::uint64_t h = 0;
   std::span<const Value> fields = wm_.fields(f);
-  for (const JoinTest& jt : n.tests) h = hash_value(h, fields[jt.right_field]);
+  for (const JoinTest& jt : n.tests) h = key_step(h, fields[jt.right_field]);
   return h;
 }
 

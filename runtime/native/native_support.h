@@ -87,20 +87,8 @@ inline R function(Op op, const R& a, const R& b) {
 }
 inline R negate(const R& a) { return a.ok() ? ops::negate(a.value) : a; }
 
-constexpr std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDull;
-  x ^= x >> 33;
-  x *= 0xC4CEB9FE1A85EC53ull;
-  return x ^ (x >> 33);
-}
-// A join key: the hash of the probed fields, in order (equal fields, equal keys). One avalanche a
-// field, of the key so far and the field: two (the field's own, then the key's) were 40% of a
-// whole join's instructions. A multiply and a rotation alone were fewer still, but the cell's
-// indexes of ids in sequence then clustered (cell.clp 100k facts: +19%).
-inline std::uint64_t key(std::uint64_t h, const V& v) {
-  return mix(h ^ (static_cast<std::uint64_t>(v.bits) + 0x9E3779B97F4A7C15ull * (v.kind + 1u)));
-}
+// A join key (fasc_join_index.h's join_key, the interpreter's too).
+inline std::uint64_t key(std::uint64_t h, const V& v) { return fas::join_key(h, static_cast<std::uint64_t>(v.bits), v.kind); }
 
 // The numbers in one field of an alpha memory's facts, ordered (integers and decimals apart, as
 // value_ops::compare tells them apart): whether some fact's field compares true against a value
@@ -443,7 +431,7 @@ class Matcher {
       h = (h + facts[l] + 1) * 0x632BE59BD9B4E019ull;
       h ^= h >> 29;
     }
-    return mix(h);
+    return fas::join_mix(h);
   }
   [[nodiscard]] std::uint64_t match_key(std::uint32_t a) const {
     return match_key(acts_[a].rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, acts_[a].levels);
