@@ -26,8 +26,12 @@ void Environment::HashSums::fact(FactHash h, int sign) {
   facts_check += s * h.alt;
 }
 
+// A term is one avalanche of the fact's hash (already avalanched) and its due time, multiplied
+// apart; the state's hash one avalanche of the sums and the time (hash_combine's two avalanches a
+// step made the hash and its terms 2% of a native search node).
 Environment::DelayedTerms Environment::HashSums::delayed_terms(Time due, FactHash h) {
-  return {hash_combine(h.main, time_bits(due)), avalanche(h.alt ^ std::rotl(time_bits(due), 31))};
+  return {avalanche(h.main ^ (time_bits(due) * 0xD6E8FEB86659FD93ull + 0x9E3779B97F4A7C15ull)),
+          avalanche(h.alt ^ std::rotl(time_bits(due), 31))};
 }
 
 void Environment::HashSums::add_delayed(const DelayedTerms& t, int sign) {
@@ -36,11 +40,13 @@ void Environment::HashSums::add_delayed(const DelayedTerms& t, int sign) {
   delayed_check += s * t.check;
 }
 
-std::uint64_t Environment::HashSums::hash(Time now) const { return hash_combine(hash_combine(facts, delayed), time_bits(now)); }
+std::uint64_t Environment::HashSums::hash(Time now) const {
+  return avalanche(facts + std::rotl(delayed, 29) * 0x9FB21C651E98DF25ull + time_bits(now) * 0xC2B2AE3D27D4EB4Full);
+}
 
 std::uint64_t Environment::HashSums::check(Time now) const {
   return avalanche((facts_check * 0x9FB21C651E98DF25ull) ^ std::rotl(delayed_check, 23) ^
-                   avalanche(time_bits(now) + 0x13198A2E03707344ull));
+                   (time_bits(now) * 0xBF58476D1CE4E5B9ull + 0x13198A2E03707344ull));
 }
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, FactList* init)
