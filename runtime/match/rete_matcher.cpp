@@ -10,9 +10,11 @@ namespace fas {
 
 namespace {
 
-std::uint64_t head_key(std::size_t arity, const Value& v) { return hash_value(arity, v); }
 // A join key's step for one field (match/join_index.h).
 std::uint64_t key_step(std::uint64_t h, const Value& v) { return join_key(h, value_bits(v), static_cast<std::uint64_t>(v.kind())); }
+// The alpha groups' keys: a fact's arity and field 0's value, and a split group's field value.
+// The alphas of a group are tested whole (alpha_accepts), so keys that collide share a group.
+std::uint64_t head_key(std::size_t arity, const Value& v) { return key_step(arity, v); }
 
 // A group is split when it has at least this many alphas, on a field at least half test.
 constexpr std::size_t kSplitAt = 8;
@@ -81,7 +83,7 @@ void ReteMatcher::split(AlphaGroup& g, const CompiledRules& rs) {
   if (2 * best_count < g.rest.size()) return;
   std::vector<AlphaId> rest;
   for (AlphaId a : g.rest) {
-    if (const Value* v = const_at(rs.alpha(a), best)) g.by_value[hash_value(0, *v)].push_back(a);
+    if (const Value* v = const_at(rs.alpha(a), best)) g.by_value[key_step(0, *v)].push_back(a);
     else rest.push_back(a);
   }
   g.rest = std::move(rest);
@@ -97,7 +99,7 @@ std::size_t ReteMatcher::split_groups() const {
 
 void ReteMatcher::for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const {
   if (g.field != 0)
-    if (auto it = g.by_value.find(hash_value(0, fields[g.field])); it != g.by_value.end())
+    if (auto it = g.by_value.find(key_step(0, fields[g.field])); it != g.by_value.end())
       for (AlphaId a : it->second)
         if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
   for (AlphaId a : g.rest)
