@@ -3,8 +3,8 @@
 #include <elf.h>
 #include <link.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <vector>
