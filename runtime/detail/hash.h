@@ -1,6 +1,7 @@
 // Hashing of values and tuples, one definition for working memory, the network's join indexes
-// and the search's state hash. avalanche() is MurmurHash3's finalizer: every input bit reaches
-// every output bit, which sums of hashes (the search's multiset hash) need.
+// and the search's state hash. avalanche() (MurmurHash3's finalizer: every input bit reaches
+// every output bit, which sums of hashes, the search's multiset hash, need) is defined with the
+// join keys in match/join_index.h, a header the native back end's generated code reads alone.
 #pragma once
 
 #include <bit>
@@ -8,16 +9,9 @@
 #include <span>
 
 #include "detail/value.h"
+#include "match/join_index.h"
 
 namespace fas {
-
-constexpr std::uint64_t avalanche(std::uint64_t x) {
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDull;
-  x ^= x >> 33;
-  x *= 0xC4CEB9FE1A85EC53ull;
-  return x ^ (x >> 33);
-}
 
 constexpr std::uint64_t hash_combine(std::uint64_t h, std::uint64_t x) {
   return avalanche(h ^ avalanche(x + 0x9E3779B97F4A7C15ull));

@@ -18,9 +18,10 @@
 
 namespace fas {
 
-// MurmurHash3's finalizer (detail/hash.h's avalanche(), for the code that reads this header alone:
-// the native back end's, which copies it beside its sources as fasc_join_index.h).
-constexpr std::uint64_t join_mix(std::uint64_t x) {
+// MurmurHash3's finalizer: every input bit reaches every output bit. The one definition for the
+// runtime (detail/hash.h includes it) and for the native back end's generated code, which reads
+// this header alone (copied beside its sources as fasc_join_index.h).
+constexpr std::uint64_t avalanche(std::uint64_t x) {
   x ^= x >> 33;
   x *= 0xFF51AFD7ED558CCDull;
   x ^= x >> 33;
@@ -36,7 +37,7 @@ constexpr std::uint64_t join_mix(std::uint64_t x) {
 // were fewer still, but the cell's indexes of ids in sequence then clustered (cell.clp at 100k
 // facts, native: +19%).
 constexpr std::uint64_t join_key(std::uint64_t h, std::uint64_t bits, std::uint64_t kind) {
-  return join_mix(h ^ (bits + 0x9E3779B97F4A7C15ull * (kind + 1)));
+  return avalanche(h ^ (bits + 0x9E3779B97F4A7C15ull * (kind + 1)));
 }
 
 // The items under one key: two inline, more in an array of their own. 16 bytes (a

@@ -431,7 +431,7 @@ class Matcher {
       h = (h + facts[l] + 1) * 0x632BE59BD9B4E019ull;
       h ^= h >> 29;
     }
-    return fas::join_mix(h);
+    return fas::avalanche(h);
   }
   [[nodiscard]] std::uint64_t match_key(std::uint32_t a) const {
     return match_key(acts_[a].rule, act_facts_.data() + static_cast<std::size_t>(a) * levels_, acts_[a].levels);
