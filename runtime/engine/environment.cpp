@@ -51,7 +51,7 @@ std::uint64_t Environment::HashSums::check(Time now) const {
 
 Environment::Environment(const CompiledRules& rs, MatchKind kind, Trail trail, const EnvironmentState* start, FactList* init)
     : rs_(rs), kind_(kind), trail_on_(trail == Trail::On), agenda_(wm_, trail_on_ ? Agenda::Kind::Flat : Agenda::Kind::Ordered),
-      ticks_(rs.rules.size(), Time::infinity()) {
+      ticks_(rs.rules.size(), Time::infinity()), shapes_(firing_shapes(rs)) {
   if (kind == MatchKind::Naive) naive_ = std::make_unique<NaiveMatcher>(rs);
   else if (rs.native) delta_ = std::make_unique<NativeMatcher>(rs, wm_, agenda_, kind == MatchKind::Recompute);
   else delta_ = std::make_unique<ReteMatcher>(rs, wm_, agenda_);
@@ -255,11 +255,13 @@ void Environment::undo(const Arrived& x) {
 }
 
 void Environment::fire(const Activation& a, EvaluatedFiring& out) {
-  evaluate_firing(rs_, wm_, a, out);
+  evaluate_firing(rs_, wm_, a, out, &shapes_[a.rule.index()]);
   apply(a, out);
 }
 
-void Environment::evaluate(const Activation& a, EvaluatedFiring& out) const { evaluate_firing(rs_, wm_, a, out); }
+void Environment::evaluate(const Activation& a, EvaluatedFiring& out) const {
+  evaluate_firing(rs_, wm_, a, out, &shapes_[a.rule.index()]);
+}
 
 void Environment::apply(const Activation& a, const EvaluatedFiring& out) {
   // The adds' index entries are fetched while the deletes run.

@@ -229,6 +229,7 @@ class Environment {
   Time now_;
   Delayed delayed_;
   std::vector<Time> ticks_;  // per rule: the next tick of an unconditional rule
+  std::vector<FiringShape> shapes_;  // per rule: what evaluating its firing reads of it
   bool periodic_rules_ = false;  // some rule is unconditional
   std::uint64_t seq_ = 0;
   HashSums sums_;  // sums, so equal multisets hash alike

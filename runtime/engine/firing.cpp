@@ -37,9 +37,8 @@ namespace {
 
 // The right-hand side of `a`'s firing from the generated code, into `out`'s tuples and `delay`;
 // false when an expression cannot be computed.
-bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
-                   Value& delay) {
-  std::size_t n = rhs_fields(rule);
+bool native_firing(const NativeModule& m, const Rule& rule, std::size_t n, const WorkingMemory& wm, const Activation& a,
+                   EvaluatedFiring& out, Value& delay) {
   if (out.computed.size() < n) out.computed.resize(n, Value::integer(0));
   if (!m.evaluate(a, wm, {out.computed.data(), n}, delay)) return false;
   const Value* v = out.computed.data();
@@ -53,7 +52,15 @@ bool native_firing(const NativeModule& m, const Rule& rule, const WorkingMemory&
 
 }  // namespace
 
-void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out) {
+std::vector<FiringShape> firing_shapes(const CompiledRules& rs) {
+  std::vector<FiringShape> out;
+  out.reserve(rs.rules.size());
+  for (const Rule& r : rs.rules) out.push_back(FiringShape{static_cast<std::uint32_t>(rhs_fields(r)), plan_delay(r)});
+  return out;
+}
+
+void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
+                     const FiringShape* shape) {
   const Rule& rule = rs.rule(a.rule);
   std::span<const FactId> facts(a.facts.data(), a.facts.size());
   auto at = [&](std::uint16_t level) { return facts[level]; };
@@ -69,7 +76,7 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
   Value d = Value::integer(0);
   // With a native module the generated code computes the right-hand side; where it cannot (an
   // expression fails), the interpreter does it again and reports the failure as always.
-  bool computed = rs.native && native_firing(*rs.native, rule, wm, a, out, d);
+  bool computed = rs.native && native_firing(*rs.native, rule, shape ? shape->rhs_fields : rhs_fields(rule), wm, a, out, d);
   if (!computed) {
     auto tuples = [&](const std::vector<Template>& ts, FactList& into, std::string_view what) {
       for (const Template& t : ts) {
@@ -89,7 +96,7 @@ void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Act
                                  d.to_string(rs.symbols), Time::ticks(Time::kMaxTicks).text()));
     out.delay = *t;
   } else {
-    out.delay = plan_delay(rule);
+    out.delay = shape ? shape->plan_delay : plan_delay(rule);
   }
   out.deletes.clear();
   for (std::uint16_t level : rule.deletes) {

@@ -34,7 +34,19 @@ Time arrival_time(const Rule& rule, Time now, Time delay);
 // The first of at, at + period, at + 2 period, ... that is not before `now`.
 Time first_tick_from(Time at, Time period, Time now);
 
-// Throws RunError (detail/run_error.h) when a field or the delay cannot be computed.
-void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out);
+// What evaluating a rule's firing reads of the rule every time, made once for a rule set (an
+// environment keeps them): how many fields its adds and actions have (what the generated code
+// writes), and its planned delay when it is fixed. Each was a loop or a rounding a firing, 1.3%
+// of a native workstation search.
+struct FiringShape {
+  std::uint32_t rhs_fields = 0;
+  Time plan_delay;
+};
+std::vector<FiringShape> firing_shapes(const CompiledRules& rs);
+
+// Throws RunError (detail/run_error.h) when a field or the delay cannot be computed. `shape`:
+// the rule's FiringShape, when the caller keeps them (else made here).
+void evaluate_firing(const CompiledRules& rs, const WorkingMemory& wm, const Activation& a, EvaluatedFiring& out,
+                     const FiringShape* shape = nullptr);
 
 }  // namespace fas

@@ -51,7 +51,7 @@ ReplayResult replay_schedule(const CompiledRules& rs, std::span<const ReplayStep
         chosen = &a;
         break;
       }
-      evaluate_firing(rs, env.facts(), a, scratch);
+      env.evaluate(a, scratch);
       if (scratch.actions == *s.actions) {
         chosen = &a;
         break;

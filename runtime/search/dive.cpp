@@ -89,14 +89,14 @@ DiveResult dive(const CompiledRules& rs, const SearchOptions& o, Budget& budget,
     order.clear();
     if (evals.size() < acts.size()) evals.resize(acts.size());
     for (std::size_t i = 0; i < acts.size(); ++i) {
-      if (evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
+      if (evaluate) env.evaluate(acts[i], evals[i]);
       order.emplace_back(env.time() + (evaluate ? est.after(env.facts(), evals[i]) : Time()), i);
     }
   };
   // Fires child i of `acts` (in the environment its firing was evaluated in) and puts its step on
   // the path.
   auto fire_onto_path = [&](const std::vector<Activation>& acts, std::vector<EvaluatedFiring>& evals, std::size_t i) {
-    if (!evaluate) evaluate_firing(rs, env.facts(), acts[i], evals[i]);
+    if (!evaluate) env.evaluate(acts[i], evals[i]);
     path.push(env.time(), acts[i].rule, evals[i]);
     env.apply(acts[i], evals[i]);
   };

@@ -299,7 +299,7 @@ class IdaStar {
   // adds count at once, arrived or on their way), so the counts give it without firing.
   Time child_f(Frame& fr, std::size_t i) {
     if (fr.evals.size() < fr.acts.size()) fr.evals.resize(fr.acts.size());
-    evaluate_firing(rs_, env_.facts(), fr.acts[i], fr.evals[i]);
+    env_.evaluate(fr.acts[i], fr.evals[i]);
     return env_.time() + estimator_.after(env_.facts(), fr.evals[i]);
   }
 
