@@ -5,15 +5,20 @@
 
 namespace fas {
 
-namespace {
-// make_activation into `a`, reusing its storage. Sized without value-initialising (then
-// written): a chain run builds an activation for each match (Manners 128: 746,000).
-void fill_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
+// Sized without value-initialising (then written): a chain run builds an activation for each
+// match (Manners 128: 746,000).
+void prepare_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::size_t levels) {
   const Rule& r = rs.rule(rule);
   a.rule = rule;
   a.priority = r.priority;
   a.written = r.pattern_level;
-  a.facts.resize(facts.size(), boost::container::default_init);
+  a.facts.resize(levels, boost::container::default_init);
+}
+
+namespace {
+// make_activation into `a`, reusing its storage.
+void fill_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
+  prepare_activation(a, rs, rule, facts.size());
   std::copy(facts.begin(), facts.end(), a.facts.data());
 }
 }  // namespace

@@ -37,6 +37,9 @@ struct Activation {
 
 // Builds the activation of `rule` for the facts of a match.
 Activation make_activation(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts);
+// The same into `a`, reusing its storage, with `levels` facts left for the caller to write (a
+// matcher copying its words in: the native module's matches).
+void prepare_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::size_t levels);
 // The time tags of a's facts (there in wm), newest first, into `out` (room for a.facts.size());
 // how many.
 std::size_t newest_tags(const Activation& a, const WorkingMemory& wm, std::uint64_t* out);

@@ -1,6 +1,5 @@
 #include "native/native_matcher.h"
 
-#include <cstring>
 #include <type_traits>
 
 #include <boost/container/small_vector.hpp>
@@ -15,23 +14,21 @@ NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, A
 NativeMatcher::~NativeMatcher() { api_.destroy(matcher_); }
 
 namespace {
-// A match's facts as the module gives them (a word per level) into `ids`, sized to them.
+// A match's facts as the module gives them (a word per level) into `ids` (room for `levels`).
 // FASC_NO_FACT is an invalid FactId's value, and a FactId is its word: the ids are the module's
-// words, copied as they are.
-template <class Ids>
-void fact_ids(const std::uint32_t* words, std::size_t levels, Ids& ids) {
+// words, copied as they are (a match has a few: a loop, not a call of memcpy).
+void copy_fact_ids(const std::uint32_t* words, std::size_t levels, FactId* ids) {
   static_assert(FactId::kInvalid == FASC_NO_FACT && sizeof(FactId) == sizeof(std::uint32_t) &&
                 std::is_trivially_copyable_v<FactId>);
-  ids.resize(levels, boost::container::default_init);
-  std::memcpy(static_cast<void*>(ids.data()), words, levels * sizeof(FactId));  // trivially copyable, asserted
+  for (std::size_t l = 0; l < levels; ++l) ids[l] = FactId(words[l]);
 }
 }  // namespace
 
 std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint32_t* facts) {
   auto& m = *static_cast<NativeMatcher*>(self);
   const Rule& r = m.rs_.rules[rule];
-  boost::container::small_vector<FactId, 8> ids;
-  fact_ids(facts, r.levels, ids);
+  boost::container::small_vector<FactId, 8> ids(r.levels, boost::container::default_init);
+  copy_fact_ids(facts, r.levels, ids.data());
   return m.agenda_.add(m.rs_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
 }
 
@@ -71,8 +68,9 @@ void NativeMatcher::activations(bool periodic, std::vector<Activation>& out) con
   for (const std::uint32_t* end = m + words; m < end;) {
     std::uint32_t rule = *m++;
     std::uint32_t levels = rs_.rules[rule].levels;
-    Activation& a = out.emplace_back(make_activation(rs_, RuleId::from_index(rule), {}));
-    fact_ids(m, levels, a.facts);
+    Activation& a = out.emplace_back();
+    prepare_activation(a, rs_, RuleId::from_index(rule), levels);
+    copy_fact_ids(m, levels, a.facts.data());
     m += levels;
   }
   sort_(out, wm_);
