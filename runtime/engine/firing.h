@@ -36,7 +36,7 @@ Time first_tick_from(Time at, Time period, Time now);
 
 // What evaluating a rule's firing reads of the rule every time, made once for a rule set (an
 // environment keeps them): how many fields its adds and actions have (what the generated code
-// writes), and its planned delay when it is fixed. Each was a loop or a rounding a firing, 1.3%
+// writes), and its planned delay when it is fixed. Each was a loop or a rounding a firing, 1.5%
 // of a native workstation search.
 struct FiringShape {
   std::uint32_t rhs_fields = 0;
