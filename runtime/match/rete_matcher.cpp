@@ -12,9 +12,11 @@ namespace {
 
 // A join key's step for one field (match/join_index.h).
 std::uint64_t key_step(std::uint64_t h, const Value& v) { return join_key(h, value_bits(v), static_cast<std::uint64_t>(v.kind())); }
-// The alpha groups' keys: a fact's arity and field 0's value, and a split group's field value.
-// The alphas of a group are tested whole (alpha_accepts), so keys that collide share a group.
-std::uint64_t head_key(std::size_t arity, const Value& v) { return key_step(arity, v); }
+// The alpha groups' keys: a fact's arity and field 0's value (the arity a step of its own: folded
+// into the value's step, arity 2 with one symbol and arity 3 with the next collided), and a split
+// group's field value. The alphas of a group are tested whole (alpha_accepts), so keys that
+// collide only share a group, and a group's split field is read only where the fact has it.
+std::uint64_t head_key(std::size_t arity, const Value& v) { return key_step(join_key(0, arity, 0), v); }
 
 // A group is split when it has at least this many alphas, on a field at least half test.
 constexpr std::size_t kSplitAt = 8;
@@ -98,7 +100,7 @@ std::size_t ReteMatcher::split_groups() const {
 }
 
 void ReteMatcher::for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const {
-  if (g.field != 0)
+  if (g.field != 0 && g.field < fields.size())
     if (auto it = g.by_value.find(key_step(0, fields[g.field])); it != g.by_value.end())
       for (AlphaId a : it->second)
         if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
