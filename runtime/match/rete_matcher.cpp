@@ -12,11 +12,6 @@ namespace {
 
 // A join key's step for one field (match/join_index.h).
 std::uint64_t key_step(std::uint64_t h, const Value& v) { return join_key(h, value_bits(v), static_cast<std::uint64_t>(v.kind())); }
-// The alpha groups' keys: a fact's arity and field 0's value (the arity a step of its own: folded
-// into the value's step, arity 2 with one symbol and arity 3 with the next collided), and a split
-// group's field value. The alphas of a group are tested whole (alpha_accepts), so keys that
-// collide only share a group, and a group's split field is read only where the fact has it.
-std::uint64_t head_key(std::size_t arity, const Value& v) { return key_step(join_key(0, arity, 0), v); }
 
 // A group is split when it has at least this many alphas, on a field at least half test.
 constexpr std::size_t kSplitAt = 8;
@@ -47,7 +42,7 @@ ReteMatcher::ReteMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agend
     const AlphaNode& a = rs.alphas[i];
     auto head = std::find_if(a.consts.begin(), a.consts.end(), [](const ConstTest& t) { return t.field == 0; });
     if (head != a.consts.end()) {
-      alpha_by_head_[head_key(a.arity, head->value)].rest.push_back(AlphaId::from_index(i));
+      alpha_by_head_[Head{a.arity, head->value}].rest.push_back(AlphaId::from_index(i));
     } else {
       if (a.arity >= alpha_by_arity_.size()) alpha_by_arity_.resize(a.arity + 1);
       alpha_by_arity_[a.arity].rest.push_back(AlphaId::from_index(i));
@@ -85,7 +80,7 @@ void ReteMatcher::split(AlphaGroup& g, const CompiledRules& rs) {
   if (2 * best_count < g.rest.size()) return;
   std::vector<AlphaId> rest;
   for (AlphaId a : g.rest) {
-    if (const Value* v = const_at(rs.alpha(a), best)) g.by_value[key_step(0, *v)].push_back(a);
+    if (const Value* v = const_at(rs.alpha(a), best)) g.by_value[*v].push_back(a);
     else rest.push_back(a);
   }
   g.rest = std::move(rest);
@@ -100,8 +95,8 @@ std::size_t ReteMatcher::split_groups() const {
 }
 
 void ReteMatcher::for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const {
-  if (g.field != 0 && g.field < fields.size())
-    if (auto it = g.by_value.find(key_step(0, fields[g.field])); it != g.by_value.end())
+  if (g.field != 0)
+    if (auto it = g.by_value.find(fields[g.field]); it != g.by_value.end())
       for (AlphaId a : it->second)
         if (alpha_accepts(rs_.alpha(a), fields)) fn(a);
   for (AlphaId a : g.rest)
@@ -110,7 +105,7 @@ void ReteMatcher::for_each_in(const AlphaGroup& g, std::span<const Value> fields
 
 void ReteMatcher::for_each_alpha(FactId f, auto&& fn) const {
   std::span<const Value> fields = wm_.fields(f);
-  if (auto it = alpha_by_head_.find(head_key(fields.size(), fields[0])); it != alpha_by_head_.end())
+  if (auto it = alpha_by_head_.find(Head{fields.size(), fields[0]}); it != alpha_by_head_.end())
     for_each_in(it->second, fields, fn);
   if (fields.size() < alpha_by_arity_.size()) for_each_in(alpha_by_arity_[fields.size()], fields, fn);
 }

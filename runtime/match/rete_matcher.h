@@ -12,6 +12,7 @@
 #include "detail/agenda.h"
 #include "detail/compiled_rules.h"
 #include "detail/array_pool.h"
+#include "detail/hash.h"
 #include "detail/working_memory.h"
 #include "match/delta_matcher.h"
 #include "match/join_index.h"
@@ -97,14 +98,27 @@ class ReteMatcher final : public DeltaMatcher {
   // tests can hold. Alphas are grouped by (arity, field 0's constant); a large group is split
   // again on the field most of its alphas test with a constant (a rule set of 10,000 rules
   // over one state would else test every fact against 10,000 alphas).
+  // The groups are keyed exactly (a key's hash that collided would put a fact of one arity in a
+  // group of another, which reads its split field), hashed by join_key.
+  struct ValueHash {
+    std::size_t operator()(const Value& v) const { return join_key(0, value_bits(v), static_cast<std::uint64_t>(v.kind())); }
+  };
+  struct Head {
+    std::size_t arity;
+    Value value;  // of field 0
+    friend bool operator==(const Head&, const Head&) = default;
+  };
+  struct HeadHash {
+    std::size_t operator()(const Head& h) const { return join_key(ValueHash{}(h.value), h.arity, 0); }
+  };
   struct AlphaGroup {
     std::vector<AlphaId> rest;  // all of the group, or those with no constant at `field`
     std::uint16_t field = 0;    // 0: not split
-    std::unordered_map<std::uint64_t, std::vector<AlphaId>> by_value;  // hash of the constant
+    std::unordered_map<Value, std::vector<AlphaId>, ValueHash> by_value;  // by the constant at `field`
   };
   static void split(AlphaGroup& g, const CompiledRules& rs);
   void for_each_in(const AlphaGroup& g, std::span<const Value> fields, auto&& fn) const;
-  std::unordered_map<std::uint64_t, AlphaGroup> alpha_by_head_;  // (arity, field 0)
+  std::unordered_map<Head, AlphaGroup, HeadHash> alpha_by_head_;
   std::vector<AlphaGroup> alpha_by_arity_;  // alphas with no test on field 0
   TokenId root_token_ = kNone;
   std::size_t goal_matches_ = 0;
