@@ -2,7 +2,8 @@
 """The native back end (docs/native.md) against the interpreter, the hand-written workstation
 search and CLIPS 6.30: issue 14's targets, every one reported met or missed.
 
-Search: each workstation instance (plain IDA*, the zero and the assembly estimate) and the
+Search: each workstation instance (plain IDA*, the zero and the assembly estimate; the gearbox's
+first 2,000,000 nodes, a search neither finishes in minutes) and the
 two-robot cell's pump-gearbox (all enhancements, one thread), run from the interpreter and from
 the native module interleaved (A B A B ...), --runs times: nodes/s medians and ranges, the ratio
 of the medians (target 10x), and the hand-written search's rate over native's (target 3x).
@@ -58,13 +59,23 @@ def build_module(fasc, args, out, env=None):
         raise B["CheckFailed"](f"fasc compile {args} --native: {p.stderr[:2000]}")
 
 
+BUDGET = 2_000_000  # the gearbox's search: the nodes timed
+
+
 def search(fasc, runs, tmp):
     rows = []
     hand = os.path.join(os.path.dirname(fasc), "bench", "workstation", "fasc_workstation")
     rules = open(os.path.join(B["WORKSTATION"], "workstation.fas")).read()
     cases = []
-    for label, graph, order in B["HANDWRITTEN_INSTANCES"]:
-        facts = os.path.join(tmp, f"order_{label.replace(' ', '_')}.fas")
+    # The instances the hand-written search solves, then the gearbox, whose plain IDA* it does
+    # not finish (nor fasc, in minutes): the assembly estimate's searches of the others are
+    # 16-90 nodes, which time the start of a search, not its nodes, so the gearbox's first
+    # BUDGET nodes are the rate (both sides stop at the same node, with the same lower bound).
+    gearbox = ("gearbox, first 2,000,000 nodes", os.path.join(B["CELL"], "products", "gearbox.aog"),
+               ["GearCase", "InputShaft", "GearA", "OutputShaft", "GearB", "GearLid"])
+    for label, graph, order in B["HANDWRITTEN_INSTANCES"] + [gearbox]:
+        budget = ["--max-nodes", str(BUDGET)] if (label, graph, order) == gearbox else []
+        facts = os.path.join(tmp, f"order_{label.split(',')[0].replace(' ', '_')}.fas")
         with open(facts, "w") as f:
             f.write("init { " + " ".join(f"(Arrival {i + 1} {p})" for i, p in enumerate(order)) + " }\n")
         for heuristic in ("zero", "assembly"):
@@ -76,9 +87,12 @@ def search(fasc, runs, tmp):
             with open(rule_file, "w") as f:
                 f.write(text)
             src = [rule_file, "--graph", graph, "--facts", facts]
-            p = subprocess.run([hand, graph, ",".join(order), heuristic, "1"], capture_output=True, text=True)
-            h = json.loads(p.stdout) if p.returncode == 0 else None
-            cases.append((f"workstation {label}", heuristic, src, ["--no-sort", "--no-cycle", "--no-trans", "--no-commute", "--threads", "1"], h))
+            h = None
+            if not budget:
+                p = subprocess.run([hand, graph, ",".join(order), heuristic, "1"], capture_output=True, text=True)
+                h = json.loads(p.stdout) if p.returncode == 0 else None
+            cases.append((f"workstation {label}", heuristic, src,
+                          ["--no-sort", "--no-cycle", "--no-trans", "--no-commute", "--threads", "1", *budget], h))
     pump = os.path.join(B["CELL"], "instances", "pump-gearbox.fas")
     cases.append(("two-robot cell pump-gearbox", "assembly, all enhancements", [pump], ["--threads", "1"], None))
     for label, heuristic, src, flags, h in cases:
@@ -92,7 +106,8 @@ def search(fasc, runs, tmp):
                 rates[side].append(out["stats"]["nodes_per_second"])
                 outs[side] = out
         a, b = outs["interpreter"], outs["native"]
-        if a["makespan"] != b["makespan"] or a["stats"]["expanded"] != b["stats"]["expanded"]:
+        if (a["makespan"] != b["makespan"] or a["stats"]["expanded"] != b["stats"]["expanded"]
+                or a.get("lower_bound") != b.get("lower_bound")):
             raise B["CheckFailed"](f"{label} {heuristic}: interpreter {a['makespan']}/{a['stats']['expanded']}, "
                                    f"native {b['makespan']}/{b['stats']['expanded']}")
         ratio = statistics.median(rates["native"]) / statistics.median(rates["interpreter"])
