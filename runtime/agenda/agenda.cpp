@@ -119,9 +119,7 @@ Agenda::Handle Agenda::add(Activation a, bool periodic) {
 }
 
 Agenda::Handle Agenda::add(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts, bool periodic) {
-  Handle h = slot_for(periodic);
-  fill_activation(slots_[h].activation, rs, rule, facts);
-  return link(h, true);
+  return add(rs, rule, facts.size(), periodic, [&](FactId* out) { std::copy(facts.begin(), facts.end(), out); });
 }
 
 Agenda::Handle Agenda::slot_for(bool periodic) {

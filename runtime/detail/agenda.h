@@ -92,6 +92,16 @@ class Agenda {
   // The same, the activation of `rule` for the facts of a match built in its slot (as
   // make_activation builds it), reusing the slot's storage.
   Handle add(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts, bool periodic);
+  // The same, its `levels` facts written into the slot's activation by fill(FactId*) (a native
+  // module's match, copied from the module's words with no list between: Manners 128 makes
+  // 746,000).
+  template <class Fill>
+  Handle add(const CompiledRules& rs, RuleId rule, std::size_t levels, bool periodic, Fill fill) {
+    Handle h = slot_for(periodic);
+    prepare_activation(slots_[h].activation, rs, rule, levels);
+    fill(slots_[h].activation.facts.data());
+    return link(h, true);
+  }
   void remove(Handle h);
   // An undo log's removal (a native matcher's under a search): the activation leaves its order
   // but keeps its slot and handle, until resume() puts it back as it was (no activation built

@@ -2,8 +2,6 @@
 
 #include <type_traits>
 
-#include <boost/container/small_vector.hpp>
-
 namespace fas {
 
 NativeMatcher::NativeMatcher(const CompiledRules& rs, const WorkingMemory& wm, Agenda& agenda, bool recompute)
@@ -27,9 +25,8 @@ void copy_fact_ids(const std::uint32_t* words, std::size_t levels, FactId* ids) 
 std::uint32_t NativeMatcher::add(void* self, std::uint32_t rule, const std::uint32_t* facts) {
   auto& m = *static_cast<NativeMatcher*>(self);
   const Rule& r = m.rs_.rules[rule];
-  boost::container::small_vector<FactId, 8> ids(r.levels, boost::container::default_init);
-  copy_fact_ids(facts, r.levels, ids.data());
-  return m.agenda_.add(m.rs_, RuleId::from_index(rule), std::span<const FactId>(ids.data(), ids.size()), r.unconditional);
+  return m.agenda_.add(m.rs_, RuleId::from_index(rule), r.levels, r.unconditional,
+                       [&](FactId* out) { copy_fact_ids(facts, r.levels, out); });
 }
 
 void NativeMatcher::remove(void* self, std::uint32_t handle) { static_cast<NativeMatcher*>(self)->agenda_.remove(handle); }
