@@ -71,11 +71,11 @@ def search(fasc, runs, tmp):
     # not finish (nor fasc, in minutes): the assembly estimate's searches of the others are
     # 16-90 nodes, which time the start of a search, not its nodes, so the gearbox's first
     # BUDGET nodes are the rate (both sides stop at the same node, with the same lower bound).
-    gearbox = ("gearbox, first 2,000,000 nodes", os.path.join(B["CELL"], "products", "gearbox.aog"),
+    gearbox = (f"gearbox (first {BUDGET:,} nodes)", os.path.join(B["CELL"], "products", "gearbox.aog"),
                ["GearCase", "InputShaft", "GearA", "OutputShaft", "GearB", "GearLid"])
     for label, graph, order in B["HANDWRITTEN_INSTANCES"] + [gearbox]:
         budget = ["--max-nodes", str(BUDGET)] if (label, graph, order) == gearbox else []
-        facts = os.path.join(tmp, f"order_{label.split(',')[0].replace(' ', '_')}.fas")
+        facts = os.path.join(tmp, f"order_{label.split(' (')[0].replace(' ', '_')}.fas")
         with open(facts, "w") as f:
             f.write("init { " + " ".join(f"(Arrival {i + 1} {p})" for i, p in enumerate(order)) + " }\n")
         for heuristic in ("zero", "assembly"):
@@ -108,8 +108,8 @@ def search(fasc, runs, tmp):
         a, b = outs["interpreter"], outs["native"]
         if (a["makespan"] != b["makespan"] or a["stats"]["expanded"] != b["stats"]["expanded"]
                 or a.get("lower_bound") != b.get("lower_bound")):
-            raise B["CheckFailed"](f"{label} {heuristic}: interpreter {a['makespan']}/{a['stats']['expanded']}, "
-                                   f"native {b['makespan']}/{b['stats']['expanded']}")
+            raise B["CheckFailed"](f"{label} {heuristic}: interpreter {a['makespan']}/{a['stats']['expanded']}/{a.get('lower_bound')}, "
+                                   f"native {b['makespan']}/{b['stats']['expanded']}/{b.get('lower_bound')} (makespan/expanded/lower bound)")
         ratio = statistics.median(rates["native"]) / statistics.median(rates["interpreter"])
         row = {"workload": label, "heuristic": heuristic, "expanded": a["stats"]["expanded"], "makespan": a["makespan"],
                "interpreter": rates["interpreter"], "native": rates["native"], "ratio": ratio}
