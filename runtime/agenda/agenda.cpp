@@ -15,17 +15,10 @@ void prepare_activation(Activation& a, const CompiledRules& rs, RuleId rule, std
   a.facts.resize(levels, boost::container::default_init);
 }
 
-namespace {
-// make_activation into `a`, reusing its storage.
-void fill_activation(Activation& a, const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
-  prepare_activation(a, rs, rule, facts.size());
-  std::copy(facts.begin(), facts.end(), a.facts.data());
-}
-}  // namespace
-
 Activation make_activation(const CompiledRules& rs, RuleId rule, std::span<const FactId> facts) {
   Activation a;
-  fill_activation(a, rs, rule, facts);
+  prepare_activation(a, rs, rule, facts.size());
+  std::copy(facts.begin(), facts.end(), a.facts.data());
   return a;
 }
 
