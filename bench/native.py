@@ -16,7 +16,7 @@ interleaved; the same firings from all three; CLIPS / native (targets 3x, 10x, 1
 Compilation: generated rule sets of 10 to N rules (bench/run's), `fasc compile --native` with a
 cold cache and again with the warm one; the module's size and the compile's peak memory.
 
-  bench/native.py --fasc build/fasc [--runs 3] [--max-rules 1000] [--skip search,chaining,compile]
+  bench/native.py --fasc build/fasc [--runs 3] [--max-rules 10000] [--skip search,chaining,compile]
 """
 import argparse
 import json
@@ -206,7 +206,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fasc", required=True)
     ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--max-rules", type=int, default=1000)
+    ap.add_argument("--max-rules", type=int, default=10000)
     ap.add_argument("--skip", default="")
     ap.add_argument("--json", default="")
     a = ap.parse_args()

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -674,16 +675,23 @@ class Generator {
     return {it->second, table};
   }
 
+  // Alpha a's tests of a fact x, but those in `known` (made by the caller already); empty: none.
+  std::string alpha_cond(std::size_t a, std::span<const ConstTest> known = {}) const {
+    const AlphaNode& n = rs_.alphas[a];
+    std::string cond;
+    for (const ConstTest& c : n.consts) {
+      if (std::find(known.begin(), known.end(), c) != known.end()) continue;
+      cond += fmt::format("{}x[{}].kind == {} && x[{}].bits == static_cast<std::int64_t>(0x{:x}ull)", cond.empty() ? "" : " && ",
+                          c.field, static_cast<int>(c.value.kind()), c.field, value_bits(c.value));
+    }
+    for (const SameTest& t : n.sames) cond += fmt::format("{}x[{}] == x[{}]", cond.empty() ? "" : " && ", t.a, t.b);
+    return cond;
+  }
+
   std::string alpha_tests() const {
     std::string s;
     for (std::size_t a = 0; a < rs_.alphas.size(); ++a) {
-      const AlphaNode& n = rs_.alphas[a];
-      std::string cond;
-      for (const ConstTest& c : n.consts) {
-        cond += fmt::format("{}x[{}].kind == {} && x[{}].bits == static_cast<std::int64_t>(0x{:x}ull)", cond.empty() ? "" : " && ",
-                            c.field, static_cast<int>(c.value.kind()), c.field, value_bits(c.value));
-      }
-      for (const SameTest& t : n.sames) cond += fmt::format("{}x[{}] == x[{}]", cond.empty() ? "" : " && ", t.a, t.b);
+      std::string cond = alpha_cond(a);
       s += fmt::format("[[maybe_unused]] bool test_{}([[maybe_unused]] const V* x) {{ return {}; }}\n", a, cond.empty() ? "true" : cond);
     }
     s += fmt::format("[[maybe_unused]] bool (*const kTests[])(const V*) = {{");
@@ -701,6 +709,61 @@ class Generator {
 
   // Per alpha: its memory and indexes in (in_A) and out (out_A), and the seeds a fact of it
   // starts; then the discrimination of a fact to the alphas it passes.
+  // accept()'s code for the alphas of one arity whose field 0 is `head` (ascending), that test
+  // made already. Where many of them also test another field for a constant (rules that differ
+  // in a pattern's second constant: `(part ?p kind7 ?s)`), a switch on that field picks the few a
+  // fact can pass, as the interpreter's alpha groups do; testing each in turn made a 10,000-rule
+  // set's accept() 10,000 tests a fact, one function GCC spent 15 minutes on. Each alpha's code
+  // makes only the tests its switches have not. The alphas passed go out in ascending order.
+  std::string accept_group(std::uint16_t arity, const ConstTest& head, const std::vector<std::uint32_t>& group) const {
+    constexpr std::size_t kSplitAt = 4;
+    auto line = [&](std::uint32_t a, std::span<const ConstTest> known, int indent) {
+      std::string cond = alpha_cond(a, known);
+      if (cond.empty()) return fmt::format("{:{}}out[n++] = {};\n", "", indent, a);
+      return fmt::format("{:{}}if ({}) out[n++] = {};\n", "", indent, cond, a);
+    };
+    const ConstTest known_head[] = {head};
+    // The field (not 0) that most of them test for a constant.
+    std::map<std::uint16_t, std::size_t> tested;
+    for (std::uint32_t a : group)
+      for (const ConstTest& c : rs_.alphas[a].consts)
+        if (c.field != 0 && c.field < arity) ++tested[c.field];
+    auto best = std::max_element(tested.begin(), tested.end(), [](auto& x, auto& y) { return x.second < y.second; });
+    std::string s;
+    if (group.size() < kSplitAt || best == tested.end() || best->second < kSplitAt) {
+      for (std::uint32_t a : group) s += line(a, known_head, 10);
+      return s;
+    }
+    const std::uint16_t field = best->first;
+    std::map<std::pair<int, std::uint64_t>, std::pair<ConstTest, std::vector<std::uint32_t>>> by_value;  // (kind, bits) ->
+    std::vector<std::uint32_t> others;
+    for (std::uint32_t a : group) {
+      const auto& cs = rs_.alphas[a].consts;
+      auto c = std::find_if(cs.begin(), cs.end(), [&](const ConstTest& t) { return t.field == field; });
+      if (c == cs.end()) others.push_back(a);
+      else by_value.try_emplace({static_cast<int>(c->value.kind()), value_bits(c->value)}, *c, std::vector<std::uint32_t>{})
+               .first->second.second.push_back(a);
+    }
+    if (!others.empty()) s += "          const std::uint32_t first = n;\n";
+    for (auto it = by_value.begin(); it != by_value.end();) {
+      int kind = it->first.first;
+      s += fmt::format("          if (x[{0}].kind == {1}) switch (static_cast<std::uint64_t>(x[{0}].bits)) {{  // by field {0}\n", field, kind);
+      for (; it != by_value.end() && it->first.first == kind; ++it) {
+        s += fmt::format("            case 0x{:x}ull:\n", it->first.second);
+        const ConstTest known[] = {head, it->second.first};
+        for (std::uint32_t a : it->second.second) s += line(a, known, 14);
+        s += "              break;\n";
+      }
+      s += "            default: break;\n          }\n";
+    }
+    for (std::uint32_t a : others) s += line(a, known_head, 10);
+    // The two parts' alphas back in ascending order (a fact passes few of them).
+    if (!others.empty())
+      s += "          for (std::uint32_t j = first + 1; j < n; ++j)\n"
+           "            for (std::uint32_t k = j; k > first && out[k - 1] > out[k]; --k) std::swap(out[k - 1], out[k]);\n";
+    return s;
+  }
+
   std::string alpha_code() {
     std::string s;
     std::vector<std::vector<std::uint32_t>> alpha_indexes(rs_.alphas.size());
@@ -860,10 +923,12 @@ class Generator {
           s += fmt::format("      if (x[0].kind == {}) switch (static_cast<std::uint64_t>(x[0].bits)) {{\n", kind);
           for (; i < v.size() && v[i].first.first == kind;) {
             std::uint64_t bits = v[i].first.second;
-            s += fmt::format("        case 0x{:x}ull:\n", bits);
-            for (; i < v.size() && v[i].first.first == kind && v[i].first.second == bits; ++i)
-              s += fmt::format("          if (test_{0}(x)) out[n++] = {0};\n", v[i].second);
-            s += "          break;\n";
+            s += fmt::format("        case 0x{:x}ull: {{\n", bits);
+            std::vector<std::uint32_t> group;
+            for (; i < v.size() && v[i].first.first == kind && v[i].first.second == bits; ++i) group.push_back(v[i].second);
+            const auto& cs = rs_.alphas[group[0]].consts;
+            s += accept_group(ar, *std::find_if(cs.begin(), cs.end(), [](const ConstTest& c) { return c.field == 0; }), group);
+            s += "          break;\n        }\n";
           }
           s += "        default: break;\n      }\n";
         }
@@ -1047,11 +1112,20 @@ class Generator {
     s += "int evaluate(std::uint32_t rule, const fasc_value* const* rows, fasc_value* out, fasc_value* delay) {\n"
          "  const Fire& f = kFire[rule];\n"
          "  return f.fn(reinterpret_cast<const V* const*>(rows), f.c, reinterpret_cast<V*>(out), reinterpret_cast<V*>(delay));\n}\n\n";
-    // The rule set's bytes, as octal escapes in string pieces (quicker to compile than a list).
+    // The rule set's bytes in string pieces (quicker to compile than a list): printable ones as
+    // they are, the others as octal escapes (a digit after an escape escaped too, or it would
+    // extend it). A 10,000-rule set's literal took GCC 10 s to read when every byte was escaped.
     s += "const char kFasb[] =\n";
-    for (std::size_t i = 0; i < fasb_.size(); i += 48) {
+    for (std::size_t i = 0; i < fasb_.size(); i += 64) {
       s += "    \"";
-      for (std::size_t j = i; j < std::min(fasb_.size(), i + 48); ++j) s += fmt::format("\\{:o}", static_cast<unsigned char>(fasb_[j]));
+      bool escaped = false;
+      for (std::size_t j = i; j < std::min(fasb_.size(), i + 64); ++j) {
+        auto c = static_cast<unsigned char>(fasb_[j]);
+        bool plain = c >= 0x20 && c < 0x7f && c != '"' && c != '\\' && c != '?' && !(escaped && c >= '0' && c <= '7');
+        if (plain) s += static_cast<char>(c);
+        else s += fmt::format("\\{:o}", c);
+        escaped = !plain;
+      }
       s += "\"\n";
     }
     if (fasb_.empty()) s += "    \"\"\n";

@@ -130,16 +130,28 @@ TEST_CASE("native modules and the RETE interpreter agree after every delta on ra
   const test::NativeBatch& b = batch();
   int checked = 0, activations_seen = 0, goal_seen = 0, firings_seen = 0, firing_errors = 0;
   // The `not`s answered by ordered extremes, in the generated code.
-  int lookups = 0, memos = 0;
+  // And the alphas of one field-0 constant picked by a switch on another field's (beside some
+  // of them that test no constant there).
+  int lookups = 0, memos = 0, second_switches = 0, beside = 0;
+  auto count = [](const std::string& code, const char* what) {
+    int n = 0;
+    for (std::size_t at = code.find(what); at != std::string::npos; at = code.find(what, at + 1)) ++n;
+    return n;
+  };
   for (const CompiledRules& rs : b.rules) {
     std::string code = emit_native(rs, save_rule_set(rs, {}), "x").files[0].text;
-    for (std::size_t at = code.find("an ordered lookup"); at != std::string::npos; at = code.find("an ordered lookup", at + 1)) ++lookups;
-    for (std::size_t at = code.find("memo_add(m, "); at != std::string::npos; at = code.find("memo_add(m, ", at + 1)) ++memos;
+    lookups += count(code, "an ordered lookup");
+    memos += count(code, "memo_add(m, ");
+    second_switches += count(code, "// by field ");
+    beside += count(code, "const std::uint32_t first = n;");
   }
-  MESSAGE("ordered lookups " << lookups << ", memo seeds " << memos);
+  MESSAGE("ordered lookups " << lookups << ", memo seeds " << memos << ", second-field switches " << second_switches << " (" << beside
+                             << " beside other alphas)");
   if (!seeds().campaign()) {
     CHECK(lookups > 30);
     CHECK(memos > 30);
+    CHECK(second_switches > 30);
+    CHECK(beside > 10);
   }
   for (unsigned nth = 1; nth <= rule_sets(); ++nth) {
     const unsigned seed = seeds().seed(nth);
