@@ -10,6 +10,7 @@ add_library(fas_compiler STATIC
   emit/emit_cpp.cpp
   native/build_native.cpp
   native/emit_native.cpp
+  native/input_manifest.cpp
   diag/render.cpp
   front_end.cpp
   ir/ir_dump.cpp

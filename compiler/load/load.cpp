@@ -92,6 +92,7 @@ class Loader {
         fs::path p = fs::path(dir) / (imp.path + ".fas");
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return Target{"<stdlib>/" + imp.path + ".fas", p, true};
+        if (options_.read) options_.read->absent.push_back(p.string());
       }
       diags_.report(DiagKind::ImportNotFound, imp.loc,
                     fmt::format("no stdlib module named '{}' (a file is imported by its path, "
@@ -159,6 +160,7 @@ class Loader {
       return;
     }
 
+    if (options_.read) options_.read->read.push_back({path.string(), text->size(), file_hash(*text)});
     SourceId id = sources_.add(shown, std::move(*text), stdlib);
     if (stdlib) real_paths_[shown] = path.string();
     state_[key] = State::Loading;

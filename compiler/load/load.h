@@ -11,6 +11,7 @@
 
 #include "ast/ast.h"
 #include "diag/diagnostic.h"
+#include "native/input_manifest.h"
 
 namespace fas {
 
@@ -27,6 +28,9 @@ struct LoadOptions {
   // `--facts FILE`: the last this many inputs are instance facts, .fas files of init blocks
   // only (anything else in one is a `not-facts` error).
   std::size_t facts_inputs = 0;
+  // When given, every file read and every stdlib file looked for and not found go here (what a
+  // native module found by its inputs depends on: native/input_manifest.h).
+  ReadFiles* read = nullptr;
 };
 
 // A regular file's bytes: nothing when it cannot be read; `too_large` set when it is larger than

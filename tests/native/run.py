@@ -165,6 +165,102 @@ def a_second_build_of_the_same_rules_is_a_cache_hit(d):
     clean_exit(rc, err, 0)
 
 
+# A rule set of three files: main.fas imports "step" (a stdlib module, from the first of
+# --stdlib lib1, lib2 that has it) and part.fas; each firing is one action, so the actions name
+# which rules ran.
+MAIN = 'import "step";\nimport "part.fas";\ninit { (Part a) (Part b) }\n'
+PART = 'states { (Part ?p) (Done ?p) }\n'
+STEP = 'rule step {\n  pre (Part ?p) not (Done ?p)\n  add (Done ?p)\n  action (WHO ?p)\n}\n'
+
+
+def inputs_layout(d):
+    os.makedirs(os.path.join(d, "lib1"), exist_ok=True)
+    os.makedirs(os.path.join(d, "lib2"), exist_ok=True)
+    write(d, "main.fas", MAIN)
+    write(d, "part.fas", PART)
+    write(d, "lib2/step.fas", STEP.replace("WHO", "lib2"))
+    return ["--stdlib", os.path.join(d, "lib1"), "--stdlib", os.path.join(d, "lib2")]
+
+
+def chain(*args, cwd):
+    rc, out, err = fasc("run", *args, "--mode", "chain", "--trace", "actions", cwd=cwd)
+    clean_exit(rc, err, 0)
+    return out
+
+
+@case
+def a_module_is_found_by_its_inputs_until_one_of_them_changes(d):
+    """A second build from the same files takes the module from the cache without compiling the
+    sources (a manifest of the files read); an imported file changed, or a stdlib module put in a
+    folder searched before the one it came from, is a new build, never the old module."""
+    stdlib = inputs_layout(d)
+    env = {"FASC_CACHE_DIR": os.path.join(d, "cache")}
+    rc, out, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "a.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    (manifest,) = glob.glob(os.path.join(d, "cache", "fasc-inputs-*.txt"))
+    with open(manifest) as f:
+        lines = f.read().splitlines()
+    read = [l.split(" ", 3)[3] for l in lines if l.startswith("read ")]
+    check(read == ["main.fas", os.path.join(d, "lib2", "step.fas"), "part.fas"], f"read {read}")
+    check(f"absent {os.path.join(d, 'lib1', 'step.fas')}" in lines and lines[-1] == "end", f"manifest {lines}")
+    stamp = os.stat(manifest).st_mtime_ns
+    rc, out, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "b.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    check(same_bytes(os.path.join(d, "a.so"), os.path.join(d, "b.so")), "the second build differs")
+    check(os.stat(manifest).st_mtime_ns == stamp, "the manifest was written again on a hit")
+    check("(lib2 a)" in chain("b.so", cwd=d), "the module does not run lib2's rule")
+
+    # An imported file changed: built again, the change in the module.
+    write(d, "part.fas", PART + "init { (Part c) }\n")
+    rc, out, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "c.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    check("(lib2 c)" in chain("c.so", cwd=d), "the changed import is not in the module")
+    # A stdlib module in the folder searched first now: its rule, not lib2's.
+    write(d, "lib1/step.fas", STEP.replace("WHO", "lib1"))
+    rc, out, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "e.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    got = chain("e.so", cwd=d)
+    check("(lib1 a)" in got and "lib2" not in got, f"the module runs {got!r}")
+    # fasc run --native likewise: each time what the interpreter runs from the files as they are.
+    for n in range(2):
+        check(chain(*stdlib, "main.fas", "--native", cwd=d) == chain(*stdlib, "main.fas", cwd=d), f"run {n}")
+    write(d, "lib1/step.fas", STEP.replace("WHO", "lib1b"))
+    got = chain(*stdlib, "main.fas", "--native", cwd=d)
+    check("(lib1b a)" in got and got == chain(*stdlib, "main.fas", cwd=d), f"run --native after a change: {got!r}")
+
+
+@case
+def inputs_that_warn_or_a_manifest_cut_short_are_compiled_again(d):
+    """Sources with warnings are compiled each time (so each build prints them); a manifest cut
+    short, or one whose module has gone from the cache, is not taken."""
+    stdlib = inputs_layout(d)
+    cache = os.path.join(d, "cache")
+    env = {"FASC_CACHE_DIR": cache}
+    write(d, "warns.fas", MAIN + "states { (Unused ?x) }\n")
+    for out in ("w1.so", "w2.so"):
+        rc, _, err = fasc("compile", *stdlib, "warns.fas", "--native", "-o", out, env=env, cwd=d)
+        clean_exit(rc, err, 0)
+        check("unused-state" in err, f"no warning: {err}")
+    check(not glob.glob(os.path.join(cache, "fasc-inputs-*.txt")), "a manifest for sources that warn")
+    rc, _, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "a.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    (manifest,) = glob.glob(os.path.join(cache, "fasc-inputs-*.txt"))
+    with open(manifest) as f:
+        text = f.read()
+    with open(manifest, "w") as f:
+        f.write(text.replace("end\n", ""))
+    rc, _, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "b.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    with open(manifest) as f:
+        check(f.read() == text, "the manifest cut short was not written again whole")
+    module = [l.split(" ", 1)[1] for l in text.splitlines() if l.startswith("module ")][0]
+    os.remove(module)
+    rc, _, err = fasc("compile", *stdlib, "main.fas", "--native", "-o", "c.so", env=env, cwd=d)
+    clean_exit(rc, err, 0)
+    check(os.path.exists(module) and same_bytes(module, os.path.join(d, "c.so")), "the module gone was not built again")
+    check("(lib2 a)" in chain("c.so", cwd=d), "the module rebuilt does not run")
+
+
 @case
 def builds_of_one_module_at_once_compile_it_once(d):
     """A build that finds another process building the same module (its lock held) waits, and

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -75,8 +76,32 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                 return kExitUsage;
               }
             }
+            auto write = [](const std::string& path, const std::string& text) {
+              std::string err = write_file_atomically(path, text);
+              if (!err.empty()) std::cerr << "fasc: error: " << err << "\n";
+              return err.empty();
+            };
+            // The module built (or found) into -o.
+            auto write_module = [&](const std::string& module) {
+              std::ifstream in(module, std::ios::binary);
+              std::optional<std::string> bytes;
+              if (in) bytes.emplace(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+              if (!bytes || bytes->empty()) {
+                std::cerr << fmt::format("fasc: error: cannot read the module built ({})\n", module);
+                return kExitNative;
+              }
+              return write(args->output, *bytes) ? kExitOk : kExitOutput;
+            };
+            // When the module is all this writes, one built from these inputs as they are now comes
+            // from the cache without a front end (native/input_manifest.h).
+            bool module_only = args->in.native && args->dump.empty() && args->dot.empty() && args->emit.empty();
+            std::optional<std::uint64_t> inputs;
+            if (module_only) inputs = native_inputs_key(args->in, global, module_name(args->in.files[0]));
+            if (inputs)
+              if (std::string module = module_by_inputs(*inputs); !module.empty()) return write_module(module);
+            ReadFiles read;
             CompiledInputs c;
-            compile_inputs(args->in, global, c);
+            compile_inputs(args->in, global, c, inputs ? &read : nullptr);
             int status = c.status;
             if (!c.fe.checked) return status;  // nothing is printed from a program with errors
             SourceManager& sources = c.sources;
@@ -87,11 +112,6 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
             if (args->dump == "rete" || !args->dot.empty() || !args->output.empty() || !args->emit.empty()) {
               CompiledRules rs = compile_rule_set(*fe.checked, args->in.join());
               if (args->dump == "rete") std::cout << dump_network(rs);
-              auto write = [](const std::string& path, const std::string& text) {
-                std::string err = write_file_atomically(path, text);
-                if (!err.empty()) std::cerr << "fasc: error: " << err << "\n";
-                return err.empty();
-              };
               if (!args->dot.empty() && !write(args->dot, network_dot(rs))) return kExitOutput;
               if (!args->output.empty() && !args->in.native && !write(args->output, save_rule_set(rs, artifact_info(sources))))
                 return kExitOutput;
@@ -99,14 +119,9 @@ Command add_compile(CLI::App& app, const GlobalOptions& global) {
                 int built = kExitOk;
                 std::string module = build_module(rs, module_name(args->in.files[0]), built);
                 if (module.empty()) return built;
-                std::ifstream in(module, std::ios::binary);
-                std::optional<std::string> bytes;
-                if (in) bytes.emplace(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-                if (!bytes || bytes->empty()) {
-                  std::cerr << fmt::format("fasc: error: cannot read the module built ({})\n", module);
-                  return kExitNative;
-                }
-                if (!write(args->output, *bytes)) return kExitOutput;
+                // Found by these inputs next time, unless they said something (printed again then).
+                if (inputs && c.diagnostics == 0) remember_inputs(*inputs, read, module);
+                if (int written = write_module(module); written != kExitOk) return written;
               }
               if (!args->emit.empty() && args->emit[0] == "native") {
                 std::filesystem::path dir(args->emit[1]);

@@ -1,6 +1,7 @@
 #include "native_rules.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -21,6 +22,35 @@ std::string module_name(const std::string& path) {
   return out;
 }
 
+std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const GlobalOptions& global, const std::string& name) {
+  std::string error;
+  std::string cxx = find_cxx(error);
+  if (cxx.empty() || native_cache_dir().empty()) return std::nullopt;
+  std::vector<std::string> parts = {name, "files"};
+  parts.insert(parts.end(), in.files.begin(), in.files.end());
+  parts.push_back("facts");
+  parts.insert(parts.end(), in.facts.begin(), in.facts.end());
+  for (const std::string* o : {&in.graph, &in.only, &in.sequence, &in.join_order}) parts.push_back(*o);
+  // Where stdlib modules are looked for, $FASC_STDLIB and the built-in folders included.
+  parts.push_back("stdlib");
+  for (const std::string& d : global.load_options().stdlib_dirs) parts.push_back(d);
+  parts.push_back(std::to_string(global.max_input));
+  // The compiler by its path, size and time (a new one may make another module), and its flags.
+  std::error_code ec;
+  parts.push_back(cxx);
+  parts.push_back(std::to_string(std::filesystem::file_size(cxx, ec)));
+  parts.push_back(std::to_string(std::filesystem::last_write_time(cxx, ec).time_since_epoch().count()));
+  const char* flags = std::getenv("FASC_NATIVE_CXXFLAGS");
+  parts.push_back(flags ? flags : "");
+  return inputs_key(parts);
+}
+
+std::string module_by_inputs(std::uint64_t key) { return module_for_inputs(native_cache_dir(), key).value_or(""); }
+
+void remember_inputs(std::uint64_t key, const ReadFiles& read, const std::string& module) {
+  record_inputs(native_cache_dir(), key, read, module);
+}
+
 std::string build_module(const CompiledRules& rs, const std::string& name, int& status) {
   std::string fasb = save_rule_set(rs, ArtifactInfo{kFasbVersion, kVersion, 0});
   NativeBuild b = build_native(emit_native(rs, fasb, name));
@@ -32,9 +62,10 @@ std::string build_module(const CompiledRules& rs, const std::string& name, int& 
   return b.module;
 }
 
-std::shared_ptr<const CompiledRules> attach_native(const CompiledRules& rs, int& status) {
-  std::string module = build_module(rs, "rules", status);
+std::shared_ptr<const CompiledRules> attach_native(const CompiledRules& rs, int& status, std::string* built) {
+  std::string module = build_module(rs, kRunModule, status);
   if (module.empty()) return nullptr;
+  if (built) *built = module;
   try {
     return with_native(rs, NativeModule::load(module));
   } catch (const Error& e) {

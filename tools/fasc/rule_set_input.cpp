@@ -48,8 +48,9 @@ void RuleSetInputs::add_options(CLI::App& sub, const char* files_help) {
                "match through the rule set compiled to C++ (built with the system's C++ compiler, then cached; docs/native.md)");
 }
 
-void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out) {
+void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out, ReadFiles* read) {
   LoadOptions options = global.load_options();
+  options.read = read;
   options.graph_override = in.graph;
   options.only_ops = split_list(in.sequence.empty() ? in.only : in.sequence);
   options.facts_inputs = in.facts.size();
@@ -59,6 +60,7 @@ void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, Compil
   out.fe = run_front_end(files, options, out.sources, diags);
   FrontEnd& fe = out.fe;
   out.status = report(diags, out.sources, global);
+  out.diagnostics = diags.all().size();
   if (out.status != kExitOk) return;
   if (!in.sequence.empty()) {
     if (std::string why = sequence_problem(*fe.checked, split_list(in.sequence)); !why.empty()) {
@@ -89,8 +91,9 @@ std::shared_ptr<const CompiledRules> made(CompiledRules rs, std::optional<FactLi
   return std::make_shared<const CompiledRules>(std::move(rs));
 }
 
+// (`read`, `said`: what the front end read and how many diagnostics it printed, when it ran.)
 std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const GlobalOptions& global, int& status,
-                                                std::optional<FactList>* init) {
+                                                std::optional<FactList>* init, ReadFiles* read, std::size_t& said) {
   const auto& files = in.files;
   bool module = one_module(in);
   if (module || (files.size() == 1 && files[0].ends_with(".fasb"))) {
@@ -129,8 +132,9 @@ std::shared_ptr<const CompiledRules> load_rules(const RuleSetInputs& in, const G
       return nullptr;
     }
   CompiledInputs c;
-  compile_inputs(in, global, c);
+  compile_inputs(in, global, c, read);
   status = c.status;
+  said = c.diagnostics;
   if (!c.fe.checked) return nullptr;
   // The syntax tree is done with once checked; a data file's tree is the largest thing held.
   c.fe.ast = {};
@@ -143,11 +147,21 @@ std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in
                                                          std::optional<FactList>* init) {
   // A module is built from the whole rule set, its initial facts included (its hash covers them).
   bool build = in.native && !one_module(in);
-  auto rules = load_rules(in, global, status, build ? nullptr : init);
+  // A module built from these sources as they are now is the rule set, the front end skipped
+  // (native/input_manifest.h; the module carries its rule set, as `fasc run NAME.so` runs it).
+  std::optional<std::uint64_t> inputs;
+  if (build) inputs = native_inputs_key(in, global, kRunModule);
+  if (inputs)
+    if (std::string module = module_by_inputs(*inputs); !module.empty()) return load_module_file(module, status);
+  ReadFiles read;
+  std::size_t said = 0;
+  auto rules = load_rules(in, global, status, build ? nullptr : init, inputs ? &read : nullptr, said);
   if (!rules || !in.native || rules->native) return rules;
   int build_status = kExitOk;
-  auto native = attach_native(*rules, build_status);
+  std::string module;
+  auto native = attach_native(*rules, build_status, &module);
   if (!native) status = build_status;
+  else if (inputs && said == 0) remember_inputs(*inputs, read, module);
   return native;
 }
 

@@ -13,6 +13,7 @@
 #include "detail/compiled_rules.h"
 #include "front_end.h"
 #include "ir/join_order.h"
+#include "native/input_manifest.h"
 
 namespace fas::cli {
 
@@ -44,13 +45,15 @@ struct RuleSetInputs {
 std::shared_ptr<const CompiledRules> load_rule_set_input(const RuleSetInputs& in, const GlobalOptions& global, int& status,
                                                          std::optional<FactList>* init = nullptr);
 
-// Compiles the sources of `in` (not a .fasb): the front end's result, diagnostics printed.
+// Compiles the sources of `in` (not a .fasb): the front end's result, diagnostics printed (and
+// counted). With `read`, the files the front end read and looked for go there.
 struct CompiledInputs {
   SourceManager sources;
   FrontEnd fe;  // fe.checked is empty when status is not kExitOk
   int status = 0;
+  std::size_t diagnostics = 0;  // printed (warnings too)
 };
-void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out);
+void compile_inputs(const RuleSetInputs& in, const GlobalOptions& global, CompiledInputs& out, ReadFiles* read = nullptr);
 
 // A file fasc reads besides the rule set (a schedule, a file to format): its bytes, or nothing
 // with `PATH: error: cannot read this file` (or its size past --max-input) printed.
