@@ -8,11 +8,14 @@
 
 #include <fmt/format.h>
 
+#include "detail/artifact.h"  // fnv1a
 #include "parse/parse.h"
 
 namespace fas {
 
 namespace fs = std::filesystem;
+
+std::uint64_t file_hash(std::string_view bytes) { return fnv1a(bytes); }
 
 std::optional<std::string> read_file(const std::filesystem::path& path, std::size_t limit, std::uintmax_t& too_large) {
   std::error_code ec;

@@ -3,6 +3,7 @@
 // cycles are diagnostics.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -11,9 +12,23 @@
 
 #include "ast/ast.h"
 #include "diag/diagnostic.h"
-#include "native/input_manifest.h"
 
 namespace fas {
+
+// What a load read: every file, and every stdlib file looked for before the one found (what a
+// native module found by its inputs depends on: native/input_manifest.h).
+struct ReadFiles {
+  struct File {
+    std::string path;  // as opened (relative to the working folder, or absolute)
+    std::uint64_t size = 0;
+    std::uint64_t hash = 0;  // file_hash of its bytes
+  };
+  std::vector<File> read;
+  std::vector<std::string> absent;  // looked for, not a file
+};
+
+// The hash ReadFiles keeps of a file's bytes (FNV-1a, as the native module cache's keys are).
+std::uint64_t file_hash(std::string_view bytes);
 
 struct LoadOptions {
   // Where `import "name";` (a bare name) finds stdlib modules, first match wins.
@@ -28,8 +43,7 @@ struct LoadOptions {
   // `--facts FILE`: the last this many inputs are instance facts, .fas files of init blocks
   // only (anything else in one is a `not-facts` error).
   std::size_t facts_inputs = 0;
-  // When given, every file read and every stdlib file looked for and not found go here (what a
-  // native module found by its inputs depends on: native/input_manifest.h).
+  // When given, what the load read goes here.
   ReadFiles* read = nullptr;
 };
 

@@ -38,9 +38,6 @@ std::optional<ReadFiles::File> now(const std::string& path) {
 
 }  // namespace
 
-// FNV-1a, as the module cache's keys are; the manifest keeps the size beside it.
-std::uint64_t file_hash(std::string_view bytes) { return fnv1a(bytes); }
-
 std::optional<std::uint64_t> inputs_key(std::span<const std::string> parts) {
   std::error_code ec;
   fs::path self = fs::read_symlink("/proc/self/exe", ec);

@@ -12,22 +12,10 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <vector>
+
+#include "load/load.h"  // ReadFiles
 
 namespace fas {
-
-// What a front end read (load/load.h fills it in).
-struct ReadFiles {
-  struct File {
-    std::string path;  // as opened (relative to the working folder, or absolute)
-    std::uint64_t size = 0;
-    std::uint64_t hash = 0;  // file_hash of its bytes
-  };
-  std::vector<File> read;
-  std::vector<std::string> absent;  // looked for, not a file
-};
-
-std::uint64_t file_hash(std::string_view bytes);
 
 // The key of a compilation's inputs: `parts` (its arguments and options, the C++ compiler and its
 // flags, as the caller lists them), the working folder, and the fasc program's path, size and
