@@ -707,8 +707,6 @@ class Generator {
     return s + "\n";
   }
 
-  // Per alpha: its memory and indexes in (in_A) and out (out_A), and the seeds a fact of it
-  // starts; then the discrimination of a fact to the alphas it passes.
   // accept()'s code for the alphas of one arity whose field 0 is `head` (ascending), that test
   // made already. Where many of them also test another field for a constant (rules that differ
   // in a pattern's second constant: `(part ?p kind7 ?s)`), a switch on that field picks the few a
@@ -764,6 +762,8 @@ class Generator {
     return s;
   }
 
+  // Per alpha: its memory and indexes in (in_A) and out (out_A), and the seeds a fact of it
+  // starts; then the discrimination of a fact to the alphas it passes.
   std::string alpha_code() {
     std::string s;
     std::vector<std::vector<std::uint32_t>> alpha_indexes(rs_.alphas.size());

@@ -98,7 +98,9 @@ std::optional<std::string> module_for_inputs(const std::string& cache, std::uint
 
 void record_inputs(const std::string& cache, std::uint64_t key, const ReadFiles& files, const std::string& module) {
   // (A path is the rest of its line, read after the blanks that end the field before it.)
-  auto one_line = [](const std::string& s) { return !s.empty() && !std::isspace(static_cast<unsigned char>(s[0])) && s.find_first_of("\n\r") == std::string::npos; };
+  auto one_line = [](const std::string& s) {
+    return !s.empty() && !std::isspace(static_cast<unsigned char>(s[0])) && s.find_first_of("\n\r") == std::string::npos;
+  };
   if (!one_line(module)) return;
   std::string text = std::string(kMagic) + "\n" + "module " + module + "\n";
   for (const auto& f : files.read) {

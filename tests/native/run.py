@@ -227,6 +227,14 @@ def a_module_is_found_by_its_inputs_until_one_of_them_changes(d):
     write(d, "lib1/step.fas", STEP.replace("WHO", "lib1b"))
     got = chain(*stdlib, "main.fas", "--native", cwd=d)
     check("(lib1b a)" in got and got == chain(*stdlib, "main.fas", cwd=d), f"run --native after a change: {got!r}")
+    # A compiled rule set (.fasb) run --native is not found by its file name: a new .fasb under
+    # the same name runs as it is.
+    for who in ("fasb1", "fasb2"):
+        write(d, "lib1/step.fas", STEP.replace("WHO", who))
+        rc, out, err = fasc("compile", *stdlib, "main.fas", "-o", "r.fasb", cwd=d)
+        clean_exit(rc, err, 0)
+        got = chain("r.fasb", "--native", cwd=d)
+        check(f"({who} a)" in got, f"r.fasb --native runs {got!r}")
 
 
 @case

@@ -23,6 +23,10 @@ std::string module_name(const std::string& path) {
 }
 
 std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const GlobalOptions& global, const std::string& name) {
+  // Sources only: a compiled rule set's file is not read by the loader, so no manifest would
+  // know it changed.
+  for (const std::string& f : in.files)
+    if (f.ends_with(".fasb") || f.ends_with(".so")) return std::nullopt;
   std::string error;
   std::string cxx = find_cxx(error);
   if (cxx.empty() || native_cache_dir().empty()) return std::nullopt;

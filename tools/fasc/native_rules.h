@@ -29,7 +29,7 @@ std::string module_name(const std::string& path);
 
 // A module found by its inputs, the front end skipped (native/input_manifest.h): the key of the
 // sources of `in` as given, with the options that change what they compile to, the module's name
-// and the C++ compiler (nothing: no cache, or no compiler, which the build then reports); the
+// and the C++ compiler (nothing: not sources, no cache, or no compiler, which the build reports); the
 // module they made, from the cache (empty: none, or the files have changed); and the record of a
 // build.
 std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const GlobalOptions& global, const std::string& name);
