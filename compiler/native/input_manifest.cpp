@@ -1,8 +1,5 @@
 #include "native/input_manifest.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -21,19 +18,12 @@ namespace {
 
 constexpr std::string_view kMagic = "fasc inputs 1";
 
-fs::path manifest_path(const std::string& cache, std::uint64_t key) {
-  return fs::path(cache) / fmt::format("fasc-inputs-{:016x}.txt", key);
-}
-
-// A file as it is now: its size and hash, or nothing when it cannot be read.
-std::optional<ReadFiles::File> now(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  std::string bytes = std::move(s).str();
-  return ReadFiles::File{path, bytes.size(), file_hash(bytes)};
+// Whether the file `want` names still has the size and hash recorded (read as the loader reads,
+// no further than that size: a file that grew is not read).
+bool unchanged(const ReadFiles::File& want) {
+  std::uintmax_t too_large = 0;
+  std::optional<std::string> bytes = read_file(want.path, want.size, too_large);
+  return bytes && bytes->size() == want.size && file_hash(*bytes) == want.hash;
 }
 
 }  // namespace
@@ -78,8 +68,7 @@ std::optional<std::string> module_for_inputs(const std::string& cache, std::uint
       fields >> want.size >> std::hex >> want.hash >> std::dec;
       std::getline(fields >> std::ws, want.path);
       if (want.path.empty()) return std::nullopt;
-      auto got = now(want.path);
-      if (!got || got->size != want.size || got->hash != want.hash) return std::nullopt;
+      if (!unchanged(want)) return std::nullopt;
     } else if (what == "absent") {
       std::string path;
       std::getline(fields >> std::ws, path);
@@ -96,32 +85,26 @@ std::optional<std::string> module_for_inputs(const std::string& cache, std::uint
   return module;
 }
 
-void record_inputs(const std::string& cache, std::uint64_t key, const ReadFiles& files, const std::string& module) {
+std::string manifest_path(const std::string& cache, std::uint64_t key) {
+  return (fs::path(cache) / fmt::format("fasc-inputs-{:016x}.txt", key)).string();
+}
+
+std::string manifest_text(const ReadFiles& files, const std::string& module) {
   // (A path is the rest of its line, read after the blanks that end the field before it.)
   auto one_line = [](const std::string& s) {
     return !s.empty() && !std::isspace(static_cast<unsigned char>(s[0])) && s.find_first_of("\n\r") == std::string::npos;
   };
-  if (!one_line(module)) return;
+  if (!one_line(module)) return "";
   std::string text = std::string(kMagic) + "\n" + "module " + module + "\n";
   for (const auto& f : files.read) {
-    if (!one_line(f.path)) return;
+    if (!one_line(f.path)) return "";
     text += fmt::format("read {} {:016x} {}\n", f.size, f.hash, f.path);
   }
   for (const auto& p : files.absent) {
-    if (!one_line(p)) return;
+    if (!one_line(p)) return "";
     text += "absent " + p + "\n";
   }
-  text += "end\n";  // a manifest cut short is no manifest
-  // Written beside, then moved into place whole.
-  fs::path to = manifest_path(cache, key);
-  std::string tmp = (fs::path(cache) / "inputs-XXXXXX").string();
-  int fd = ::mkstemp(tmp.data());
-  if (fd < 0) return;
-  bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-  ok = ::close(fd) == 0 && ok;
-  std::error_code ec;
-  if (ok) fs::rename(tmp, to, ec);
-  if (!ok || ec) fs::remove(tmp, ec);
+  return text + "end\n";  // a manifest cut short is no manifest
 }
 
 }  // namespace fas

@@ -27,9 +27,10 @@ std::optional<std::uint64_t> inputs_key(std::span<const std::string> parts);
 // cache, every file read is as it was and none looked for has appeared; else nothing.
 std::optional<std::string> module_for_inputs(const std::string& cache, std::uint64_t key);
 
-// Keeps what a compilation of `key` read and the module it made (a file of the cache, by its full
-// path), for module_for_inputs. A manifest that cannot be written is left out (the next build
-// compiles again); one is written whole or not at all.
-void record_inputs(const std::string& cache, std::uint64_t key, const ReadFiles& files, const std::string& module);
+// Where the manifest of `key` goes in the cache, and what it holds: what a compilation read and
+// the module it made (a file of the cache, by its full path); empty when a path cannot be written
+// on one line (then the next build compiles again). The caller writes it whole or not at all.
+std::string manifest_path(const std::string& cache, std::uint64_t key);
+std::string manifest_text(const ReadFiles& files, const std::string& module);
 
 }  // namespace fas

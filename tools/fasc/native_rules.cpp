@@ -12,6 +12,7 @@
 #include "fas/version.h"
 #include "native/build_native.h"
 #include "native/native_module.h"
+#include "output_file.h"
 
 namespace fas::cli {
 
@@ -52,7 +53,9 @@ std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const Gl
 std::string module_by_inputs(std::uint64_t key) { return module_for_inputs(native_cache_dir(), key).value_or(""); }
 
 void remember_inputs(std::uint64_t key, const ReadFiles& read, const std::string& module) {
-  record_inputs(native_cache_dir(), key, read, module);
+  // A manifest that cannot be written is left out: the next build compiles again.
+  if (std::string text = manifest_text(read, module); !text.empty())
+    (void)write_file_atomically(manifest_path(native_cache_dir(), key), text);
 }
 
 std::string build_module(const CompiledRules& rs, const std::string& name, int& status) {
