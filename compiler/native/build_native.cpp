@@ -126,12 +126,20 @@ std::string native_cache_dir() {
   return "";
 }
 
+std::vector<std::string> native_compile_command(std::string& error, const std::string& opt) {
+  std::string cxx = find_cxx(error);
+  if (cxx.empty()) return {};
+  std::vector<std::string> command = {cxx, "-std=c++20", opt, "-fPIC", "-shared", "-fvisibility=hidden"};
+  for (auto& f : split_spaces(env("FASC_NATIVE_CXXFLAGS"))) command.push_back(f);
+  return command;
+}
+
 NativeBuild build_native(const NativeSources& sources, const std::string& opt) {
   NativeBuild out;
-  std::string cxx = find_cxx(out.error);
-  if (cxx.empty()) return out;
-  std::vector<std::string> flags = {"-std=c++20", opt, "-fPIC", "-shared", "-fvisibility=hidden"};
-  for (auto& f : split_spaces(env("FASC_NATIVE_CXXFLAGS"))) flags.push_back(f);
+  std::vector<std::string> command = native_compile_command(out.error, opt);
+  if (command.empty()) return out;
+  const std::string cxx = command[0];
+  const std::vector<std::string> flags(command.begin() + 1, command.end());
   std::uint64_t h = fnv1a(cxx);
   for (const auto& f : flags) h = fnv1a(f, fnv1a(std::string_view("\0", 1), h));  // NUL-separated
   for (const NativeFile& f : sources.files) h = fnv1a(f.text, fnv1a(f.name, h));

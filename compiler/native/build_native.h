@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "native/emit_native.h"
 
@@ -19,6 +20,10 @@ struct NativeBuild {
 // The compiler: $CXX, else c++, g++ or clang++ on the PATH. Empty, with `error` saying what to
 // install, when there is none.
 std::string find_cxx(std::string& error);
+// The compiler and its flags for a module optimised at `opt` (what build_native runs, less the
+// files; $FASC_NATIVE_CXXFLAGS included); empty, with `error` saying what to install, without a
+// compiler.
+std::vector<std::string> native_compile_command(std::string& error, const std::string& opt = "-O2");
 // $FASC_CACHE_DIR, else $XDG_CACHE_HOME/fasc, else $HOME/.cache/fasc (empty: none of them).
 std::string native_cache_dir();
 // Builds (or finds) the module of `sources`, optimised at `opt` (-O2: what fasc uses; a test of

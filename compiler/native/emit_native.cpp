@@ -713,7 +713,7 @@ class Generator {
   // fact can pass, as the interpreter's alpha groups do; testing each in turn made a 10,000-rule
   // set's accept() 10,000 tests a fact, one function GCC spent 15 minutes on. Each alpha's code
   // makes only the tests its switches have not. The alphas passed go out in ascending order.
-  std::string accept_group(std::uint16_t arity, const ConstTest& head, const std::vector<std::uint32_t>& group) const {
+  std::string accept_group(const ConstTest& head, const std::vector<std::uint32_t>& group) const {
     constexpr std::size_t kSplitAt = 4;
     auto line = [&](std::uint32_t a, std::span<const ConstTest> known, int indent) {
       std::string cond = alpha_cond(a, known);
@@ -725,7 +725,7 @@ class Generator {
     std::map<std::uint16_t, std::size_t> tested;
     for (std::uint32_t a : group)
       for (const ConstTest& c : rs_.alphas[a].consts)
-        if (c.field != 0 && c.field < arity) ++tested[c.field];
+        if (c.field != 0) ++tested[c.field];
     auto best = std::max_element(tested.begin(), tested.end(), [](auto& x, auto& y) { return x.second < y.second; });
     std::string s;
     if (group.size() < kSplitAt || best == tested.end() || best->second < kSplitAt) {
@@ -927,7 +927,7 @@ class Generator {
             std::vector<std::uint32_t> group;
             for (; i < v.size() && v[i].first.first == kind && v[i].first.second == bits; ++i) group.push_back(v[i].second);
             const auto& cs = rs_.alphas[group[0]].consts;
-            s += accept_group(ar, *std::find_if(cs.begin(), cs.end(), [](const ConstTest& c) { return c.field == 0; }), group);
+            s += accept_group(*std::find_if(cs.begin(), cs.end(), [](const ConstTest& c) { return c.field == 0; }), group);
             s += "          break;\n        }\n";
           }
           s += "        default: break;\n      }\n";

@@ -1,7 +1,6 @@
 #include "native_rules.h"
 
 #include <cctype>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -29,8 +28,8 @@ std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const Gl
   for (const std::string& f : in.files)
     if (f.ends_with(".fasb") || f.ends_with(".so")) return std::nullopt;
   std::string error;
-  std::string cxx = find_cxx(error);
-  if (cxx.empty() || native_cache_dir().empty()) return std::nullopt;
+  std::vector<std::string> command = native_compile_command(error);
+  if (command.empty() || native_cache_dir().empty()) return std::nullopt;
   std::vector<std::string> parts = {name, "files"};
   parts.insert(parts.end(), in.files.begin(), in.files.end());
   parts.push_back("facts");
@@ -40,13 +39,11 @@ std::optional<std::uint64_t> native_inputs_key(const RuleSetInputs& in, const Gl
   parts.push_back("stdlib");
   for (const std::string& d : global.load_options().stdlib_dirs) parts.push_back(d);
   parts.push_back(std::to_string(global.max_input));
-  // The compiler by its path, size and time (a new one may make another module), and its flags.
+  // The build's command, and its compiler's size and time (a new one may make another module).
   std::error_code ec;
-  parts.push_back(cxx);
-  parts.push_back(std::to_string(std::filesystem::file_size(cxx, ec)));
-  parts.push_back(std::to_string(std::filesystem::last_write_time(cxx, ec).time_since_epoch().count()));
-  const char* flags = std::getenv("FASC_NATIVE_CXXFLAGS");
-  parts.push_back(flags ? flags : "");
+  parts.insert(parts.end(), command.begin(), command.end());
+  parts.push_back(std::to_string(std::filesystem::file_size(command[0], ec)));
+  parts.push_back(std::to_string(std::filesystem::last_write_time(command[0], ec).time_since_epoch().count()));
   return inputs_key(parts);
 }
 
